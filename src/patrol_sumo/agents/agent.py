@@ -1,0 +1,91 @@
+"""An agent: idleness estimate + belief + strategy, deciding on every arrival."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from patrol_sumo.agents.comms import CommsBus
+from patrol_sumo.beliefs.base import Belief
+from patrol_sumo.strategies.base import DecisionView, IdlenessEstimate, Strategy, StrategyContext
+
+
+@dataclass(frozen=True)
+class Observation:
+    """A measured trip time, shared for the beliefs (``OBS`` in the spec).
+
+    Attributes:
+        edge: The traversed edge ``(from, to)``.
+        weight: The measured travel time (s).
+        time: When it was measured (s).
+    """
+
+    edge: tuple[int, int]
+    weight: float
+    time: float
+
+
+class Agent:
+    """One patrol agent.
+
+    Args:
+        context: What it knows from the start (index, team size, topology, own generator).
+        strategy: Its strategy.
+        belief: Its belief of edge travel times.
+        bus: The comms bus it sends on and reads from.
+    """
+
+    def __init__(self, context: StrategyContext, strategy: Strategy, belief: Belief, bus: CommsBus) -> None:
+        self.context = context
+        self.index = context.agent
+        self.strategy = strategy
+        self.belief = belief
+        self.bus = bus
+        self.idleness = IdlenessEstimate(context.n)
+        self.vertex = -1
+
+    def begin(self, vertex: int, t: float) -> int:
+        """Stand at ``vertex`` at the start and return the first target."""
+        self._read_inbox(t)
+        self.vertex = vertex
+        self.idleness.visit(vertex, t)
+        self.strategy.begin(self.idleness, vertex)
+        return self._decide(t, vertex, vertex)
+
+    def arrive(self, vertex: int, from_vertex: int, t: float, trip_time: float) -> int:
+        """Handle an arrival and return the next target.
+
+        Order as in the reference model (spec §0.1): read the inbox, record the visit, share and
+        learn from the measured trip time, then decide.
+        """
+        self._read_inbox(t)
+        self.vertex = vertex
+        self.idleness.visit(vertex, t)
+        if from_vertex != vertex:
+            edge = (from_vertex, vertex)
+            if self.belief.shares_observations:
+                self.bus.broadcast(self.index, t, Observation(edge, trip_time, t))
+            self.belief.observe(edge, trip_time, t, own=True)
+        return self._decide(t, vertex, from_vertex)
+
+    def _read_inbox(self, t: float) -> None:
+        for msg in self.bus.receive(self.index, t):
+            if isinstance(msg.payload, Observation):
+                self.belief.observe(msg.payload.edge, msg.payload.weight, msg.delivered_at, own=False)
+            else:
+                self.strategy.receive(msg, self.idleness)
+
+    def _decide(self, t: float, vertex: int, previous: int) -> int:
+        view = DecisionView(
+            time=t,
+            vertex=vertex,
+            previous=previous,
+            neighbours=self.context.neighbours[vertex],
+            idleness=self.idleness,
+            weights=self.belief.weights(t),
+        )
+        decision = self.strategy.decide(view)
+        if decision.target == vertex:
+            raise RuntimeError(f"strategy {type(self.strategy).__name__} chose to stay at vertex {vertex}")
+        for payload in decision.messages:
+            self.bus.broadcast(self.index, t, payload)
+        return decision.target

@@ -1,0 +1,3 @@
+"""Imports every built-in belief so that each registers itself."""
+
+from patrol_sumo.beliefs import lazy  # noqa: F401

@@ -1,0 +1,1 @@
+"""The ``patrol-sumo`` command line: parsing and output only."""

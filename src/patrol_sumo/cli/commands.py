@@ -1,0 +1,158 @@
+"""The subcommands of ``patrol-sumo``: each parses nothing and prints the result."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import sys
+from pathlib import Path
+from typing import Any
+
+from patrol_sumo.errors import InputError, Problem
+
+
+def _load(folder: Path, overrides: dict[str, Any] | None = None) -> Any:
+    from patrol_sumo.run import catalog
+    from patrol_sumo.scenario import load_scenario
+
+    return load_scenario(folder, catalog(), overrides)
+
+
+def cmd_validate(args: argparse.Namespace) -> int:
+    """``validate DIR``: every problem at once, or a one-line OK."""
+    sc = _load(args.scenario)
+    print(f"ok: {args.scenario} ({sc.name}: {sc.strategy.name}/{sc.belief.name}, {sc.team.size} agents, "
+          f"{sc.duration:g} s)")
+    return 0
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    """``run DIR``: one run with a progress bar, a summary, and a results folder."""
+    from tqdm import tqdm
+
+    from patrol_sumo.cli.main import overrides_from
+    from patrol_sumo.run import run_scenario, write_run
+
+    sc = _load(args.scenario, overrides_from(args))
+    bar = tqdm(total=sc.duration, unit="sim-s", disable=args.no_progress or None, leave=False,
+               bar_format="{l_bar}{bar}| {n:.0f}/{total:.0f} s [{elapsed}<{remaining}]", file=sys.stderr)
+    last = [0.0]
+
+    def progress(t: float) -> None:
+        bar.update(min(t, sc.duration) - last[0])
+        last[0] = min(t, sc.duration)
+
+    try:
+        result = run_scenario(sc, backend=args.backend, gui=args.gui, progress=progress)
+    finally:
+        bar.close()
+    folder = write_run(result, sc.output.dir, plot=args.plot or sc.output.plot)
+    s = result.summary
+    print(f"{sc.name}: {s['strategy']}/{s['belief']}, {s['agents']} agents, seed {s['seed']}, {sc.duration:g} s")
+    print(f"  mean idleness  {s['mean_idleness']:.2f} s   max idleness {s['max_idleness']:.2f} s")
+    trip = s["mean_trip_time"]
+    print(f"  visits {s['visits']}   trips {s['trips']}   mean trip {trip:.2f} s" if trip is not None
+          else f"  visits {s['visits']}   no completed trips")
+    if s["teleports"] or s["collisions"]:
+        print(f"  teleports {s['teleports']} (patrol {s['patrol_teleports']})   collisions {s['collisions']}")
+    print(f"  wall time {result.manifest['wall_time_s']:.1f} s")
+    print(f"results: {folder}")
+    return 0
+
+
+def cmd_doctor(args: argparse.Namespace) -> int:
+    """``doctor``: SUMO version and binaries; does libsumo load and step?"""
+    from patrol_sumo.errors import PatrolSumoError
+    from patrol_sumo.run.manifest import environment_manifest
+    from patrol_sumo.sumo_env import sumo_binary, sumo_home
+
+    env = environment_manifest()
+    print(f"patrol-sumo {env['package_version']}  python {env['python_version']}  ({env['platform']})")
+    print(f"SUMO {env['sumo_version']} at {sumo_home()}")
+    ok = True
+    for name in ("sumo", "sumo-gui", "netconvert", "duarouter"):
+        try:
+            print(f"  {name:<11} {sumo_binary(name)}")
+        except PatrolSumoError as exc:
+            ok = False
+            print(f"  {name:<11} MISSING ({exc})")
+    try:
+        import libsumo
+
+        version = libsumo.getVersion()[1] if hasattr(libsumo, "getVersion") else "?"
+        print(f"libsumo: loads ({version})")
+    except ImportError as exc:
+        ok = False
+        print(f"libsumo: FAILED to load: {exc}")
+    print("ok" if ok else "problems found")
+    return 0 if ok else 1
+
+
+def cmd_import_map(args: argparse.Namespace) -> int:
+    """``import-map FILE.graph OUTDIR``: a scenario folder around a patrolling_sim map."""
+    from patrol_sumo.atomic import atomic_directory
+    from patrol_sumo.graph.patrolling_sim import read_patrolling_sim_graph
+
+    graph = read_patrolling_sim_graph(args.graph_file, weights=args.weights)
+    if not graph.is_strongly_connected():
+        raise InputError([Problem(str(args.graph_file), "", "the map is not connected")])
+    out: Path = args.outdir
+    if out.exists() and any(out.iterdir()) and not args.force:
+        raise InputError([Problem(str(out), "", "exists and is not empty (use --force to replace it)")])
+    name = out.resolve().name
+    with atomic_directory(out) as tmp:
+        shutil.copyfile(args.graph_file, tmp / args.graph_file.name)
+        (tmp / "scenario.toml").write_text(
+            f'''# Imported from {args.graph_file.name} by patrol-sumo import-map.
+[scenario]
+name = "{name}"
+description = "patrolling_sim map {args.graph_file.name}: {graph.n} vertices, {len(graph.undirected_edges())} edges"
+duration = 2500.0
+seed = 1
+
+[graph]
+source = "patrolling_sim"
+file = "{args.graph_file.name}"
+weights = "{args.weights}"
+
+[vehicle]
+type = "robot"
+
+[team]
+size = 4
+
+[strategy]
+name = "cr"
+
+[belief]
+name = "lazy"
+''',
+            encoding="utf-8",
+        )
+    print(f"imported {args.graph_file} ({graph.n} vertices, {len(graph.undirected_edges())} edges) into {out}")
+    return 0
+
+
+def _catalogue(registry: Any) -> int:
+    from patrol_sumo.params import describe_params
+
+    for name, cls in registry:
+        print(f"{name:<12} {cls.summary}")
+        for pname, ptype, default, doc in describe_params(cls.Params):
+            print(f"    {pname} ({ptype}, default {json.dumps(default)}): {doc}")
+    return 0
+
+
+def cmd_strategies(args: argparse.Namespace) -> int:
+    """``strategies``: the catalogue of registered strategies."""
+    from patrol_sumo.strategies import STRATEGIES
+
+    return _catalogue(STRATEGIES)
+
+
+def cmd_beliefs(args: argparse.Namespace) -> int:
+    """``beliefs``: the catalogue of registered beliefs."""
+    from patrol_sumo.beliefs import BELIEFS
+
+    return _catalogue(BELIEFS)

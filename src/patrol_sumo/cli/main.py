@@ -1,0 +1,107 @@
+"""``patrol-sumo``: run, validate and inspect patrol scenarios on SUMO."""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from patrol_sumo import __version__
+from patrol_sumo.errors import InputError, PatrolSumoError, Problem
+
+EXIT_INPUT = 2
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="patrol-sumo", description=__doc__)
+    p.add_argument("--version", action="version", version=f"patrol-sumo {__version__}")
+    p.add_argument("-v", "--verbose", action="count", default=0, help="more log output (-vv for debug)")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    r = sub.add_parser("run", help="run one scenario folder on SUMO")
+    r.add_argument("scenario", type=Path, help="scenario folder (holding scenario.toml)")
+    r.add_argument("--strategy", help="strategy name (overrides strategy.name; drops the file's params)")
+    r.add_argument("--belief", help="belief name (overrides belief.name; drops the file's params)")
+    r.add_argument("--agents", type=int, help="team size (overrides team.size)")
+    r.add_argument("--starts", help="comma-separated start vertices (overrides team.starts)")
+    r.add_argument("--seed", type=int, help="run seed (overrides scenario.seed)")
+    r.add_argument("--duration", type=float, help="simulated seconds (overrides scenario.duration)")
+    r.add_argument("--output", type=Path, help="results root (overrides output.dir)")
+    r.add_argument("--backend", choices=("libsumo", "traci"), default="libsumo", help="SUMO API (default libsumo)")
+    r.add_argument("--gui", action="store_true", help="watch it in sumo-gui (uses traci)")
+    r.add_argument("--plot", action="store_true", help="also write idleness.png")
+    r.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+    v = sub.add_parser("validate", help="check a scenario folder and list every problem")
+    v.add_argument("scenario", type=Path)
+
+    sub.add_parser("doctor", help="show SUMO's version and binaries and check that libsumo loads")
+
+    m = sub.add_parser("import-map", help="make a scenario folder from a patrolling_sim .graph map")
+    m.add_argument("graph_file", type=Path, metavar="FILE.graph")
+    m.add_argument("outdir", type=Path, metavar="OUTDIR")
+    m.add_argument("--weights", choices=("euclidean", "cost"), default="euclidean",
+                   help="edge lengths: Euclidean (MAGESim, default) or COST x resolution (patrolling_sim)")
+    m.add_argument("--force", action="store_true", help="replace OUTDIR if it exists")
+
+    sub.add_parser("strategies", help="list the registered strategies and their parameters")
+    sub.add_parser("beliefs", help="list the registered beliefs and their parameters")
+    return p
+
+
+def _setup_logging(verbosity: int) -> None:
+    level = logging.WARNING if verbosity == 0 else logging.INFO if verbosity == 1 else logging.DEBUG
+    logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s", stream=sys.stderr)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``patrol-sumo`` command."""
+    args = _parser().parse_args(argv)
+    _setup_logging(args.verbose)
+    from patrol_sumo.cli import commands
+
+    handler = getattr(commands, "cmd_" + args.command.replace("-", "_"))
+    try:
+        return int(handler(args))
+    except InputError as exc:
+        for problem in exc.problems:
+            print(f"error: {problem}", file=sys.stderr)
+        return EXIT_INPUT
+    except PatrolSumoError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return EXIT_INPUT
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+
+
+def overrides_from(args: Any) -> dict[str, Any]:
+    """Dotted scenario overrides from ``run`` options."""
+    out: dict[str, Any] = {}
+    if args.strategy is not None:
+        out["strategy.name"] = args.strategy
+    if args.belief is not None:
+        out["belief.name"] = args.belief
+    if args.agents is not None:
+        out["team.size"] = args.agents
+        if args.starts is None:
+            out["team.starts"] = None  # a new team size needs new starts (drawn from the seed)
+    if args.starts is not None:
+        try:
+            out["team.starts"] = [int(x) for x in args.starts.split(",") if x.strip()]
+        except ValueError:
+            raise InputError([Problem("--starts", "", f"expected comma-separated vertex ids, got {args.starts!r}")]) from None
+    if args.seed is not None:
+        out["scenario.seed"] = args.seed
+    if args.duration is not None:
+        out["scenario.duration"] = args.duration
+    if args.output is not None:
+        out["output.dir"] = str(args.output)
+    return out
+
+
+if __name__ == "__main__":
+    sys.exit(main())

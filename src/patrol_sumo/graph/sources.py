@@ -1,0 +1,108 @@
+"""Where a scenario's patrol graph comes from: generated, a patrolling_sim map, or a SUMO net + POIs."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from patrol_sumo.graph.generators import PATROLLING_SIM_GRID_ORIGIN, PATROLLING_SIM_GRID_SPACING, grid_graph, ring_graph
+from patrol_sumo.graph.patrol_graph import PatrolGraph
+from patrol_sumo.graph.patrolling_sim import read_patrolling_sim_graph
+from patrol_sumo.graph.road_net import RoadNetwork, load_road_network
+
+
+@dataclass(frozen=True)
+class LoadedGraph:
+    """A patrol graph and, for road networks, its binding to the SUMO net.
+
+    Attributes:
+        graph: The patrol graph.
+        road: The road-network binding, or ``None`` when SUMO's network is built from the graph.
+    """
+
+    graph: PatrolGraph
+    road: RoadNetwork | None = None
+
+
+@dataclass(frozen=True)
+class GridSource:
+    """A generated 4-connected grid (patrolling_sim numbering and geometry by default).
+
+    Attributes:
+        rows: Rows.
+        cols: Columns.
+        spacing: Neighbour distance (m).
+        origin: Bottom-left vertex position (m).
+    """
+
+    rows: int = 5
+    cols: int = 5
+    spacing: float = PATROLLING_SIM_GRID_SPACING
+    origin: tuple[float, float] = PATROLLING_SIM_GRID_ORIGIN
+
+    def load(self, speed: float) -> LoadedGraph:
+        """Generate the graph with nominal times at ``speed``."""
+        return LoadedGraph(grid_graph(self.rows, self.cols, self.spacing, self.origin, speed=speed))
+
+
+@dataclass(frozen=True)
+class RingSource:
+    """A generated ring on a regular polygon.
+
+    Attributes:
+        vertices: Number of vertices.
+        edge_length: Side length (m).
+    """
+
+    vertices: int = 6
+    edge_length: float = 20.0
+
+    def load(self, speed: float) -> LoadedGraph:
+        """Generate the graph with nominal times at ``speed``."""
+        return LoadedGraph(ring_graph(self.vertices, self.edge_length, speed=speed))
+
+
+@dataclass(frozen=True)
+class PatrollingSimSource:
+    """A ROS patrolling_sim ``.graph`` map.
+
+    Attributes:
+        file: The ``.graph`` file.
+        weights: ``"euclidean"`` (MAGESim) or ``"cost"`` (patrolling_sim COST × resolution).
+    """
+
+    file: Path
+    weights: str = "euclidean"
+
+    def load(self, speed: float) -> LoadedGraph:
+        """Read the map with nominal times at ``speed``."""
+        return LoadedGraph(read_patrolling_sim_graph(self.file, weights=self.weights, speed=speed))
+
+
+@dataclass(frozen=True)
+class SumoNetSource:
+    """A SUMO road network with a POI list.
+
+    Attributes:
+        net: The ``.net.xml``.
+        pois: POI CSV (``x,y`` in network metres, or ``lat,lon``).
+        edges: Patrol edges: an edge-list CSV, ``"delaunay"`` or ``"complete"``.
+    """
+
+    net: Path
+    pois: Path
+    edges: str | Path = "delaunay"
+
+    def load(self, speed: float) -> LoadedGraph:
+        """Snap the POIs and route the patrol edges, capping lane speeds at ``speed``."""
+        road = load_road_network(self.net, self.pois, self.edges, max_speed=speed)
+        return LoadedGraph(road.graph, road)
+
+
+GraphSource = GridSource | RingSource | PatrollingSimSource | SumoNetSource
+SOURCES: dict[str, type[GridSource] | type[RingSource] | type[PatrollingSimSource] | type[SumoNetSource]] = {
+    "grid": GridSource,
+    "ring": RingSource,
+    "patrolling_sim": PatrollingSimSource,
+    "sumo_net": SumoNetSource,
+}

@@ -1,0 +1,131 @@
+"""Build a SUMO network for a patrol graph: a junction per vertex, a road per directed edge.
+
+Plain XML goes through ``netconvert`` with options that keep short indoor edges at their exact
+length and give every vertex a U-turn (``sumo-notes.md`` §1 and the indoor addendum). Built
+networks are cached under a content hash, so a graph is converted once per machine.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import logging
+import os
+import shutil
+import subprocess
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+from patrol_sumo.errors import SimulationError
+from patrol_sumo.graph.patrol_graph import PatrolGraph
+from patrol_sumo.sumo_env import sumo_binary, sumo_version
+
+log = logging.getLogger("patrol_sumo.graph.sumo_net")
+
+NETCONVERT_OPTIONS = (
+    "--no-turnarounds.geometry", "false",  # U-turns at degree-2 vertices too (grid corners)
+    "--no-internal-links", "true",  # junctions add no length or turn-speed limits
+    "--junctions.corner-detail", "0",
+    "--default.junctions.radius", "0.1",  # so junction shapes do not eat short edges
+    "--no-warnings", "true",
+)
+
+
+def vertex_node_id(v: int) -> str:
+    """SUMO node id of patrol vertex ``v``."""
+    return f"v{v}"
+
+
+def edge_id(u: int, v: int) -> str:
+    """SUMO edge id of patrol edge ``(u, v)``."""
+    return f"v{u}_v{v}"
+
+
+@dataclass(frozen=True)
+class RoadStyle:
+    """How patrol edges look as SUMO roads.
+
+    Attributes:
+        speed: Lane speed limit in m/s (the nominal speed; dynamics scale it).
+        width: Lane width in metres.
+    """
+
+    speed: float
+    width: float
+
+
+def plain_xml(graph: PatrolGraph, style: RoadStyle) -> tuple[str, str]:
+    """The ``.nod.xml`` and ``.edg.xml`` texts for ``graph``."""
+    nodes = ["<nodes>"]
+    for v in graph.vertices:
+        x, y = graph.position(v)
+        nodes.append(f'  <node id="{vertex_node_id(v)}" x="{x:.6f}" y="{y:.6f}" type="priority"/>')
+    nodes.append("</nodes>\n")
+    edges = ["<edges>"]
+    for u, v in graph.edges:
+        edges.append(
+            f'  <edge id="{edge_id(u, v)}" from="{vertex_node_id(u)}" to="{vertex_node_id(v)}" numLanes="1" '
+            f'speed="{style.speed:.6f}" length="{graph.length(u, v):.6f}" width="{style.width:.3f}" '
+            f'priority="1" spreadType="center" name={quoteattr(f"{graph.label(u)}->{graph.label(v)}")}/>'
+        )
+    edges.append("</edges>\n")
+    return "\n".join(nodes), "\n".join(edges)
+
+
+def default_cache_dir() -> Path:
+    """``$PATROL_SUMO_CACHE`` or ``$XDG_CACHE_HOME/patrol-sumo`` (``~/.cache/patrol-sumo``)."""
+    env = os.environ.get("PATROL_SUMO_CACHE")
+    if env:
+        return Path(env)
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "patrol-sumo"
+
+
+def build_sumo_net(graph: PatrolGraph, style: RoadStyle, cache_dir: Path | None = None) -> Path:
+    """Return a SUMO ``.net.xml`` for ``graph``, building it with netconvert if not cached.
+
+    Args:
+        graph: The patrol graph.
+        style: Lane speed and width.
+        cache_dir: Cache root; :func:`default_cache_dir` if omitted.
+
+    Returns:
+        Path of the cached network file.
+
+    Raises:
+        SimulationError: If netconvert fails.
+    """
+    nod, edg = plain_xml(graph, style)
+    key = hashlib.sha256("\0".join([nod, edg, *NETCONVERT_OPTIONS, sumo_version()]).encode()).hexdigest()[:20]
+    root = (cache_dir or default_cache_dir()) / "nets"
+    final = root / key
+    net = final / "patrol.net.xml"
+    if net.exists():
+        return net
+    root.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{key}.", dir=root))
+    try:
+        (tmp / "patrol.nod.xml").write_text(nod, encoding="utf-8")
+        (tmp / "patrol.edg.xml").write_text(edg, encoding="utf-8")
+        cmd = [
+            str(sumo_binary("netconvert")),
+            "-n", str(tmp / "patrol.nod.xml"),
+            "-e", str(tmp / "patrol.edg.xml"),
+            *NETCONVERT_OPTIONS,
+            "-o", str(tmp / "patrol.net.xml"),
+        ]
+        log.info("building SUMO network for %s (%d vertices)", graph.name, graph.n)
+        proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
+        if proc.returncode != 0:
+            detail = (proc.stderr or proc.stdout).strip().splitlines()
+            raise SimulationError(f"netconvert failed for {graph.name}: {detail[-1] if detail else proc.returncode}")
+        try:
+            os.replace(tmp, final)
+        except OSError:  # another process built the same network first
+            if not net.exists():
+                raise
+        return net
+    finally:
+        if tmp.exists():
+            shutil.rmtree(tmp, ignore_errors=True)

@@ -1,0 +1,141 @@
+"""The typed, frozen scenario a run is made from."""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from patrol_sumo.graph.sources import SOURCES, GraphSource
+from patrol_sumo.world.vehicles import VehicleSpec
+
+
+@dataclass(frozen=True)
+class SumoSettings:
+    """How SUMO runs.
+
+    Attributes:
+        step_length: Simulation step (s).
+        time_to_teleport: SUMO's jam teleport time (s); negative disables teleports.
+        additional: Extra SUMO additional files (``-a``).
+        route_files: Extra SUMO route files (``-r``), e.g. background traffic.
+        extra_args: More SUMO command-line arguments.
+    """
+
+    step_length: float = 1.0
+    time_to_teleport: float = -1.0
+    additional: tuple[Path, ...] = ()
+    route_files: tuple[Path, ...] = ()
+    extra_args: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class TeamSettings:
+    """The patrol team.
+
+    Attributes:
+        size: Number of agents.
+        starts: Start vertex per agent, or ``None`` to draw distinct starts from the run seed.
+    """
+
+    size: int = 1
+    starts: tuple[int, ...] | None = None
+
+
+@dataclass(frozen=True)
+class Component:
+    """A registered strategy or belief with its validated parameters.
+
+    Attributes:
+        name: Registry name.
+        params: The component's parameter dataclass instance.
+    """
+
+    name: str
+    params: Any
+
+
+@dataclass(frozen=True)
+class CommsSettings:
+    """Communication between agents.
+
+    Attributes:
+        latency: Message delivery delay (s).
+    """
+
+    latency: float = 0.0
+
+
+@dataclass(frozen=True)
+class OutputSettings:
+    """What a run writes.
+
+    Attributes:
+        dir: Results root; ``results/<scenario>/<run-id>/`` goes under it (relative to the working directory).
+        idleness_interval: Sampling interval of the idleness time series (s).
+        plot: Also write an idleness-over-time PNG.
+    """
+
+    dir: Path = Path("results")
+    idleness_interval: float = 10.0
+    plot: bool = False
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A validated scenario.
+
+    Attributes:
+        folder: The scenario folder.
+        name: Scenario name (the folder name unless set).
+        description: Free text.
+        duration: Simulated time T (s).
+        seed: Run seed; every random draw of the run derives from it.
+        graph: Where the patrol graph comes from.
+        vehicle: Patrol vehicle dynamics.
+        sumo: SUMO settings.
+        team: Team size and starts.
+        strategy: The strategy and its parameters.
+        belief: The belief and its parameters.
+        comms: Communication settings.
+        output: Output settings.
+    """
+
+    folder: Path
+    name: str
+    description: str
+    duration: float
+    seed: int
+    graph: GraphSource
+    vehicle: VehicleSpec
+    sumo: SumoSettings
+    team: TeamSettings
+    strategy: Component
+    belief: Component
+    comms: CommsSettings
+    output: OutputSettings
+
+    def replace(self, **changes: Any) -> Scenario:
+        """A copy with some fields changed."""
+        return dataclasses.replace(self, **changes)
+
+    def to_dict(self) -> dict[str, Any]:
+        """A JSON-ready dict of the resolved scenario (paths as strings)."""
+        return _jsonable(dataclasses.asdict(self)) | {
+            "graph": {"source": _source_name(self.graph), **_jsonable(dataclasses.asdict(self.graph))},
+        }
+
+
+def _source_name(source: GraphSource) -> str:
+    return next(name for name, cls in SOURCES.items() if isinstance(source, cls))
+
+
+def _jsonable(x: Any) -> Any:
+    if isinstance(x, dict):
+        return {k: _jsonable(v) for k, v in x.items()}
+    if isinstance(x, list | tuple):
+        return [_jsonable(v) for v in x]
+    if isinstance(x, Path):
+        return str(x)
+    return x

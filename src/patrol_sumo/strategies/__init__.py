@@ -1,0 +1,21 @@
+"""Patrol strategies: where to go next, from what the agent knows. They never import SUMO or beliefs."""
+
+from patrol_sumo.strategies.base import (
+    STRATEGIES,
+    Decision,
+    DecisionView,
+    IdlenessEstimate,
+    Message,
+    Strategy,
+    StrategyContext,
+)
+
+__all__ = [
+    "STRATEGIES",
+    "Decision",
+    "DecisionView",
+    "IdlenessEstimate",
+    "Message",
+    "Strategy",
+    "StrategyContext",
+]

@@ -1,0 +1,153 @@
+"""The strategy interface, what a strategy sees, and the strategy registry."""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass, field
+from typing import Any, ClassVar
+
+import numpy as np
+from numpy.typing import NDArray
+
+from patrol_sumo.params import NoParams
+from patrol_sumo.registry import Registry
+
+
+class IdlenessEstimate:
+    """An agent's idleness estimates, stored as believed last-visit times.
+
+    ``Î_v(t) = t - last_visit[v]``. All vertices start as last visited at time 0, so every
+    estimate starts at 0 (spec §0.1: vertices are not "never visited = ∞").
+
+    Args:
+        n: Number of vertices.
+        t0: Time of the start.
+    """
+
+    def __init__(self, n: int, t0: float = 0.0) -> None:
+        self.last_visit: NDArray[np.float64] = np.full(n, t0, dtype=float)
+
+    def at(self, t: float) -> NDArray[np.float64]:
+        """The estimates ``Î(t)`` for all vertices (a new array)."""
+        return t - self.last_visit
+
+    def visit(self, v: int, t: float) -> None:
+        """Record a visit of ``v`` at ``t`` (``Î_v(t) = 0``)."""
+        self.last_visit[v] = t
+
+    def set(self, v: int, idleness: float, t: float) -> None:
+        """Set ``Î_v(t) = idleness``."""
+        self.last_visit[v] = t - idleness
+
+
+@dataclass(frozen=True)
+class Message:
+    """A message on the comms bus.
+
+    Attributes:
+        sender: Sending agent's index.
+        sent_at: Send time (s).
+        payload: The typed content (a frozen dataclass defined by the strategy or belief).
+        delivered_at: Delivery time at the receiver (s).
+    """
+
+    sender: int
+    sent_at: float
+    payload: Any
+    delivered_at: float = 0.0
+
+
+@dataclass(frozen=True)
+class StrategyContext:
+    """What an agent knows from the start.
+
+    Attributes:
+        agent: This agent's index.
+        team_size: Number of agents (R).
+        neighbours: Out-neighbours of every vertex, ascending.
+        positions: Vertex positions in metres, ``(n, 2)``.
+        rng: This agent's own random generator (seeded from the run seed).
+    """
+
+    agent: int
+    team_size: int
+    neighbours: tuple[tuple[int, ...], ...]
+    positions: NDArray[np.float64]
+    rng: np.random.Generator
+
+    @property
+    def n(self) -> int:
+        """Number of vertices."""
+        return len(self.neighbours)
+
+
+@dataclass
+class DecisionView:
+    """What the agent knows when it decides, at a vertex.
+
+    Attributes:
+        time: Current time (s).
+        vertex: The vertex the agent stands on.
+        previous: The vertex it came from (equal to ``vertex`` at the start).
+        neighbours: Out-neighbours of ``vertex``, ascending.
+        idleness: The agent's idleness estimates (strategies may update them).
+        weights: Believed travel times, ``n × n``, 0 where there is no edge (read-only).
+    """
+
+    time: float
+    vertex: int
+    previous: int
+    neighbours: tuple[int, ...]
+    idleness: IdlenessEstimate
+    weights: NDArray[np.float64]
+
+
+@dataclass
+class Decision:
+    """Where to go next and what to tell the others.
+
+    Attributes:
+        target: The next vertex.
+        messages: Payloads to broadcast.
+    """
+
+    target: int
+    messages: list[Any] = field(default_factory=list)
+
+
+class Strategy(ABC):
+    """A patrol strategy: decides the next vertex on every arrival.
+
+    Subclasses set :attr:`Params` to a frozen dataclass of their parameters (with defaults and an
+    ``Attributes:`` docstring) and register with ``@STRATEGIES.register("name")``.
+
+    Args:
+        params: An instance of :attr:`Params`.
+        context: What the agent knows from the start.
+    """
+
+    Params: ClassVar[type[Any]] = NoParams
+    #: One line for the catalogue.
+    summary: ClassVar[str] = ""
+
+    def __init__(self, params: Any, context: StrategyContext) -> None:
+        self.params = params
+        self.context = context
+
+    def begin(self, idleness: IdlenessEstimate, vertex: int) -> None:  # noqa: B027 (optional hook)
+        """Called once at time 0 with the start vertex, before the first decision."""
+
+    @abstractmethod
+    def decide(self, view: DecisionView) -> Decision:
+        """Choose the next vertex."""
+
+    def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: B027 (optional hook)
+        """Handle a message from another agent (default: ignore it)."""
+
+    def argmax_random_ties(self, candidates: tuple[int, ...], scores: NDArray[np.float64]) -> int:
+        """The candidate with the highest score, ties broken uniformly with the agent's generator."""
+        best = np.flatnonzero(scores >= scores.max() - 1e-12)
+        return candidates[int(best[0] if len(best) == 1 else self.context.rng.choice(best))]
+
+
+STRATEGIES: Registry[Strategy] = Registry("strategy", "patrol_sumo.strategies", "patrol_sumo.strategies.builtin")

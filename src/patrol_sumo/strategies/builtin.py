@@ -1,0 +1,3 @@
+"""Imports every built-in strategy so that each registers itself."""
+
+from patrol_sumo.strategies import conscientious, random_walk  # noqa: F401

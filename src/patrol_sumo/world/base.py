@@ -1,0 +1,98 @@
+"""The world interface every backend implements, and what it reports."""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from collections.abc import Sequence
+from dataclasses import dataclass
+from types import TracebackType
+
+
+@dataclass(frozen=True)
+class Arrival:
+    """An agent reached the stop of the vertex it was sent to.
+
+    Attributes:
+        agent: Agent index.
+        vertex: The vertex reached.
+        from_vertex: The vertex the trip started from.
+        time: Simulation time of the arrival (s).
+        departed_at: Simulation time of the dispatch that started the trip (s).
+    """
+
+    agent: int
+    vertex: int
+    from_vertex: int
+    time: float
+    departed_at: float
+
+    @property
+    def trip_time(self) -> float:
+        """Measured trip time: arrival time minus dispatch time (s)."""
+        return self.time - self.departed_at
+
+
+@dataclass
+class WorldStats:
+    """Counts of things that went wrong in the simulator.
+
+    Attributes:
+        teleports: Teleports of any vehicle.
+        patrol_teleports: Teleports of patrol vehicles (each is also logged as a warning).
+        collisions: Vehicles involved in collisions (a collision of two vehicles counts 2).
+        patrol_reinserted: Patrol vehicles that left the network and were put back.
+        steps: Simulation steps taken.
+    """
+
+    teleports: int = 0
+    patrol_teleports: int = 0
+    collisions: int = 0
+    patrol_reinserted: int = 0
+    steps: int = 0
+
+
+class World(ABC):
+    """A world that moves agents between patrol vertices and reports their arrivals.
+
+    Lifecycle: :meth:`start` places agent ``i`` at ``starts[i]`` at time 0; the run then calls
+    :meth:`dispatch` for each agent and loops on :meth:`advance`, dispatching every agent that
+    arrived; :meth:`close` ends the simulation (also on errors; use the world as a context manager).
+    """
+
+    @abstractmethod
+    def start(self, starts: Sequence[int]) -> None:
+        """Start the simulation with agent ``i`` standing at vertex ``starts[i]``."""
+
+    @abstractmethod
+    def dispatch(self, agent: int, vertex: int) -> None:
+        """Send ``agent`` from where it stands to ``vertex`` (which must differ from it)."""
+
+    @abstractmethod
+    def advance(self, until: float) -> list[Arrival]:
+        """Advance until at least one agent arrives or the time reaches ``until``.
+
+        Returns:
+            The arrivals of the last step, ordered by agent index (empty if ``until`` was reached).
+        """
+
+    @property
+    @abstractmethod
+    def time(self) -> float:
+        """Current simulation time (s)."""
+
+    @property
+    @abstractmethod
+    def stats(self) -> WorldStats:
+        """Counts of teleports, collisions and recoveries so far."""
+
+    @abstractmethod
+    def close(self) -> None:
+        """End the simulation; safe to call twice."""
+
+    def __enter__(self) -> World:
+        return self
+
+    def __exit__(
+        self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
+    ) -> None:
+        self.close()

@@ -1,0 +1,92 @@
+"""One switch between libsumo (in-process, fast) and traci (socket; needed for sumo-gui).
+
+Both expose the same domain API (``conn.simulation``, ``conn.vehicle``, …), so the world code is
+the same for either; only starting and closing differ.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import logging
+import subprocess
+from typing import Any
+
+from patrol_sumo.errors import SimulationError
+
+log = logging.getLogger("patrol_sumo.world.connection")
+
+BACKENDS = ("libsumo", "traci")
+
+_libsumo_running = False  # libsumo holds one simulation per process; a second start would replace it
+
+
+class SumoConnection:
+    """A started SUMO simulation reached through libsumo or traci.
+
+    Attributes:
+        api: The object carrying the domains: the ``libsumo`` module or a traci ``Connection``.
+        backend: ``"libsumo"`` or ``"traci"``.
+    """
+
+    def __init__(self, api: Any, backend: str, proc: subprocess.Popen[bytes] | None = None) -> None:
+        self.api = api
+        self.backend = backend
+        self._proc = proc
+        self._closed = False
+
+    @classmethod
+    def open(cls, cmd: list[str], backend: str) -> SumoConnection:
+        """Start SUMO with ``cmd`` (binary first) through ``backend``.
+
+        Raises:
+            SimulationError: If SUMO does not start, or a libsumo simulation is already running.
+        """
+        global _libsumo_running
+        if backend == "libsumo":
+            if _libsumo_running:
+                raise SimulationError("a libsumo simulation is already running in this process")
+            import libsumo
+
+            try:
+                libsumo.start(cmd)
+            except Exception as exc:  # libsumo raises its own TraCIException / FatalTraCIError
+                raise SimulationError(f"SUMO did not start: {exc}") from None
+            _libsumo_running = True
+            return cls(libsumo, backend)
+        if backend == "traci":
+            import sumolib
+            import traci
+
+            port = sumolib.miscutils.getFreeSocketPort()
+            proc = subprocess.Popen([*cmd, "--remote-port", str(port)], stdout=subprocess.DEVNULL)
+            label = f"patrol-sumo-{port}"
+            try:
+                # traci prints every connection retry; a short retry interval avoids its 1 s start-up sleep
+                with contextlib.redirect_stdout(io.StringIO()):
+                    traci.connect(port, proc=proc, waitBetweenRetries=0.01, numRetries=1000, label=label)
+                conn = traci.getConnection(label)
+            except Exception as exc:
+                proc.kill()
+                raise SimulationError(f"SUMO did not start (traci): {exc}") from None
+            return cls(conn, backend, proc)
+        raise ValueError(f"backend must be one of {BACKENDS}")
+
+    def close(self) -> None:
+        """Close the simulation; idempotent, and never raises on an already-dead SUMO."""
+        global _libsumo_running
+        if self._closed:
+            return
+        self._closed = True
+        try:
+            self.api.close()
+        except Exception as exc:  # SUMO may already be gone (crash, user closed the GUI)
+            log.debug("closing SUMO: %s", exc)
+        finally:
+            if self.backend == "libsumo":
+                _libsumo_running = False
+            if self._proc is not None:
+                try:
+                    self._proc.wait(timeout=5)
+                except subprocess.TimeoutExpired:
+                    self._proc.kill()

@@ -1,0 +1,111 @@
+"""Where patrol vertices are on a SUMO network and how vehicles drive between them."""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass
+from pathlib import Path
+
+from patrol_sumo.graph.patrol_graph import PatrolGraph
+from patrol_sumo.graph.road_net import RoadNetwork
+from patrol_sumo.graph.sumo_net import edge_id
+
+STOP_BEFORE_END = 0.1  # metres: stops sit just before the end of an edge, at its junction
+
+
+@dataclass(frozen=True)
+class Trip:
+    """A route for one trip and the stop that ends it.
+
+    Attributes:
+        edges: SUMO edges; the first is the edge the vehicle stands on (or departs from).
+        stop_edge: Edge of the stop at the target vertex.
+        stop_pos: Position of that stop along the edge (m).
+        depart_pos: Where a newly inserted vehicle starts on ``edges[0]`` (m).
+    """
+
+    edges: tuple[str, ...]
+    stop_edge: str
+    stop_pos: float
+    depart_pos: float = 0.0
+
+
+class Layout(ABC):
+    """Maps patrol vertices and edges onto a SUMO network.
+
+    Args:
+        graph: The patrol graph.
+        net_file: The SUMO network file.
+    """
+
+    #: Whether stops are parking stops (off the lane, so traffic can pass).
+    parking: bool = False
+
+    def __init__(self, graph: PatrolGraph, net_file: Path) -> None:
+        self.graph = graph
+        self.net_file = net_file
+
+    @abstractmethod
+    def first_trip(self, start: int, target: int) -> Trip:
+        """The trip of a vehicle inserted at ``start`` and sent to ``target``."""
+
+    @abstractmethod
+    def trip(self, current_edge: str, at: int, target: int) -> Trip:
+        """The trip of a vehicle stopped on ``current_edge`` at vertex ``at``, sent to ``target``."""
+
+    def vertex_path(self, at: int, target: int) -> list[int]:
+        """Vertices visited from ``at`` to ``target`` (direct if adjacent, else the fastest path)."""
+        if self.graph.has_edge(at, target):
+            return [at, target]
+        return self.graph.shortest_path(at, target)
+
+
+class JunctionLayout(Layout):
+    """A network built from the patrol graph: vertex = junction, patrol edge = road ``v{u}_v{v}``.
+
+    A vehicle at vertex v stands at the end of the road it arrived by, so the next trip starts
+    on that road and turns (or U-turns) into the first patrol edge.
+    """
+
+    def _stop(self, last: str, u: int, v: int) -> tuple[str, float]:
+        return last, max(self.graph.length(u, v) - STOP_BEFORE_END, 0.0)
+
+    def first_trip(self, start: int, target: int) -> Trip:  # noqa: D102
+        path = self.vertex_path(start, target)
+        edges = tuple(edge_id(a, b) for a, b in zip(path, path[1:], strict=False))
+        stop_edge, stop_pos = self._stop(edges[-1], path[-2], path[-1])
+        return Trip(edges, stop_edge, stop_pos, depart_pos=0.0)
+
+    def trip(self, current_edge: str, at: int, target: int) -> Trip:  # noqa: D102
+        path = self.vertex_path(at, target)
+        edges = (current_edge, *(edge_id(a, b) for a, b in zip(path, path[1:], strict=False)))
+        stop_edge, stop_pos = self._stop(edges[-1], path[-2], path[-1])
+        return Trip(edges, stop_edge, stop_pos)
+
+
+class RoadLayout(Layout):
+    """A real road network: each vertex has one stop on a road, patrol edges are routed roads.
+
+    Stops are parking stops, so a patrol car waiting at a POI does not block traffic.
+    """
+
+    parking = True
+
+    def __init__(self, road: RoadNetwork) -> None:
+        super().__init__(road.graph, road.net_file)
+        self.road = road
+
+    def _route(self, at: int, target: int) -> tuple[str, ...]:
+        path = self.vertex_path(at, target)
+        edges: list[str] = list(self.road.routes[(path[0], path[1])])
+        for a, b in zip(path[1:], path[2:], strict=False):
+            edges.extend(self.road.routes[(a, b)][1:])
+        return tuple(edges)
+
+    def first_trip(self, start: int, target: int) -> Trip:  # noqa: D102
+        stop = self.road.stops[target]
+        return Trip(self._route(start, target), stop.edge, stop.pos, depart_pos=self.road.stops[start].pos)
+
+    def trip(self, current_edge: str, at: int, target: int) -> Trip:  # noqa: D102
+        stop = self.road.stops[target]
+        return Trip(self._route(at, target), stop.edge, stop.pos)

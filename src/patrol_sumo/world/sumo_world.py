@@ -1,0 +1,256 @@
+"""The SUMO world: patrol vehicles that stop at every vertex they are sent to.
+
+Each vehicle always has a pending stop at its target, so it never runs off its route. Arrivals
+come from one subscription on the simulation domain per step (stop starts, plus teleports,
+collisions and vehicles that left the network), never from polling vehicles.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import traci.constants as tc
+
+from patrol_sumo.errors import SimulationError
+from patrol_sumo.sumo_env import sumo_binary
+from patrol_sumo.world.base import Arrival, World, WorldStats
+from patrol_sumo.world.connection import SumoConnection
+from patrol_sumo.world.layout import Layout, Trip
+from patrol_sumo.world.vehicles import VehicleSpec
+
+log = logging.getLogger("patrol_sumo.world.sumo")
+
+VTYPE = "patrol"
+_SUBSCRIBED = (
+    tc.VAR_STOP_STARTING_VEHICLES_IDS,
+    tc.VAR_TELEPORT_STARTING_VEHICLES_IDS,
+    tc.VAR_COLLIDING_VEHICLES_IDS,
+    tc.VAR_ARRIVED_VEHICLES_IDS,
+)
+# tab10: one colour per agent in sumo-gui
+_PALETTE = [
+    (31, 119, 180), (255, 127, 14), (44, 160, 44), (214, 39, 40), (148, 103, 189),
+    (140, 86, 75), (227, 119, 194), (127, 127, 127), (188, 189, 34), (23, 190, 207),
+]
+
+
+@dataclass(frozen=True)
+class SumoOptions:
+    """How SUMO is run.
+
+    Attributes:
+        step_length: Simulation step (s).
+        seed: SUMO's random seed.
+        backend: ``"libsumo"`` or ``"traci"``.
+        gui: Run sumo-gui (needs traci).
+        time_to_teleport: SUMO's jam teleport time (s); negative disables teleports.
+        extra_args: More SUMO command-line arguments.
+        log_file: Where SUMO writes its messages (none if ``None``).
+    """
+
+    step_length: float = 1.0
+    seed: int = 1
+    backend: str = "libsumo"
+    gui: bool = False
+    time_to_teleport: float = -1.0
+    extra_args: tuple[str, ...] = ()
+    log_file: Path | None = None
+
+
+@dataclass
+class _Vehicle:
+    vid: str
+    at: int
+    target: int | None = None
+    edge: str = ""
+    dispatched_at: float = 0.0
+    trip: Trip | None = field(default=None, repr=False)
+
+
+class SumoWorld(World):
+    """A :class:`World` in SUMO over libsumo (default) or traci (``gui=True`` needs it).
+
+    Args:
+        layout: Where vertices are on the network and how to drive between them.
+        vehicle: Patrol vehicle dynamics.
+        options: SUMO options.
+    """
+
+    def __init__(self, layout: Layout, vehicle: VehicleSpec, options: SumoOptions) -> None:
+        if options.gui and options.backend != "traci":
+            raise ValueError("sumo-gui needs the traci backend")
+        self.layout = layout
+        self.vehicle = vehicle
+        self.options = options
+        self._conn: SumoConnection | None = None
+        self._vehicles: list[_Vehicle] = []
+        self._by_id: dict[str, int] = {}
+        self._stats = WorldStats()
+        self._time = 0.0
+
+    # --- lifecycle -----------------------------------------------------------------------
+    def command(self) -> list[str]:
+        """The SUMO command line this world starts."""
+        o = self.options
+        cmd = [
+            str(sumo_binary("sumo-gui" if o.gui else "sumo")),
+            "-n", str(self.layout.net_file),
+            "--step-length", f"{o.step_length:g}",
+            "--seed", str(o.seed),
+            "--time-to-teleport", f"{o.time_to_teleport:g}",
+            "--collision.action", "warn",
+            "--no-step-log", "true",
+            "--duration-log.disable", "true",
+        ]
+        if o.log_file is not None:
+            cmd += ["--log", str(o.log_file)]
+        else:
+            cmd += ["--no-warnings", "true"]
+        if o.gui:
+            cmd += ["--start", "true", "--quit-on-end", "true"]
+        return cmd + list(o.extra_args)
+
+    def start(self, starts: Sequence[int]) -> None:  # noqa: D102
+        if self._conn is not None:
+            raise SimulationError("world already started")
+        for v in starts:
+            if not 0 <= v < self.layout.graph.n:
+                raise ValueError(f"start vertex {v} is not in the graph")
+        self._conn = SumoConnection.open(self.command(), self.options.backend)
+        try:
+            api = self._conn.api
+            self._define_vtype(api)
+            api.simulation.subscribe(list(_SUBSCRIBED))
+            self._vehicles = [_Vehicle(f"patrol{i}", at=v) for i, v in enumerate(starts)]
+            self._by_id = {veh.vid: i for i, veh in enumerate(self._vehicles)}
+            self._time = float(api.simulation.getTime())
+            if self.options.gui:
+                self._draw_vertices(api)
+        except Exception:
+            self.close()
+            raise
+
+    def _define_vtype(self, api: object) -> None:
+        vt = api.vehicletype  # type: ignore[attr-defined]
+        s = self.vehicle
+        vt.copy("DEFAULT_VEHTYPE", VTYPE)
+        vt.setMaxSpeed(VTYPE, s.max_speed)
+        vt.setAccel(VTYPE, s.accel)
+        vt.setDecel(VTYPE, s.decel)
+        vt.setLength(VTYPE, s.length)
+        vt.setMinGap(VTYPE, s.min_gap)
+        vt.setWidth(VTYPE, s.width)
+        vt.setImperfection(VTYPE, 0.0)  # sigma = 0: no random dawdling
+        vt.setSpeedDeviation(VTYPE, 0.0)
+
+    def _draw_vertices(self, api: object) -> None:
+        g = self.layout.graph
+        for v in g.vertices:
+            x, y = g.position(v)
+            api.poi.add(f"vertex{v}", x, y, (255, 200, 0, 255), poiType=g.label(v), layer=10)  # type: ignore[attr-defined]
+
+    def close(self) -> None:  # noqa: D102
+        if self._conn is not None:
+            self._conn.close()
+            self._conn = None
+
+    # --- driving -------------------------------------------------------------------------
+    @property
+    def _api(self) -> object:
+        if self._conn is None:
+            raise SimulationError("world is not started")
+        return self._conn.api
+
+    def dispatch(self, agent: int, vertex: int) -> None:  # noqa: D102
+        veh = self._vehicles[agent]
+        if vertex == veh.at:
+            raise ValueError(f"agent {agent} is already at vertex {vertex}")
+        api = self._api
+        v = api.vehicle  # type: ignore[attr-defined]
+        if veh.edge == "":  # not inserted yet: it appears at its start vertex
+            trip = self.layout.first_trip(veh.at, vertex)
+            route_id = f"{veh.vid}_start"
+            api.route.add(route_id, list(trip.edges))  # type: ignore[attr-defined]
+            v.add(veh.vid, route_id, typeID=VTYPE, depart="now", departPos=f"{trip.depart_pos:.3f}",
+                  departSpeed="0", departLane="0")
+            if self.options.gui:
+                v.setColor(veh.vid, (*_PALETTE[agent % len(_PALETTE)], 255))
+        else:
+            trip = self.layout.trip(veh.edge, veh.at, vertex)
+            v.setRoute(veh.vid, list(trip.edges))
+        v.setStop(veh.vid, trip.stop_edge, pos=trip.stop_pos, laneIndex=0, duration=self.vehicle.dwell,
+                  flags=1 if self.layout.parking else 0)
+        veh.target = vertex
+        veh.trip = trip
+        veh.dispatched_at = self._time
+
+    def advance(self, until: float) -> list[Arrival]:  # noqa: D102
+        api = self._api
+        sim = api.simulation  # type: ignore[attr-defined]
+        step = api.simulationStep  # type: ignore[attr-defined]
+        by_id = self._by_id
+        eps = self.options.step_length * 1e-3
+        while self._time < until - eps:
+            step()
+            self._stats.steps += 1
+            self._time = float(sim.getTime())
+            res = sim.getSubscriptionResults()
+            stopped = res[tc.VAR_STOP_STARTING_VEHICLES_IDS]
+            teleported = res[tc.VAR_TELEPORT_STARTING_VEHICLES_IDS]
+            if teleported:
+                self._on_teleports(teleported)
+            collided = res[tc.VAR_COLLIDING_VEHICLES_IDS]
+            if collided:
+                self._stats.collisions += len(collided)
+            gone = res[tc.VAR_ARRIVED_VEHICLES_IDS]
+            if gone:
+                self._on_left_network([vid for vid in gone if vid in by_id])
+            if stopped:
+                arrivals = [self._arrive(by_id[vid]) for vid in stopped if vid in by_id]
+                if arrivals:
+                    arrivals.sort(key=lambda a: a.agent)
+                    return arrivals
+        return []
+
+    def _arrive(self, agent: int) -> Arrival:
+        veh = self._vehicles[agent]
+        if veh.target is None or veh.trip is None:
+            raise SimulationError(f"agent {agent} stopped without a target")
+        arrival = Arrival(agent, veh.target, veh.at, self._time, veh.dispatched_at)
+        veh.at, veh.edge, veh.target = veh.target, veh.trip.stop_edge, None
+        return arrival
+
+    def _on_teleports(self, vids: Sequence[str]) -> None:
+        self._stats.teleports += len(vids)
+        for vid in vids:
+            if vid in self._by_id:
+                self._stats.patrol_teleports += 1
+                log.warning("patrol vehicle %s teleported at t=%.1f (jammed)", vid, self._time)
+
+    def _on_left_network(self, vids: Sequence[str]) -> None:
+        """Put back patrol vehicles that left the network (a teleport can skip a stop)."""
+        api = self._api
+        for vid in vids:
+            veh = self._vehicles[self._by_id[vid]]
+            if veh.trip is None:
+                continue
+            self._stats.patrol_reinserted += 1
+            log.warning("patrol vehicle %s left the network at t=%.1f; re-inserting it before its stop",
+                        vid, self._time)
+            route_id = f"{vid}_back{self._stats.patrol_reinserted}"
+            api.route.add(route_id, [veh.trip.stop_edge])  # type: ignore[attr-defined]
+            api.vehicle.add(vid, route_id, typeID=VTYPE, depart="now", departPos="0",  # type: ignore[attr-defined]
+                            departSpeed="0", departLane="0")
+            api.vehicle.setStop(vid, veh.trip.stop_edge, pos=veh.trip.stop_pos, laneIndex=0,  # type: ignore[attr-defined]
+                                duration=self.vehicle.dwell, flags=1 if self.layout.parking else 0)
+
+    @property
+    def time(self) -> float:  # noqa: D102
+        return self._time
+
+    @property
+    def stats(self) -> WorldStats:  # noqa: D102
+        return self._stats
