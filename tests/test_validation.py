@@ -1,0 +1,88 @@
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from conftest import REPO, write_scenario
+from patrol_sumo.errors import InputError
+from patrol_sumo.run import catalog
+from patrol_sumo.scenario import load_scenario
+
+TWO_ISLANDS = "4\n100 100\n0.1\n0\n0\n0 10 10 1 1 E 10\n1 20 10 1 0 W 10\n2 10 50 1 3 E 10\n3 20 50 1 2 W 10\n"
+
+
+def test_validate_lists_every_mistake_and_exits_2(tmp_path: Path) -> None:
+    folder = write_scenario(
+        tmp_path / "broken",
+        """
+        [scenario]
+        duration = "long"            # wrong type
+        [graph]
+        source = "patrolling_sim"
+        file = "islands.graph"       # a disconnected graph
+        [sumo]
+        additional = ["missing.add.xml"]   # bad path
+        [team]
+        size = 2
+        starts = [0, 99]             # vertex 99 is not in the graph
+        colour = "red"               # unknown key
+        """,
+    )
+    (folder / "islands.graph").write_text(TWO_ISLANDS)
+    proc = subprocess.run([sys.executable, "-m", "patrol_sumo.cli.main", "validate", str(folder)],
+                          capture_output=True, text=True, check=False)
+    assert proc.returncode == 2
+    assert "Traceback" not in proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 5, proc.stderr
+    text = proc.stderr
+    assert "scenario.duration: expected a positive number, got 'long'" in text
+    assert "sumo.additional.0: file not found: missing.add.xml" in text
+    assert "team.colour: unknown key" in text
+    assert "team.starts[1]: vertex 99 is not in the graph" in text
+    assert "graph: the patrol graph is not connected (2 parts)" in text
+    assert all(line.startswith(f"error: {folder / 'scenario.toml'}") for line in lines)
+
+
+def test_unknown_strategy_and_bad_params_are_reported(tmp_path: Path) -> None:
+    folder = write_scenario(
+        tmp_path / "s",
+        """
+        [graph]
+        source = "grid"
+        [strategy]
+        name = "cr"
+        params = { start_offset = "soon", speed = 3 }
+        [belief]
+        name = "psychic"
+        """,
+    )
+    with pytest.raises(InputError) as err:
+        load_scenario(folder, catalog())
+    text = str(err.value)
+    assert "strategy.params.start_offset: expected a number, got 'soon'" in text
+    assert "strategy.params.speed: unknown parameter (known: start_offset)" in text
+    assert "belief.name: unknown belief 'psychic'" in text
+
+
+def test_overrides_are_validated_like_the_file() -> None:
+    grid = REPO / "scenarios" / "synthetic" / "grid"
+    sc = load_scenario(grid, catalog(), {"team.size": 8, "strategy.name": "random", "scenario.seed": 7})
+    assert (sc.team.size, sc.strategy.name, sc.seed) == (8, "random", 7)
+    with pytest.raises(InputError, match="team.size: expected an integer >= 1"):
+        load_scenario(grid, catalog(), {"team.size": 0})
+    with pytest.raises(InputError, match="team.starts: has 1 entries but team.size is 2"):
+        load_scenario(grid, catalog(), {"team.size": 2, "team.starts": [3]})
+    cli = subprocess.run([sys.executable, "-m", "patrol_sumo.cli.main", "run", str(grid), "--duration", "-5"],
+                         capture_output=True, text=True, check=False)
+    assert cli.returncode == 2 and "scenario.duration: expected a positive number, got -5.0" in cli.stderr
+
+
+def test_missing_folder_is_one_clear_line(tmp_path: Path) -> None:
+    proc = subprocess.run([sys.executable, "-m", "patrol_sumo.cli.main", "validate", str(tmp_path / "nope")],
+                          capture_output=True, text=True, check=False)
+    assert proc.returncode == 2
+    assert proc.stderr.count("\n") == 1 and "expected a scenario folder holding scenario.toml" in proc.stderr
