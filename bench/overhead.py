@@ -43,10 +43,15 @@ def fixed_routes(result, layout: JunctionLayout, path: Path) -> int:
             trip = layout.trip(edges[-1], a, b)
             edges += list(trip.edges[1:])
             trip_stops.append(trip)
-        lines.append(f'  <vehicle id="patrol{agent}" type="{VTYPE}" depart="0" departPos="0" departSpeed="0" departLane="0">')
+        lines.append(
+            f'  <vehicle id="patrol{agent}" type="{VTYPE}" depart="0" departPos="0" departSpeed="0" '
+            'departLane="0">'
+        )
         lines.append(f'    <route edges="{" ".join(edges)}"/>')
         for t in trip_stops:
-            lines.append(f'    <stop lane="{t.stop_edge}_0" endPos="{t.stop_pos:.3f}" duration="{spec.dwell}"/>')
+            lines.append(
+                f'    <stop lane="{t.stop_edge}_0" endPos="{t.stop_pos:.3f}" duration="{spec.dwell}"/>'
+            )
         lines.append("  </vehicle>")
         stops += len(trip_stops)
     lines.append("</routes>\n")
@@ -57,8 +62,25 @@ def fixed_routes(result, layout: JunctionLayout, path: Path) -> int:
 def bare_run(net: Path, routes: Path, duration: float, step: float) -> tuple[float, int]:
     """Wall time of libsumo stepping the fixed routes, and the stops it reached."""
     t0 = time.perf_counter()
-    libsumo.start(["sumo", "-n", str(net), "-r", str(routes), "--step-length", str(step), "--no-step-log", "true",
-                   "--no-warnings", "true", "--time-to-teleport", "-1", "--duration-log.disable", "true"])
+    libsumo.start(
+        [
+            "sumo",
+            "-n",
+            str(net),
+            "-r",
+            str(routes),
+            "--step-length",
+            str(step),
+            "--no-step-log",
+            "true",
+            "--no-warnings",
+            "true",
+            "--time-to-teleport",
+            "-1",
+            "--duration-log.disable",
+            "true",
+        ]
+    )
     stops = 0
     while libsumo.simulation.getTime() < duration:
         libsumo.simulationStep()

@@ -22,7 +22,9 @@ def _net_cache(tmp_path_factory: pytest.TempPathFactory) -> None:
 def shared_maps() -> Path:
     maps = SHARED / "maps"
     if not (maps / "grid.graph").exists():
-        pytest.skip(f"patrolling_sim maps not found at {maps} (the shared data folder sits beside the repo in CI)")
+        pytest.skip(
+            f"patrolling_sim maps not found at {maps} (the shared data folder sits beside the repo in CI)"
+        )
     return maps
 
 

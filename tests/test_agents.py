@@ -14,7 +14,9 @@ def make_agent(name: str, index: int, bus: CommsBus, seed: int, n_agents: int = 
     rng = np.random.default_rng(seed)
     ctx = StrategyContext(agent=index, team_size=n_agents, neighbours=nbrs, positions=g.positions, rng=rng)
     strategy = STRATEGIES.get(name)(STRATEGIES.get(name).Params(), ctx)
-    belief = BELIEFS.get("lazy")(BELIEFS.get("lazy").Params(), BeliefContext(index, g.nominal_matrix(), True, rng))
+    belief = BELIEFS.get("lazy")(
+        BELIEFS.get("lazy").Params(), BeliefContext(index, g.nominal_matrix(), True, rng)
+    )
     return Agent(ctx, strategy, belief, bus)
 
 

@@ -81,5 +81,10 @@ def test_built_network_keeps_lengths_and_is_cached() -> None:
     for e in net.getEdges():
         assert e.getLength() == pytest.approx(7.5, abs=1e-3)
         # every vertex lets a vehicle turn back (degree-2 vertices included)
-        assert any(c.getDirection() == "t" for c in e.getOutgoing().get(net.getEdge(f"{e.getToNode().getID()}_{e.getFromNode().getID()}"), []))
+        assert any(
+            c.getDirection() == "t"
+            for c in e.getOutgoing().get(
+                net.getEdge(f"{e.getToNode().getID()}_{e.getFromNode().getID()}"), []
+            )
+        )
     assert build_sumo_net(ring_graph(5, 8.0), style) != net_file

@@ -92,7 +92,7 @@ def test_grid_visit_intervals_are_sums_of_measured_trips() -> None:
     # every trip covers one 5.7 m edge: at least the kinematic time, at most a few steps more (U-turns)
     assert trips["trip_time"].min() >= robot.rest_to_rest_time(5.7) - 1.0
     assert trips["trip_time"].max() <= robot.rest_to_rest_time(5.7) + 3.0
-    for agent, own in visits.groupby("agent"):
+    for _agent, own in visits.groupby("agent"):
         own = own.sort_values("time")
         # an agent's visit times are its start plus the running sum of its measured trips (no dwell)
         assert own["time"].iloc[1:].tolist() == pytest.approx(own["trip_time"].iloc[1:].cumsum().tolist())
@@ -109,8 +109,9 @@ def test_grid_visit_intervals_are_sums_of_measured_trips() -> None:
 
 def test_same_seed_same_summary_and_random_seeds_differ(tmp_path: Path) -> None:
     def summary(seed: int) -> str:
-        sc = load_scenario(GRID, catalog(), {"strategy.name": "random", "scenario.seed": seed,
-                                             "scenario.duration": 500.0})
+        sc = load_scenario(
+            GRID, catalog(), {"strategy.name": "random", "scenario.seed": seed, "scenario.duration": 500.0}
+        )
         folder = write_run(run_scenario(sc), tmp_path / f"out{seed}-{len(list(tmp_path.iterdir()))}")
         return (folder / "summary.json").read_text()
 
@@ -131,9 +132,22 @@ def test_traci_backend_gives_the_libsumo_results() -> None:
 def test_cli_run_on_the_grid_writes_readable_results(tmp_path: Path) -> None:
     out = tmp_path / "results"
     proc = subprocess.run(
-        [sys.executable, "-m", "patrol_sumo.cli.main", "run", str(GRID), "--agents", "4", "--output", str(out),
-         "--plot", "--no-progress"],
-        capture_output=True, text=True, check=False,
+        [
+            sys.executable,
+            "-m",
+            "patrol_sumo.cli.main",
+            "run",
+            str(GRID),
+            "--agents",
+            "4",
+            "--output",
+            str(out),
+            "--plot",
+            "--no-progress",
+        ],
+        capture_output=True,
+        text=True,
+        check=False,
     )
     assert proc.returncode == 0, proc.stderr
     assert "mean idleness" in proc.stdout

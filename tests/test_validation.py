@@ -11,7 +11,9 @@ from patrol_sumo.errors import InputError
 from patrol_sumo.run import catalog
 from patrol_sumo.scenario import load_scenario
 
-TWO_ISLANDS = "4\n100 100\n0.1\n0\n0\n0 10 10 1 1 E 10\n1 20 10 1 0 W 10\n2 10 50 1 3 E 10\n3 20 50 1 2 W 10\n"
+TWO_ISLANDS = (
+    "4\n100 100\n0.1\n0\n0\n0 10 10 1 1 E 10\n1 20 10 1 0 W 10\n2 10 50 1 3 E 10\n3 20 50 1 2 W 10\n"
+)
 
 
 def test_validate_lists_every_mistake_and_exits_2(tmp_path: Path) -> None:
@@ -32,8 +34,12 @@ def test_validate_lists_every_mistake_and_exits_2(tmp_path: Path) -> None:
         """,
     )
     (folder / "islands.graph").write_text(TWO_ISLANDS)
-    proc = subprocess.run([sys.executable, "-m", "patrol_sumo.cli.main", "validate", str(folder)],
-                          capture_output=True, text=True, check=False)
+    proc = subprocess.run(
+        [sys.executable, "-m", "patrol_sumo.cli.main", "validate", str(folder)],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
     assert proc.returncode == 2
     assert "Traceback" not in proc.stderr
     lines = proc.stderr.strip().splitlines()
@@ -76,13 +82,21 @@ def test_overrides_are_validated_like_the_file() -> None:
         load_scenario(grid, catalog(), {"team.size": 0})
     with pytest.raises(InputError, match="team.starts: has 1 entries but team.size is 2"):
         load_scenario(grid, catalog(), {"team.size": 2, "team.starts": [3]})
-    cli = subprocess.run([sys.executable, "-m", "patrol_sumo.cli.main", "run", str(grid), "--duration", "-5"],
-                         capture_output=True, text=True, check=False)
+    cli = subprocess.run(
+        [sys.executable, "-m", "patrol_sumo.cli.main", "run", str(grid), "--duration", "-5"],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
     assert cli.returncode == 2 and "scenario.duration: expected a positive number, got -5.0" in cli.stderr
 
 
 def test_missing_folder_is_one_clear_line(tmp_path: Path) -> None:
-    proc = subprocess.run([sys.executable, "-m", "patrol_sumo.cli.main", "validate", str(tmp_path / "nope")],
-                          capture_output=True, text=True, check=False)
+    proc = subprocess.run(
+        [sys.executable, "-m", "patrol_sumo.cli.main", "validate", str(tmp_path / "nope")],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
     assert proc.returncode == 2
     assert proc.stderr.count("\n") == 1 and "expected a scenario folder holding scenario.toml" in proc.stderr

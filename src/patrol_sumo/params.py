@@ -75,7 +75,9 @@ def build_params(cls: type[P], raw: Any, file: str, key: str) -> tuple[P | None,
             known = ", ".join(sorted(fields)) or "none"
             problems.append(Problem(file, f"{key}.{name}", f"unknown parameter (known: {known})"))
         elif not _type_ok(value, hints[name]):
-            problems.append(Problem(file, f"{key}.{name}", f"expected {describe_type(hints[name])}, got {value!r}"))
+            problems.append(
+                Problem(file, f"{key}.{name}", f"expected {describe_type(hints[name])}, got {value!r}")
+            )
     if problems:
         return None, problems
     values = {k: tuple(v) if isinstance(v, list) else v for k, v in raw.items()}

@@ -56,7 +56,9 @@ def sumo_version() -> str:
         import subprocess
 
         try:
-            out = subprocess.run([str(sumo_binary("sumo")), "--version"], capture_output=True, text=True, check=False)
+            out = subprocess.run(
+                [str(sumo_binary("sumo")), "--version"], capture_output=True, text=True, check=False
+            )
         except (OSError, PatrolSumoError):
             return "unknown"
         first = out.stdout.splitlines()[0] if out.stdout else ""

@@ -22,8 +22,10 @@ def _load(folder: Path, overrides: dict[str, Any] | None = None) -> Any:
 def cmd_validate(args: argparse.Namespace) -> int:
     """``validate DIR``: every problem at once, or a one-line OK."""
     sc = _load(args.scenario)
-    print(f"ok: {args.scenario} ({sc.name}: {sc.strategy.name}/{sc.belief.name}, {sc.team.size} agents, "
-          f"{sc.duration:g} s)")
+    print(
+        f"ok: {args.scenario} ({sc.name}: {sc.strategy.name}/{sc.belief.name}, {sc.team.size} agents, "
+        f"{sc.duration:g} s)"
+    )
     return 0
 
 
@@ -35,8 +37,14 @@ def cmd_run(args: argparse.Namespace) -> int:
     from patrol_sumo.run import run_scenario, write_run
 
     sc = _load(args.scenario, overrides_from(args))
-    bar = tqdm(total=sc.duration, unit="sim-s", disable=args.no_progress or None, leave=False,
-               bar_format="{l_bar}{bar}| {n:.0f}/{total:.0f} s [{elapsed}<{remaining}]", file=sys.stderr)
+    bar = tqdm(
+        total=sc.duration,
+        unit="sim-s",
+        disable=args.no_progress or None,
+        leave=False,
+        bar_format="{l_bar}{bar}| {n:.0f}/{total:.0f} s [{elapsed}<{remaining}]",
+        file=sys.stderr,
+    )
     last = [0.0]
 
     def progress(t: float) -> None:
@@ -49,11 +57,16 @@ def cmd_run(args: argparse.Namespace) -> int:
         bar.close()
     folder = write_run(result, sc.output.dir, plot=args.plot or sc.output.plot)
     s = result.summary
-    print(f"{sc.name}: {s['strategy']}/{s['belief']}, {s['agents']} agents, seed {s['seed']}, {sc.duration:g} s")
+    print(
+        f"{sc.name}: {s['strategy']}/{s['belief']}, {s['agents']} agents, seed {s['seed']}, {sc.duration:g} s"
+    )
     print(f"  mean idleness  {s['mean_idleness']:.2f} s   max idleness {s['max_idleness']:.2f} s")
     trip = s["mean_trip_time"]
-    print(f"  visits {s['visits']}   trips {s['trips']}   mean trip {trip:.2f} s" if trip is not None
-          else f"  visits {s['visits']}   no completed trips")
+    print(
+        f"  visits {s['visits']}   trips {s['trips']}   mean trip {trip:.2f} s"
+        if trip is not None
+        else f"  visits {s['visits']}   no completed trips"
+    )
     if s["teleports"] or s["collisions"]:
         print(f"  teleports {s['teleports']} (patrol {s['patrol_teleports']})   collisions {s['collisions']}")
     print(f"  wall time {result.manifest['wall_time_s']:.1f} s")
@@ -101,13 +114,14 @@ def cmd_import_map(args: argparse.Namespace) -> int:
     if out.exists() and any(out.iterdir()) and not args.force:
         raise InputError([Problem(str(out), "", "exists and is not empty (use --force to replace it)")])
     name = out.resolve().name
+    n_edges = len(graph.undirected_edges())
     with atomic_directory(out) as tmp:
         shutil.copyfile(args.graph_file, tmp / args.graph_file.name)
         (tmp / "scenario.toml").write_text(
             f'''# Imported from {args.graph_file.name} by patrol-sumo import-map.
 [scenario]
 name = "{name}"
-description = "patrolling_sim map {args.graph_file.name}: {graph.n} vertices, {len(graph.undirected_edges())} edges"
+description = "patrolling_sim map {args.graph_file.name}: {graph.n} vertices, {n_edges} edges"
 duration = 2500.0
 seed = 1
 
@@ -130,7 +144,9 @@ name = "lazy"
 ''',
             encoding="utf-8",
         )
-    print(f"imported {args.graph_file} ({graph.n} vertices, {len(graph.undirected_edges())} edges) into {out}")
+    print(
+        f"imported {args.graph_file} ({graph.n} vertices, {len(graph.undirected_edges())} edges) into {out}"
+    )
     return 0
 
 

@@ -30,7 +30,9 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--seed", type=int, help="run seed (overrides scenario.seed)")
     r.add_argument("--duration", type=float, help="simulated seconds (overrides scenario.duration)")
     r.add_argument("--output", type=Path, help="results root (overrides output.dir)")
-    r.add_argument("--backend", choices=("libsumo", "traci"), default="libsumo", help="SUMO API (default libsumo)")
+    r.add_argument(
+        "--backend", choices=("libsumo", "traci"), default="libsumo", help="SUMO API (default libsumo)"
+    )
     r.add_argument("--gui", action="store_true", help="watch it in sumo-gui (uses traci)")
     r.add_argument("--plot", action="store_true", help="also write idleness.png")
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -43,8 +45,12 @@ def _parser() -> argparse.ArgumentParser:
     m = sub.add_parser("import-map", help="make a scenario folder from a patrolling_sim .graph map")
     m.add_argument("graph_file", type=Path, metavar="FILE.graph")
     m.add_argument("outdir", type=Path, metavar="OUTDIR")
-    m.add_argument("--weights", choices=("euclidean", "cost"), default="euclidean",
-                   help="edge lengths: Euclidean (MAGESim, default) or COST x resolution (patrolling_sim)")
+    m.add_argument(
+        "--weights",
+        choices=("euclidean", "cost"),
+        default="euclidean",
+        help="edge lengths: Euclidean (MAGESim, default) or COST x resolution (patrolling_sim)",
+    )
     m.add_argument("--force", action="store_true", help="replace OUTDIR if it exists")
 
     sub.add_parser("strategies", help="list the registered strategies and their parameters")
@@ -93,7 +99,9 @@ def overrides_from(args: Any) -> dict[str, Any]:
         try:
             out["team.starts"] = [int(x) for x in args.starts.split(",") if x.strip()]
         except ValueError:
-            raise InputError([Problem("--starts", "", f"expected comma-separated vertex ids, got {args.starts!r}")]) from None
+            raise InputError(
+                [Problem("--starts", "", f"expected comma-separated vertex ids, got {args.starts!r}")]
+            ) from None
     if args.seed is not None:
         out["scenario.seed"] = args.seed
     if args.duration is not None:

@@ -147,7 +147,8 @@ class PatrolGraph:
     def is_symmetric(self) -> bool:
         """Whether every edge exists in both directions with the same length."""
         return all(
-            self._g.has_edge(v, u) and math.isclose(self.length(u, v), self.length(v, u)) for u, v in self.edges
+            self._g.has_edge(v, u) and math.isclose(self.length(u, v), self.length(v, u))
+            for u, v in self.edges
         )
 
     def undirected_edges(self) -> list[tuple[int, int]]:

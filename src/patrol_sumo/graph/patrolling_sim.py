@@ -71,7 +71,9 @@ def read_patrolling_sim_graph(path: Path, *, weights: str = "euclidean", speed: 
             label = str(take(f"a direction label of vertex {vid}", str))
             cost = int(take(f"an edge cost of vertex {vid}"))
             if label not in DIRECTIONS:
-                raise InputError([Problem(name, "", f"vertex {vid}: direction {label!r} is not one of N..NW")])
+                raise InputError(
+                    [Problem(name, "", f"vertex {vid}: direction {label!r} is not one of N..NW")]
+                )
             if not 0 <= nb < n or nb == vid:
                 raise InputError([Problem(name, "", f"vertex {vid}: neighbour {nb} is not a vertex")])
             costs[(vid, nb)] = cost * resolution

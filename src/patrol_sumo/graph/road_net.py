@@ -111,18 +111,25 @@ def load_road_network(
     Raises:
         InputError: If a POI cannot be snapped, two POIs share a road, or an edge has no route.
     """
+    import warnings
+
     import sumolib
 
-    net = sumolib.net.readNet(str(net_file))
+    with warnings.catch_warnings():
+        # without the optional rtree module sumolib searches edges by brute force: fine for POI lists
+        warnings.filterwarnings("ignore", message="Module 'rtree' not available")
+        net = sumolib.net.readNet(str(net_file))
     labels, coords, geo = read_poi_csv(pois)
     if geo:
-        coords = [tuple(net.convertLonLat2XY(lon, lat)) for lon, lat in coords]  # type: ignore[misc]
+        coords = [tuple(net.convertLonLat2XY(lon, lat)) for lon, lat in coords]
     problems: list[Problem] = []
     stops: list[RoadStop] = []
     used: dict[str, int] = {}
     for i, (x, y) in enumerate(coords):
         candidates = [
-            (dist, e) for e, dist in net.getNeighboringEdges(x, y, SNAP_RADIUS) if e.allows(vclass) and e.getLength() > 10
+            (dist, e)
+            for e, dist in net.getNeighboringEdges(x, y, SNAP_RADIUS)
+            if e.allows(vclass) and e.getLength() > 10
         ]
         if not candidates:
             problems.append(Problem(str(pois), labels[i], f"no road for {vclass} within {SNAP_RADIUS:.0f} m"))
@@ -131,7 +138,9 @@ def load_road_network(
         candidates.sort(key=lambda c: (c[0], c[1].getID()))
         edge = next((e for _, e in candidates if e.getID() not in used), candidates[0][1])
         if edge.getID() in used:
-            problems.append(Problem(str(pois), labels[i], f"snaps to the same road as {labels[used[edge.getID()]]}"))
+            problems.append(
+                Problem(str(pois), labels[i], f"snaps to the same road as {labels[used[edge.getID()]]}")
+            )
         used[edge.getID()] = i
         lane = edge.getLane(0)
         pos, _ = lane.getClosestLanePosAndDist((x, y))
@@ -145,7 +154,7 @@ def load_road_network(
     elif edges == "complete":
         pairs = {(a, b) for a in range(len(coords)) for b in range(len(coords)) if a != b}
     elif edges == "delaunay":
-        pairs = _delaunay_pairs(coords)  # type: ignore[arg-type]
+        pairs = _delaunay_pairs(coords)
     else:
         raise ValueError(f"edges must be a CSV path or one of {EDGE_RULES}")
 
@@ -199,4 +208,3 @@ def _read_edge_list(path: Path, labels: list[str]) -> set[tuple[int, int]]:
     if problems:
         raise InputError(problems)
     return pairs
-

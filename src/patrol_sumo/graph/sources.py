@@ -5,7 +5,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from patrol_sumo.graph.generators import PATROLLING_SIM_GRID_ORIGIN, PATROLLING_SIM_GRID_SPACING, grid_graph, ring_graph
+from patrol_sumo.graph.generators import (
+    PATROLLING_SIM_GRID_ORIGIN,
+    PATROLLING_SIM_GRID_SPACING,
+    grid_graph,
+    ring_graph,
+)
 from patrol_sumo.graph.patrol_graph import PatrolGraph
 from patrol_sumo.graph.patrolling_sim import read_patrolling_sim_graph
 from patrol_sumo.graph.road_net import RoadNetwork, load_road_network

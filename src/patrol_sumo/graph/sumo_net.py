@@ -24,11 +24,16 @@ from patrol_sumo.sumo_env import sumo_binary, sumo_version
 log = logging.getLogger("patrol_sumo.graph.sumo_net")
 
 NETCONVERT_OPTIONS = (
-    "--no-turnarounds.geometry", "false",  # U-turns at degree-2 vertices too (grid corners)
-    "--no-internal-links", "true",  # junctions add no length or turn-speed limits
-    "--junctions.corner-detail", "0",
-    "--default.junctions.radius", "0.1",  # so junction shapes do not eat short edges
-    "--no-warnings", "true",
+    "--no-turnarounds.geometry",
+    "false",  # U-turns at degree-2 vertices too (grid corners)
+    "--no-internal-links",
+    "true",  # junctions add no length or turn-speed limits
+    "--junctions.corner-detail",
+    "0",
+    "--default.junctions.radius",
+    "0.1",  # so junction shapes do not eat short edges
+    "--no-warnings",
+    "true",
 )
 
 
@@ -110,16 +115,21 @@ def build_sumo_net(graph: PatrolGraph, style: RoadStyle, cache_dir: Path | None 
         (tmp / "patrol.edg.xml").write_text(edg, encoding="utf-8")
         cmd = [
             str(sumo_binary("netconvert")),
-            "-n", str(tmp / "patrol.nod.xml"),
-            "-e", str(tmp / "patrol.edg.xml"),
+            "-n",
+            str(tmp / "patrol.nod.xml"),
+            "-e",
+            str(tmp / "patrol.edg.xml"),
             *NETCONVERT_OPTIONS,
-            "-o", str(tmp / "patrol.net.xml"),
+            "-o",
+            str(tmp / "patrol.net.xml"),
         ]
         log.info("building SUMO network for %s (%d vertices)", graph.name, graph.n)
         proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
         if proc.returncode != 0:
             detail = (proc.stderr or proc.stdout).strip().splitlines()
-            raise SimulationError(f"netconvert failed for {graph.name}: {detail[-1] if detail else proc.returncode}")
+            raise SimulationError(
+                f"netconvert failed for {graph.name}: {detail[-1] if detail else proc.returncode}"
+            )
         try:
             os.replace(tmp, final)
         except OSError:  # another process built the same network first

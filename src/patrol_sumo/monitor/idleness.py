@@ -44,7 +44,8 @@ class IdlenessSummary:
         max_idleness: Largest idleness of any vertex at any time (s).
         visits: Number of visits (start positions included).
         interval_count: Number of visit intervals (patrolling_sim: first visit per vertex only initialises).
-        avg_interval_idleness: Mean over vertices of the per-vertex mean interval (patrolling_sim avg_idleness).
+        avg_interval_idleness: Mean over vertices of the per-vertex mean interval
+            (patrolling_sim avg_idleness).
         worst_vertex_interval: Largest per-vertex mean interval.
         median_vertex_interval: Median of per-vertex mean intervals.
         stddev_vertex_interval: Standard deviation across vertices of per-vertex mean intervals.
@@ -91,7 +92,9 @@ class IdlenessMonitor:
         self.visits: list[Visit] = []
         self._times: list[list[float]] = [[] for _ in range(n_vertices)]
 
-    def visit(self, vertex: int, t: float, agent: int, from_vertex: int | None = None, trip_time: float = 0.0) -> None:
+    def visit(
+        self, vertex: int, t: float, agent: int, from_vertex: int | None = None, trip_time: float = 0.0
+    ) -> None:
         """Record that ``agent`` reached ``vertex`` at ``t``."""
         if self._times[vertex] and t < self._times[vertex][-1]:
             raise ValueError("visits must be recorded in time order")
@@ -162,4 +165,3 @@ class IdlenessMonitor:
             complete_cycles=min(len(iv) for iv in per_vertex),
             unvisited_vertices=sum(1 for v in range(self.n) if not self._times[v]),
         )
-

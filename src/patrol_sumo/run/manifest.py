@@ -18,8 +18,9 @@ def git_commit() -> str | None:
     """The git commit of the patrol-sumo source tree, if it is a checkout."""
     here = Path(__file__).resolve().parent
     try:
-        proc = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, timeout=5,
-                              check=False)
+        proc = subprocess.run(
+            ["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, timeout=5, check=False
+        )
     except (OSError, subprocess.TimeoutExpired):
         return None
     return proc.stdout.strip() or None if proc.returncode == 0 else None

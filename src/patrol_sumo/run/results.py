@@ -38,5 +38,7 @@ def write_run(result: RunResult, root: Path, *, plot: bool = False) -> Path:
         if plot:
             from patrol_sumo.report.plots import plot_idleness
 
-            plot_idleness(result.idleness, tmp / "idleness.png", title=f"{result.scenario.name} · {result.run_id}")
+            plot_idleness(
+                result.idleness, tmp / "idleness.png", title=f"{result.scenario.name} · {result.run_id}"
+            )
     return final

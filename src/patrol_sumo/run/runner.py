@@ -43,8 +43,12 @@ def catalog() -> Catalog:
 
 def run_id(scenario: Scenario) -> str:
     """A stable id: the main factors plus a hash of the whole resolved configuration."""
-    digest = hashlib.sha256(json.dumps(scenario.to_dict(), sort_keys=True, default=str).encode()).hexdigest()[:8]
-    return f"{scenario.strategy.name}-{scenario.belief.name}-n{scenario.team.size}-seed{scenario.seed}-{digest}"
+    digest = hashlib.sha256(json.dumps(scenario.to_dict(), sort_keys=True, default=str).encode()).hexdigest()[
+        :8
+    ]
+    return (
+        f"{scenario.strategy.name}-{scenario.belief.name}-n{scenario.team.size}-seed{scenario.seed}-{digest}"
+    )
 
 
 @dataclass
@@ -136,8 +140,16 @@ def run_scenario(
 
     monitor = IdlenessMonitor(graph.n)
     T = scenario.duration
-    log.info("run %s: %s/%s, %d agents on %s (%d vertices), %.0f s", scenario.name, scenario.strategy.name,
-             scenario.belief.name, n, graph.name, graph.n, T)
+    log.info(
+        "run %s: %s/%s, %d agents on %s (%d vertices), %.0f s",
+        scenario.name,
+        scenario.strategy.name,
+        scenario.belief.name,
+        n,
+        graph.name,
+        graph.n,
+        T,
+    )
     with SumoWorld(layout, scenario.vehicle, options) as world:
         world.start(starts)
         for agent, v in zip(agents, starts, strict=True):
@@ -157,14 +169,24 @@ def run_scenario(
     visits = pd.DataFrame(
         [(v.time, v.agent, v.vertex, v.from_vertex, v.trip_time) for v in monitor.visits],
         columns=["time", "agent", "vertex", "from_vertex", "trip_time"],
-    ).astype({"time": "float64", "agent": "int32", "vertex": "int32", "from_vertex": "int32", "trip_time": "float64"})
+    ).astype(
+        {
+            "time": "float64",
+            "agent": "int32",
+            "vertex": "int32",
+            "from_vertex": "int32",
+            "trip_time": "float64",
+        }
+    )
     trips = visits[visits["trip_time"] > 0]["trip_time"]
     times, values = monitor.series(T, scenario.output.idleness_interval)
-    idleness = pd.DataFrame({
-        "time": np.repeat(times, graph.n),
-        "vertex": np.tile(np.arange(graph.n, dtype=np.int32), len(times)),
-        "idleness": values.reshape(-1),
-    })
+    idleness = pd.DataFrame(
+        {
+            "time": np.repeat(times, graph.n),
+            "vertex": np.tile(np.arange(graph.n, dtype=np.int32), len(times)),
+            "idleness": values.reshape(-1),
+        }
+    )
     rid = run_id(scenario)
     summary: dict[str, Any] = {
         "scenario": scenario.name,
@@ -197,5 +219,7 @@ def run_scenario(
         "sim_steps": stats.steps,
         "package_version": __version__,
     }
-    log.info("run %s done: mean idleness %.2f s, %d trips, %.1f s wall", rid, idle.mean_idleness, len(trips), wall)
+    log.info(
+        "run %s done: mean idleness %.2f s, %d trips, %.1f s wall", rid, idle.mean_idleness, len(trips), wall
+    )
     return RunResult(scenario, rid, tuple(starts), summary, visits, idleness, manifest)

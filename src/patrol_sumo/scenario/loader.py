@@ -81,13 +81,32 @@ class _Checker:
             return default
         return value
 
-    def number(self, table: dict[str, Any], prefix: str, key: str, default: float, *, positive: bool = True,
-               minimum: float | None = None) -> float:
+    def number(
+        self,
+        table: dict[str, Any],
+        prefix: str,
+        key: str,
+        default: float,
+        *,
+        positive: bool = True,
+        minimum: float | None = None,
+    ) -> float:
         if minimum is not None:
-            return float(self.get(table, prefix, key, (int, float), default, f"a number >= {minimum:g}",
-                                  lambda v: v >= minimum))
+            return float(
+                self.get(
+                    table,
+                    prefix,
+                    key,
+                    (int, float),
+                    default,
+                    f"a number >= {minimum:g}",
+                    lambda v: v >= minimum,
+                )
+            )
         if positive:
-            return float(self.get(table, prefix, key, (int, float), default, "a positive number", lambda v: v > 0))
+            return float(
+                self.get(table, prefix, key, (int, float), default, "a positive number", lambda v: v > 0)
+            )
         return float(self.get(table, prefix, key, (int, float), default, "a number"))
 
     def path(self, table: dict[str, Any], prefix: str, key: str, required: bool = True) -> Path | None:
@@ -141,8 +160,8 @@ def load_scenario(folder: Path, catalog: Catalog, overrides: Mapping[str, Any] |
         folder: The scenario folder (holding ``scenario.toml``).
         catalog: Parameter classes of the registered strategies and beliefs.
         overrides: Dotted keys replacing file values (``{"team.size": 4}``), validated like the file;
-            a ``None`` value removes the key. Overriding ``strategy.name`` or ``belief.name`` with a different name drops the file's
-            parameters for the old one.
+            a ``None`` value removes the key. Overriding ``strategy.name`` or ``belief.name`` with a
+            different name drops the file's parameters for the old one.
 
     Returns:
         The scenario.
@@ -154,7 +173,9 @@ def load_scenario(folder: Path, catalog: Catalog, overrides: Mapping[str, Any] |
     file = folder / SCENARIO_FILE
     label = str(file)
     if not file.is_file():
-        raise InputError([Problem(label, "", f"not found: expected a scenario folder holding {SCENARIO_FILE}")])
+        raise InputError(
+            [Problem(label, "", f"not found: expected a scenario folder holding {SCENARIO_FILE}")]
+        )
     try:
         doc = tomllib.loads(file.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as exc:
@@ -181,7 +202,9 @@ def load_scenario(folder: Path, catalog: Catalog, overrides: Mapping[str, Any] |
     seed = int(c.get(sc, "scenario", "seed", int, 1, "an integer >= 0", lambda v: v >= 0))
 
     graph = _graph(c, c.table(doc, "graph"))
-    vehicle = _vehicle(c, c.table(doc, "vehicle"), default_kind="car" if isinstance(graph, SumoNetSource) else "robot")
+    vehicle = _vehicle(
+        c, c.table(doc, "vehicle"), default_kind="car" if isinstance(graph, SumoNetSource) else "robot"
+    )
     sumo = _sumo(c, c.table(doc, "sumo"))
     team = _team(c, c.table(doc, "team"))
     strategy = _component(c, c.table(doc, "strategy"), "strategy", catalog, default="cr")
@@ -204,8 +227,19 @@ def load_scenario(folder: Path, catalog: Catalog, overrides: Mapping[str, Any] |
     if c.problems or graph is None or vehicle is None or strategy is None or belief is None:
         raise InputError(c.problems)
     return Scenario(
-        folder=folder.resolve(), name=name, description=description, duration=duration, seed=seed, graph=graph,
-        vehicle=vehicle, sumo=sumo, team=team, strategy=strategy, belief=belief, comms=comms, output=output,
+        folder=folder.resolve(),
+        name=name,
+        description=description,
+        duration=duration,
+        seed=seed,
+        graph=graph,
+        vehicle=vehicle,
+        sumo=sumo,
+        team=team,
+        strategy=strategy,
+        belief=belief,
+        comms=comms,
+        output=output,
     )
 
 
@@ -217,8 +251,15 @@ def _graph(c: _Checker, g: dict[str, Any]) -> GraphSource | None:
     p = "graph"
     if source == "grid":
         c.unknown(g, p, {"source", "rows", "cols", "spacing", "origin"})
-        origin = c.get(g, p, "origin", list, [1.425, 1.575], "[x, y] in metres",
-                       lambda v: len(v) == 2 and all(isinstance(x, int | float) for x in v))
+        origin = c.get(
+            g,
+            p,
+            "origin",
+            list,
+            [1.425, 1.575],
+            "[x, y] in metres",
+            lambda v: len(v) == 2 and all(isinstance(x, int | float) for x in v),
+        )
         return SOURCES["grid"](  # type: ignore[call-arg]
             rows=c.get(g, p, "rows", int, 5, "an integer >= 1", lambda v: v >= 1),
             cols=c.get(g, p, "cols", int, 5, "an integer >= 1", lambda v: v >= 1),
@@ -233,7 +274,9 @@ def _graph(c: _Checker, g: dict[str, Any]) -> GraphSource | None:
         )
     if source == "patrolling_sim":
         c.unknown(g, p, {"source", "file", "weights"})
-        weights = c.get(g, p, "weights", str, "euclidean", "'euclidean' or 'cost'", lambda v: v in ("euclidean", "cost"))
+        weights = c.get(
+            g, p, "weights", str, "euclidean", "'euclidean' or 'cost'", lambda v: v in ("euclidean", "cost")
+        )
         file = c.path(g, p, "file")
         return None if file is None else SOURCES["patrolling_sim"](file=file, weights=weights)  # type: ignore[call-arg]
     c.unknown(g, p, {"source", "net", "pois", "edges"})
@@ -250,21 +293,39 @@ def _graph(c: _Checker, g: dict[str, Any]) -> GraphSource | None:
 def _vehicle(c: _Checker, v: dict[str, Any], default_kind: str) -> VehicleSpec | None:
     fields = VehicleSpec.preset_fields()
     c.unknown(v, "vehicle", {"type", *fields})
-    kind = c.get(v, "vehicle", "type", str, default_kind, f"one of {', '.join(VehicleSpec.kinds())}",
-                 lambda k: k in VehicleSpec.kinds())
+    kind = c.get(
+        v,
+        "vehicle",
+        "type",
+        str,
+        default_kind,
+        f"one of {', '.join(VehicleSpec.kinds())}",
+        lambda k: k in VehicleSpec.kinds(),
+    )
     overrides = {}
     for f in fields:
         if f in v:
-            overrides[f] = c.number(v, "vehicle", f, 0.0, positive=f != "dwell", minimum=0.0 if f == "dwell" else None)
+            overrides[f] = c.number(
+                v, "vehicle", f, 0.0, positive=f != "dwell", minimum=0.0 if f == "dwell" else None
+            )
     return VehicleSpec.preset(kind, **overrides)
 
 
 def _sumo(c: _Checker, s: dict[str, Any]) -> SumoSettings:
     c.unknown(s, "sumo", {"step_length", "time_to_teleport", "additional", "route_files", "extra_args"})
-    extra = c.get(s, "sumo", "extra_args", list, [], "a list of strings", lambda v: all(isinstance(x, str) for x in v))
+    extra = c.get(
+        s, "sumo", "extra_args", list, [], "a list of strings", lambda v: all(isinstance(x, str) for x in v)
+    )
     return SumoSettings(
-        step_length=c.get(s, "sumo", "step_length", (int, float), 1.0, "a step between 0.001 and 10 s",
-                          lambda x: 0.001 <= x <= 10),
+        step_length=c.get(
+            s,
+            "sumo",
+            "step_length",
+            (int, float),
+            1.0,
+            "a step between 0.001 and 10 s",
+            lambda x: 0.001 <= x <= 10,
+        ),
         time_to_teleport=c.number(s, "sumo", "time_to_teleport", -1.0, positive=False),
         additional=c.paths(s, "sumo", "additional"),
         route_files=c.paths(s, "sumo", "route_files"),
@@ -275,10 +336,19 @@ def _sumo(c: _Checker, s: dict[str, Any]) -> SumoSettings:
 def _team(c: _Checker, t: dict[str, Any]) -> TeamSettings:
     c.unknown(t, "team", {"size", "starts"})
     size = c.get(t, "team", "size", int, 1, "an integer >= 1", lambda v: v >= 1)
-    starts = c.get(t, "team", "starts", list, None, "a list of vertex ids",
-                   lambda v: all(isinstance(x, int) and not isinstance(x, bool) for x in v))
+    starts = c.get(
+        t,
+        "team",
+        "starts",
+        list,
+        None,
+        "a list of vertex ids",
+        lambda v: all(isinstance(x, int) and not isinstance(x, bool) for x in v),
+    )
     if starts is not None and len(starts) != size:
-        c.add("team.starts", f"has {len(starts)} entries but team.size is {size}: expected one start per agent")
+        c.add(
+            "team.starts", f"has {len(starts)} entries but team.size is {size}: expected one start per agent"
+        )
     return TeamSettings(size=size, starts=None if starts is None else tuple(starts))
 
 
@@ -304,7 +374,9 @@ def _check_graph(c: _Checker, source: GraphSource, vehicle: VehicleSpec, team: T
         import networkx as nx
 
         parts = nx.number_strongly_connected_components(graph.graph)
-        c.add("graph", f"the patrol graph is not connected ({parts} parts): every vertex must reach every other")
+        c.add(
+            "graph", f"the patrol graph is not connected ({parts} parts): every vertex must reach every other"
+        )
     for i, v in enumerate(team.starts or ()):
         if not 0 <= v < graph.n:
             c.add(f"team.starts[{i}]", f"vertex {v} is not in the graph (vertices are 0..{graph.n - 1})")

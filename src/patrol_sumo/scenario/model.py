@@ -122,7 +122,8 @@ class Scenario:
 
     def to_dict(self) -> dict[str, Any]:
         """A JSON-ready dict of the resolved scenario (paths as strings)."""
-        return _jsonable(dataclasses.asdict(self)) | {
+        doc: dict[str, Any] = _jsonable(dataclasses.asdict(self))
+        return doc | {
             "graph": {"source": _source_name(self.graph), **_jsonable(dataclasses.asdict(self.graph))},
         }
 

@@ -150,4 +150,6 @@ class Strategy(ABC):
         return candidates[int(best[0] if len(best) == 1 else self.context.rng.choice(best))]
 
 
-STRATEGIES: Registry[Strategy] = Registry("strategy", "patrol_sumo.strategies", "patrol_sumo.strategies.builtin")
+STRATEGIES: Registry[Strategy] = Registry(
+    "strategy", "patrol_sumo.strategies", "patrol_sumo.strategies.builtin"
+)

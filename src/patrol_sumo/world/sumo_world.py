@@ -11,6 +11,7 @@ import logging
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import traci.constants as tc
 
@@ -32,8 +33,16 @@ _SUBSCRIBED = (
 )
 # tab10: one colour per agent in sumo-gui
 _PALETTE = [
-    (31, 119, 180), (255, 127, 14), (44, 160, 44), (214, 39, 40), (148, 103, 189),
-    (140, 86, 75), (227, 119, 194), (127, 127, 127), (188, 189, 34), (23, 190, 207),
+    (31, 119, 180),
+    (255, 127, 14),
+    (44, 160, 44),
+    (214, 39, 40),
+    (148, 103, 189),
+    (140, 86, 75),
+    (227, 119, 194),
+    (127, 127, 127),
+    (188, 189, 34),
+    (23, 190, 207),
 ]
 
 
@@ -97,13 +106,20 @@ class SumoWorld(World):
         o = self.options
         cmd = [
             str(sumo_binary("sumo-gui" if o.gui else "sumo")),
-            "-n", str(self.layout.net_file),
-            "--step-length", f"{o.step_length:g}",
-            "--seed", str(o.seed),
-            "--time-to-teleport", f"{o.time_to_teleport:g}",
-            "--collision.action", "warn",
-            "--no-step-log", "true",
-            "--duration-log.disable", "true",
+            "-n",
+            str(self.layout.net_file),
+            "--step-length",
+            f"{o.step_length:g}",
+            "--seed",
+            str(o.seed),
+            "--time-to-teleport",
+            f"{o.time_to_teleport:g}",
+            "--collision.action",
+            "warn",
+            "--no-step-log",
+            "true",
+            "--duration-log.disable",
+            "true",
         ]
         if o.log_file is not None:
             cmd += ["--log", str(o.log_file)]
@@ -133,8 +149,8 @@ class SumoWorld(World):
             self.close()
             raise
 
-    def _define_vtype(self, api: object) -> None:
-        vt = api.vehicletype  # type: ignore[attr-defined]
+    def _define_vtype(self, api: Any) -> None:
+        vt = api.vehicletype
         s = self.vehicle
         vt.copy("DEFAULT_VEHTYPE", VTYPE)
         vt.setMaxSpeed(VTYPE, s.max_speed)
@@ -146,11 +162,11 @@ class SumoWorld(World):
         vt.setImperfection(VTYPE, 0.0)  # sigma = 0: no random dawdling
         vt.setSpeedDeviation(VTYPE, 0.0)
 
-    def _draw_vertices(self, api: object) -> None:
+    def _draw_vertices(self, api: Any) -> None:
         g = self.layout.graph
         for v in g.vertices:
             x, y = g.position(v)
-            api.poi.add(f"vertex{v}", x, y, (255, 200, 0, 255), poiType=g.label(v), layer=10)  # type: ignore[attr-defined]
+            api.poi.add(f"vertex{v}", x, y, (255, 200, 0, 255), poiType=g.label(v), layer=10)
 
     def close(self) -> None:  # noqa: D102
         if self._conn is not None:
@@ -159,7 +175,7 @@ class SumoWorld(World):
 
     # --- driving -------------------------------------------------------------------------
     @property
-    def _api(self) -> object:
+    def _api(self) -> Any:
         if self._conn is None:
             raise SimulationError("world is not started")
         return self._conn.api
@@ -169,28 +185,41 @@ class SumoWorld(World):
         if vertex == veh.at:
             raise ValueError(f"agent {agent} is already at vertex {vertex}")
         api = self._api
-        v = api.vehicle  # type: ignore[attr-defined]
+        v = api.vehicle
         if veh.edge == "":  # not inserted yet: it appears at its start vertex
             trip = self.layout.first_trip(veh.at, vertex)
             route_id = f"{veh.vid}_start"
-            api.route.add(route_id, list(trip.edges))  # type: ignore[attr-defined]
-            v.add(veh.vid, route_id, typeID=VTYPE, depart="now", departPos=f"{trip.depart_pos:.3f}",
-                  departSpeed="0", departLane="0")
+            api.route.add(route_id, list(trip.edges))
+            v.add(
+                veh.vid,
+                route_id,
+                typeID=VTYPE,
+                depart="now",
+                departPos=f"{trip.depart_pos:.3f}",
+                departSpeed="0",
+                departLane="0",
+            )
             if self.options.gui:
                 v.setColor(veh.vid, (*_PALETTE[agent % len(_PALETTE)], 255))
         else:
             trip = self.layout.trip(veh.edge, veh.at, vertex)
             v.setRoute(veh.vid, list(trip.edges))
-        v.setStop(veh.vid, trip.stop_edge, pos=trip.stop_pos, laneIndex=0, duration=self.vehicle.dwell,
-                  flags=1 if self.layout.parking else 0)
+        v.setStop(
+            veh.vid,
+            trip.stop_edge,
+            pos=trip.stop_pos,
+            laneIndex=0,
+            duration=self.vehicle.dwell,
+            flags=1 if self.layout.parking else 0,
+        )
         veh.target = vertex
         veh.trip = trip
         veh.dispatched_at = self._time
 
     def advance(self, until: float) -> list[Arrival]:  # noqa: D102
         api = self._api
-        sim = api.simulation  # type: ignore[attr-defined]
-        step = api.simulationStep  # type: ignore[attr-defined]
+        sim = api.simulation
+        step = api.simulationStep
         by_id = self._by_id
         eps = self.options.step_length * 1e-3
         while self._time < until - eps:
@@ -238,14 +267,30 @@ class SumoWorld(World):
             if veh.trip is None:
                 continue
             self._stats.patrol_reinserted += 1
-            log.warning("patrol vehicle %s left the network at t=%.1f; re-inserting it before its stop",
-                        vid, self._time)
+            log.warning(
+                "patrol vehicle %s left the network at t=%.1f; re-inserting it before its stop",
+                vid,
+                self._time,
+            )
             route_id = f"{vid}_back{self._stats.patrol_reinserted}"
-            api.route.add(route_id, [veh.trip.stop_edge])  # type: ignore[attr-defined]
-            api.vehicle.add(vid, route_id, typeID=VTYPE, depart="now", departPos="0",  # type: ignore[attr-defined]
-                            departSpeed="0", departLane="0")
-            api.vehicle.setStop(vid, veh.trip.stop_edge, pos=veh.trip.stop_pos, laneIndex=0,  # type: ignore[attr-defined]
-                                duration=self.vehicle.dwell, flags=1 if self.layout.parking else 0)
+            api.route.add(route_id, [veh.trip.stop_edge])
+            api.vehicle.add(
+                vid,
+                route_id,
+                typeID=VTYPE,
+                depart="now",
+                departPos="0",
+                departSpeed="0",
+                departLane="0",
+            )
+            api.vehicle.setStop(
+                vid,
+                veh.trip.stop_edge,
+                pos=veh.trip.stop_pos,
+                laneIndex=0,
+                duration=self.vehicle.dwell,
+                flags=1 if self.layout.parking else 0,
+            )
 
     @property
     def time(self) -> float:  # noqa: D102

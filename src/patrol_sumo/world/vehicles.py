@@ -60,7 +60,7 @@ class VehicleSpec:
         v, a, b = self.max_speed, self.accel, self.decel
         ramp = v * v / (2 * a) + v * v / (2 * b)
         if distance >= ramp:
-            return distance / v + v / (2 * a) + v / (2 * b)
+            return float(distance / v + v / (2 * a) + v / (2 * b))
         # triangular profile: never reaches max speed
         peak = (2 * distance * a * b / (a + b)) ** 0.5
-        return peak / a + peak / b
+        return float(peak / a + peak / b)

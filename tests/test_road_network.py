@@ -1,0 +1,98 @@
+"""A SUMO road network plus a POI list as the patrol graph (car patrol on a generated city grid)."""
+
+from __future__ import annotations
+
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from conftest import write_scenario
+from patrol_sumo.errors import InputError
+from patrol_sumo.run import catalog, run_scenario
+from patrol_sumo.scenario import load_scenario
+from patrol_sumo.sumo_env import sumo_binary
+
+# points a few metres off distinct roads of a 4x4 grid with 150 m blocks
+POIS = "id,name,x,y\n0,A,75,3\n1,B,303,225\n2,C,225,153\n3,D,3,375\n4,E,375,447\n"
+
+
+@pytest.fixture(scope="module")
+def city(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    folder = tmp_path_factory.mktemp("city")
+    subprocess.run(
+        [
+            str(sumo_binary("netgenerate")),
+            "--grid",
+            "--grid.number",
+            "4",
+            "--grid.length",
+            "150",
+            "--default.lanenumber",
+            "1",
+            "--default.speed",
+            "13.89",
+            "--no-turnarounds.geometry",
+            "false",
+            "-o",
+            str(folder / "city.net.xml"),
+        ],
+        check=True,
+        capture_output=True,
+    )
+    (folder / "pois.csv").write_text(POIS)
+    return write_scenario(
+        folder,
+        """
+        [scenario]
+        duration = 1800.0
+        [graph]
+        source = "sumo_net"
+        net = "city.net.xml"
+        pois = "pois.csv"
+        edges = "delaunay"
+        [team]
+        size = 2
+        starts = [0, 3]
+        [strategy]
+        name = "cr"
+        """,
+    )
+
+
+def test_pois_snap_to_roads_and_patrol_edges_are_routed(city: Path) -> None:
+    sc = load_scenario(city, catalog())
+    assert sc.vehicle.kind == "car"  # road networks default to cars
+    loaded = sc.graph.load(sc.vehicle.max_speed)
+    g, road = loaded.graph, loaded.road
+    assert road is not None and g.n == 5
+    assert g.is_strongly_connected()
+    assert len({s.edge for s in road.stops}) == 5  # every POI on its own road
+    for (u, v), edges in road.routes.items():
+        assert edges[0] == road.stops[u].edge and edges[-1] == road.stops[v].edge
+        # free-flow nominal time is at least the straight-line distance at the speed limit
+        (x1, y1), (x2, y2) = g.position(u), g.position(v)
+        assert g.nominal_time(u, v) >= ((x2 - x1) ** 2 + (y2 - y1) ** 2) ** 0.5 / 13.89 * 0.95
+
+
+def test_cars_patrol_the_pois(city: Path) -> None:
+    sc = load_scenario(city, catalog())
+    result = run_scenario(sc)
+    visits = result.visits
+    assert set(visits["vertex"]) == set(range(5))
+    loaded = sc.graph.load(sc.vehicle.max_speed)
+    trips = visits[visits["trip_time"] > 0]
+    ratio = [
+        row.trip_time / loaded.graph.nominal_time(row.from_vertex, row.vertex) for row in trips.itertuples()
+    ]
+    # SUMO trips take at least the free-flow time, and not absurdly more (junction braking, stops)
+    assert min(ratio) >= 0.95 and max(ratio) < 3.0
+    assert result.summary["teleports"] == 0
+
+
+def test_poi_far_from_any_road_is_an_input_error(city: Path, tmp_path: Path) -> None:
+    folder = write_scenario(tmp_path / "far", (city / "scenario.toml").read_text())
+    (folder / "city.net.xml").symlink_to(city / "city.net.xml")
+    (folder / "pois.csv").write_text(POIS + "5,Faraway,5000,5000\n")
+    with pytest.raises(InputError, match="Faraway: no road for passenger within 200 m"):
+        load_scenario(folder, catalog())
