@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import csv
 import logging
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -111,14 +112,9 @@ def load_road_network(
     Raises:
         InputError: If a POI cannot be snapped, two POIs share a road, or an edge has no route.
     """
-    import warnings
-
     import sumolib
 
-    with warnings.catch_warnings():
-        # without the optional rtree module sumolib searches edges by brute force: fine for POI lists
-        warnings.filterwarnings("ignore", message="Module 'rtree' not available")
-        net = sumolib.net.readNet(str(net_file))
+    net = sumolib.net.readNet(str(net_file))
     labels, coords, geo = read_poi_csv(pois)
     if geo:
         coords = [tuple(net.convertLonLat2XY(lon, lat)) for lon, lat in coords]
@@ -126,9 +122,13 @@ def load_road_network(
     stops: list[RoadStop] = []
     used: dict[str, int] = {}
     for i, (x, y) in enumerate(coords):
+        with warnings.catch_warnings():
+            # without the optional rtree module sumolib searches edges by brute force: fine for POI lists
+            warnings.filterwarnings("ignore", message="Module 'rtree' not available")
+            nearby = net.getNeighboringEdges(x, y, SNAP_RADIUS)
         candidates = [
             (dist, e)
-            for e, dist in net.getNeighboringEdges(x, y, SNAP_RADIUS)
+            for e, dist in nearby
             if e.allows(vclass) and e.getLength() > 10
         ]
         if not candidates:
