@@ -100,3 +100,17 @@ def test_missing_folder_is_one_clear_line(tmp_path: Path) -> None:
     )
     assert proc.returncode == 2
     assert proc.stderr.count("\n") == 1 and "expected a scenario folder holding scenario.toml" in proc.stderr
+
+
+def test_run_id_does_not_depend_on_where_the_folder_is(tmp_path: Path) -> None:
+    import shutil
+
+    from patrol_sumo.run.runner import run_id
+
+    grid = REPO / "scenarios" / "synthetic" / "grid"
+    copy = tmp_path / "elsewhere" / "grid"
+    shutil.copytree(grid, copy)
+    a, b = load_scenario(grid, catalog()), load_scenario(copy, catalog())
+    assert run_id(a) == run_id(b)
+    assert run_id(a) != run_id(load_scenario(grid, catalog(), {"scenario.seed": 2}))
+    assert run_id(a).startswith("cr-lazy-n4-seed1-")

@@ -126,11 +126,7 @@ def load_road_network(
             # without the optional rtree module sumolib searches edges by brute force: fine for POI lists
             warnings.filterwarnings("ignore", message="Module 'rtree' not available")
             nearby = net.getNeighboringEdges(x, y, SNAP_RADIUS)
-        candidates = [
-            (dist, e)
-            for e, dist in nearby
-            if e.allows(vclass) and e.getLength() > 10
-        ]
+        candidates = [(dist, e) for e, dist in nearby if e.allows(vclass) and e.getLength() > 10]
         if not candidates:
             problems.append(Problem(str(pois), labels[i], f"no road for {vclass} within {SNAP_RADIUS:.0f} m"))
             stops.append(RoadStop("", 0.0))
