@@ -42,13 +42,16 @@ def catalog() -> Catalog:
 
 
 def run_id(scenario: Scenario) -> str:
-    """A stable id: the main factors plus a hash of the whole resolved configuration."""
-    digest = hashlib.sha256(json.dumps(scenario.to_dict(), sort_keys=True, default=str).encode()).hexdigest()[
-        :8
-    ]
-    return (
-        f"{scenario.strategy.name}-{scenario.belief.name}-n{scenario.team.size}-seed{scenario.seed}-{digest}"
-    )
+    """A stable id: the main factors plus a hash of the resolved configuration.
+
+    Paths inside the scenario folder enter the hash relative to it, so the same scenario gives the
+    same id wherever the folder is checked out.
+    """
+    config = {k: v for k, v in scenario.to_dict().items() if k != "folder"}
+    text = json.dumps(config, sort_keys=True, default=str).replace(str(scenario.folder) + "/", "")
+    digest = hashlib.sha256(text.encode()).hexdigest()[:8]
+    factors = f"{scenario.strategy.name}-{scenario.belief.name}-n{scenario.team.size}-seed{scenario.seed}"
+    return f"{factors}-{digest}"
 
 
 @dataclass
