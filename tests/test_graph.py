@@ -87,4 +87,7 @@ def test_built_network_keeps_lengths_and_is_cached() -> None:
                 net.getEdge(f"{e.getToNode().getID()}_{e.getFromNode().getID()}"), []
             )
         )
+    # junctions sit at the patrol vertices' coordinates (no offset), so GUI POIs and positions line up
+    for v in g.vertices:
+        assert net.getNode(f"v{v}").getCoord() == pytest.approx(g.position(v), abs=1e-2)
     assert build_sumo_net(ring_graph(5, 8.0), style) != net_file

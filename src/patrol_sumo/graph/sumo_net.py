@@ -23,18 +23,16 @@ from patrol_sumo.sumo_env import sumo_binary, sumo_version
 
 log = logging.getLogger("patrol_sumo.graph.sumo_net")
 
+# fmt: off
 NETCONVERT_OPTIONS = (
-    "--no-turnarounds.geometry",
-    "false",  # U-turns at degree-2 vertices too (grid corners)
-    "--no-internal-links",
-    "true",  # junctions add no length or turn-speed limits
-    "--junctions.corner-detail",
-    "0",
-    "--default.junctions.radius",
-    "0.1",  # so junction shapes do not eat short edges
-    "--no-warnings",
-    "true",
+    "--no-turnarounds.geometry", "false",  # U-turns at degree-2 vertices too (grid corners)
+    "--no-internal-links", "true",  # junctions add no length or turn-speed limits
+    "--junctions.corner-detail", "0",
+    "--default.junctions.radius", "0.1",  # so junction shapes do not eat short edges
+    "--offset.disable-normalization", "true",  # network coordinates = patrol graph metres
+    "--no-warnings", "true",
 )
+# fmt: on
 
 
 def vertex_node_id(v: int) -> str:

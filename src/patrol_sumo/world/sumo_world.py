@@ -164,9 +164,12 @@ class SumoWorld(World):
 
     def _draw_vertices(self, api: Any) -> None:
         g = self.layout.graph
+        size = min(2.0, 0.15 * min(g.length(u, v) for u, v in g.edges))  # visible, but not over the roads
         for v in g.vertices:
             x, y = g.position(v)
-            api.poi.add(f"vertex{v}", x, y, (255, 200, 0, 255), poiType=g.label(v), layer=10)
+            api.poi.add(
+                f"vertex{v}", x, y, (255, 200, 0, 255), poiType=g.label(v), layer=10, width=size, height=size
+            )
 
     def close(self) -> None:  # noqa: D102
         if self._conn is not None:
