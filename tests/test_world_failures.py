@@ -1,0 +1,54 @@
+"""SUMO trouble: teleports are counted and logged, lost vehicles come back, SUMO closes on errors."""
+
+from __future__ import annotations
+
+import logging
+
+import pytest
+
+from conftest import REPO
+from patrol_sumo.run import catalog, run_scenario
+from patrol_sumo.scenario import load_scenario
+from patrol_sumo.strategies import STRATEGIES, Decision, DecisionView, Strategy
+
+GRID = REPO / "scenarios" / "synthetic" / "grid"
+
+
+def test_patrol_teleports_are_counted_logged_and_survived(caplog: pytest.LogCaptureFixture) -> None:
+    # 16 robots that dwell 20 s at every vertex block the lanes; a 3 s teleport time makes SUMO teleport them
+    sc = load_scenario(
+        GRID,
+        catalog(),
+        {"team.size": 16, "scenario.duration": 400.0, "vehicle.dwell": 20.0, "sumo.time_to_teleport": 3.0},
+    )
+    with caplog.at_level(logging.WARNING, logger="patrol_sumo.world.sumo"):
+        result = run_scenario(sc)
+    s = result.summary
+    assert s["teleports"] >= 1 and s["patrol_teleports"] == s["teleports"]
+    warned = [r for r in caplog.records if "teleported" in r.getMessage()]
+    assert len(warned) == s["patrol_teleports"]
+    # every agent is still patrolling at the end: a teleported vehicle was put back before its stop
+    last_visit = result.visits.groupby("agent")["time"].max()
+    assert len(last_visit) == 16 and (last_visit > 300).all()
+
+
+@STRATEGIES.register("test-crash-after-5")
+class CrashingStrategy(Strategy):
+    """Raises on its sixth decision (a stand-in for a buggy plug-in)."""
+
+    calls = 0
+
+    def decide(self, view: DecisionView) -> Decision:
+        CrashingStrategy.calls += 1
+        if CrashingStrategy.calls > 5:
+            raise RuntimeError("plug-in bug")
+        return Decision(view.neighbours[0])
+
+
+def test_sumo_is_closed_when_a_run_fails() -> None:
+    sc = load_scenario(GRID, catalog(), {"strategy.name": "test-crash-after-5", "team.size": 1})
+    with pytest.raises(RuntimeError, match="plug-in bug"):
+        run_scenario(sc)
+    # libsumo holds one simulation per process: this works only if the failed run closed its SUMO
+    again = load_scenario(GRID, catalog(), {"scenario.duration": 100.0})
+    assert run_scenario(again).summary["visits"] > 4
