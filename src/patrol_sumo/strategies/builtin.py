@@ -1,3 +1,3 @@
 """Imports every built-in strategy so that each registers itself."""
 
-from patrol_sumo.strategies import conscientious, random_walk  # noqa: F401
+from patrol_sumo.strategies import conscientious, random_walk, sebs  # noqa: F401

@@ -1,0 +1,114 @@
+"""SEBS: State Exchange Bayesian Strategy (Portugal & Rocha 2013), MAGESim semantics (spec §2.1)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from patrol_sumo.strategies.base import (
+    STRATEGIES,
+    Decision,
+    DecisionView,
+    IdlenessEstimate,
+    Message,
+    Strategy,
+    StrategyContext,
+)
+
+Variant = Literal["magesim", "patrolling_sim"]
+
+
+@dataclass(frozen=True)
+class ArriveSebs:
+    """``ARRIVE_SEBS(v, next)``: the sender is at ``vertex`` and goes to ``next`` next.
+
+    Attributes:
+        vertex: The vertex the sender just reached.
+        next: The vertex it chose.
+    """
+
+    vertex: int
+    next: int
+
+
+@dataclass(frozen=True)
+class SebsParams:
+    """Parameters of SEBS.
+
+    Attributes:
+        g1: Posterior floor G1 (value at zero gain).
+        g2: Gain G2 at which the posterior saturates at 1.
+        variant: ``"magesim"`` (F applied for every intention count, first maximum wins, a received
+            visit counts from its send time) or ``"patrolling_sim"`` (F(0) = 1, random ties, a received
+            visit counts from its receipt).
+    """
+
+    g1: float = 0.1
+    g2: float = 100.0
+    variant: Variant = "magesim"
+
+
+def sebs_posterior(gain: float, g1: float = 0.1, g2: float = 100.0) -> float:
+    """The prior-like term ``P = G1^(1 - g/G2)``, saturating at 1 for ``g >= G2``."""
+    if gain >= g2:
+        return 1.0
+    return g1 * math.exp((gain / g2) * math.log(1.0 / g1))
+
+
+def intention_factor(count: int, team_size: int, variant: Variant = "magesim") -> float:
+    """``F(c) = 2^(R-c) / (2^R - 1)``; the patrolling_sim variant has ``F(0) = 1``."""
+    if count == 0 and variant == "patrolling_sim":
+        return 1.0
+    return float(2.0 ** (team_size - count) / (2.0**team_size - 1.0))
+
+
+@STRATEGIES.register("sebs")
+class SebsStrategy(Strategy):
+    """SEBS: score neighbours by idleness gain per believed edge time, discounted by intentions.
+
+    The discount counts the other agents that announced the neighbour as their next vertex; the
+    agent broadcasts ``ARRIVE_SEBS`` on every decision, dead ends included.
+    """
+
+    Params = SebsParams
+    summary = "State Exchange Bayesian Strategy: idleness gain per believed edge time, shared intentions"
+
+    def __init__(self, params: SebsParams, context: StrategyContext) -> None:
+        super().__init__(params, context)
+        self.intent = np.full(context.team_size, -1, dtype=int)  # last announced next vertex; -1 unknown
+
+    def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: D102
+        p = message.payload
+        if not isinstance(p, ArriveSebs):
+            return
+        # MAGESim writes 1 s on receipt to undo its one-tick latency: the visit happened at the send time
+        seen = message.sent_at if self.params.variant == "magesim" else message.delivered_at
+        if seen > idleness.last_visit[p.vertex]:
+            idleness.visit(p.vertex, seen)
+        self.intent[message.sender] = p.next
+
+    def scores(self, view: DecisionView) -> np.ndarray:
+        """``S_j = P(g_j) · F(c_j)`` for each neighbour j of the current vertex."""
+        idle = view.idleness.at(view.time)
+        others = np.delete(self.intent, self.context.agent)
+        out = np.empty(len(view.neighbours))
+        for k, j in enumerate(view.neighbours):
+            gain = idle[j] / view.weights[view.vertex, j]
+            count = int(np.count_nonzero(others == j))
+            out[k] = sebs_posterior(gain, self.params.g1, self.params.g2) * intention_factor(
+                count, self.context.team_size, self.params.variant
+            )
+        return out
+
+    def decide(self, view: DecisionView) -> Decision:  # noqa: D102
+        nbrs = view.neighbours
+        if len(nbrs) == 1:
+            target = nbrs[0]
+        elif self.params.variant == "magesim":
+            target = nbrs[int(np.argmax(self.scores(view)))]  # first maximum in neighbour order
+        else:
+            target = self.argmax_random_ties(nbrs, self.scores(view))
+        return Decision(target, [ArriveSebs(view.vertex, target)])

@@ -1,0 +1,81 @@
+"""SEBS against the spec's worked values (§2.1) and on SUMO."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from conftest import REPO
+from patrol_sumo.run import catalog, run_scenario
+from patrol_sumo.scenario import load_scenario
+from patrol_sumo.strategies import DecisionView, IdlenessEstimate, Message, StrategyContext
+from patrol_sumo.strategies.sebs import ArriveSebs, SebsParams, SebsStrategy, intention_factor, sebs_posterior
+
+
+def test_posterior_reference_values() -> None:
+    assert sebs_posterior(0) == pytest.approx(0.1)
+    assert sebs_posterior(50) == pytest.approx(0.3162, abs=1e-4)
+    assert sebs_posterior(100) == 1.0 and sebs_posterior(250) == 1.0
+
+
+def test_intention_factors_for_four_agents() -> None:
+    assert [intention_factor(c, 4) for c in (0, 1, 2)] == pytest.approx([1.0667, 0.5333, 0.2667], abs=1e-4)
+    ps = [intention_factor(c, 4, "patrolling_sim") for c in (0, 1, 2)]
+    assert ps == pytest.approx([1.0, 0.5333, 0.2667], abs=1e-4)
+
+
+def star_view(idle: list[float], weights: list[float], t: float = 100.0) -> DecisionView:
+    # vertex 0 in the middle, neighbours 1..k
+    k = len(idle)
+    w = np.zeros((k + 1, k + 1))
+    w[0, 1:] = weights
+    est = IdlenessEstimate(k + 1)
+    for j, value in enumerate(idle, start=1):
+        est.set(j, value, t)
+    return DecisionView(t, 0, 0, tuple(range(1, k + 1)), est, w)
+
+
+def make(variant: str = "magesim", agent: int = 0, team: int = 4) -> SebsStrategy:
+    nbrs = ((1, 2, 3),) + ((0,),) * 3
+    ctx = StrategyContext(agent, team, nbrs, np.zeros((4, 2)), np.random.default_rng(0))
+    return SebsStrategy(SebsParams(variant=variant), ctx)  # type: ignore[arg-type]
+
+
+def test_decision_uses_gain_per_believed_edge_time_and_intentions() -> None:
+    s = make()
+    # gains 30/6 = 5, 60/6 = 10, 60/3 = 20 -> the short edge to vertex 3 wins
+    d = s.decide(star_view([30, 60, 60], [6, 6, 3]))
+    assert d.target == 3 and d.messages == [ArriveSebs(0, 3)]
+    # two other agents announced vertex 3: F(2) = 0.2667 against F(0) = 1.0667 -> vertex 2 wins
+    est = IdlenessEstimate(4)
+    s.receive(Message(1, 90.0, ArriveSebs(3, 3), delivered_at=91.0), est)
+    s.receive(Message(2, 90.0, ArriveSebs(3, 3), delivered_at=91.0), est)
+    assert s.decide(star_view([30, 60, 60], [6, 6, 3])).target == 2
+
+
+def test_receipt_resets_idleness_latency_corrected() -> None:
+    est = IdlenessEstimate(4)
+    make("magesim").receive(Message(1, 10.0, ArriveSebs(2, 0), delivered_at=11.0), est)
+    assert est.at(11.0)[2] == pytest.approx(1.0)  # MAGESim writes 1 after its one-tick latency
+    est2 = IdlenessEstimate(4)
+    make("patrolling_sim").receive(Message(1, 10.0, ArriveSebs(2, 0), delivered_at=11.0), est2)
+    assert est2.at(11.0)[2] == pytest.approx(0.0)
+
+
+def test_ties_first_in_magesim_random_in_patrolling_sim() -> None:
+    # all neighbours saturated (gain >= 100): equal scores
+    view = star_view([900, 900, 900], [1, 1, 1])
+    assert {make("magesim").decide(view).target for _ in range(5)} == {1}
+    s = make("patrolling_sim")
+    assert len({s.decide(star_view([900, 900, 900], [1, 1, 1])).target for _ in range(40)}) == 3
+
+
+def test_sebs_beats_random_on_the_grid() -> None:
+    grid = REPO / "scenarios" / "synthetic" / "grid"
+
+    def mean_idleness(strategy: str, seed: int) -> float:
+        sc = load_scenario(grid, catalog(), {"strategy.name": strategy, "scenario.seed": seed})
+        return float(run_scenario(sc).summary["mean_idleness"])
+
+    for seed in (1, 2, 3):
+        assert mean_idleness("sebs", seed) < mean_idleness("random", seed)
