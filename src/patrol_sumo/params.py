@@ -48,6 +48,10 @@ def describe_type(hint: Any) -> str:
         return "one of " + ", ".join(repr(a) for a in typing.get_args(hint))
     if typing.get_origin(hint) is tuple:
         return f"a list of {describe_type(typing.get_args(hint)[0])}"
+    if typing.get_origin(hint) in (typing.Union, types.UnionType):
+        # TOML has no null: an optional parameter is one you may leave out
+        kinds = [describe_type(a) for a in typing.get_args(hint) if a is not type(None)]
+        return " or ".join(kinds) + (", optional" if type(None) in typing.get_args(hint) else "")
     return {float: "a number", int: "an integer", bool: "true or false", str: "a string"}.get(hint, str(hint))
 
 

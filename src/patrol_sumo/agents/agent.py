@@ -59,6 +59,7 @@ class Agent:
         """
         self._read_inbox(t)
         self.vertex = vertex
+        self.strategy.arrived(self.idleness, vertex, t)
         self.idleness.visit(vertex, t)
         if from_vertex != vertex:
             edge = (from_vertex, vertex)

@@ -156,7 +156,8 @@ def _catalogue(registry: Any) -> int:
     for name, cls in registry:
         print(f"{name:<12} {cls.summary}")
         for pname, ptype, default, doc in describe_params(cls.Params):
-            print(f"    {pname} ({ptype}, default {json.dumps(default)}): {doc}")
+            shown = "unset" if default is None else json.dumps(default)
+            print(f"    {pname} ({ptype}, default {shown}): {doc}")
     return 0
 
 

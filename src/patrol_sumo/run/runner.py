@@ -131,7 +131,16 @@ def run_scenario(
         log_file=sumo_log,
     )
 
-    bus = CommsBus(n, latency=scenario.comms.latency)
+    world = SumoWorld(layout, scenario.vehicle, options)
+    comms = scenario.comms
+    bus = CommsBus(
+        n,
+        latency=comms.latency,
+        range_m=comms.range,
+        loss=comms.loss,
+        rng=seeds.comms(),
+        positions=world.agent_positions,
+    )
     neighbours = tuple(graph.neighbours(v) for v in graph.vertices)
     nominal = graph.nominal_matrix()
     strategy_cls, belief_cls = STRATEGIES.get(scenario.strategy.name), BELIEFS.get(scenario.belief.name)
@@ -153,7 +162,7 @@ def run_scenario(
         graph.n,
         T,
     )
-    with SumoWorld(layout, scenario.vehicle, options) as world:
+    with world:
         world.start(starts)
         for agent, v in zip(agents, starts, strict=True):
             monitor.visit(v, 0.0, agent.index)
@@ -205,6 +214,9 @@ def run_scenario(
         "trips": int(len(trips)),
         "mean_trip_time": float(trips.mean()) if len(trips) else None,
         "messages_sent": bus.sent,
+        "messages_lost": bus.lost,
+        "messages_out_of_range": bus.out_of_range,
+        "messages_delivered": bus.delivered,
         "teleports": stats.teleports,
         "patrol_teleports": stats.patrol_teleports,
         "collisions": stats.collisions,

@@ -19,7 +19,7 @@ class RunSeeds:
 
     def _child(self, index: int) -> np.random.SeedSequence:
         # Fixed child positions keep each stream stable when another stream's use changes.
-        return np.random.SeedSequence(self.seed).spawn(4)[index]
+        return np.random.SeedSequence(self.seed).spawn(5)[index]
 
     def starts(self) -> np.random.Generator:
         """Generator for drawing start vertices."""
@@ -36,6 +36,10 @@ class RunSeeds:
     def beliefs(self, n: int) -> list[np.random.Generator]:
         """One generator per agent's belief."""
         return [np.random.default_rng(s) for s in self._child(3).spawn(n)]
+
+    def comms(self) -> np.random.Generator:
+        """Generator for message loss."""
+        return np.random.default_rng(self._child(4))
 
 
 def draw_starts(rng: np.random.Generator, n_vertices: int, team_size: int) -> tuple[int, ...]:

@@ -8,6 +8,7 @@ graph is loaded to check start vertices and connectivity. Paths are relative to 
 from __future__ import annotations
 
 import logging
+import math
 import tomllib
 from collections.abc import Callable, Mapping
 from pathlib import Path
@@ -211,8 +212,14 @@ def load_scenario(folder: Path, catalog: Catalog, overrides: Mapping[str, Any] |
     belief = _component(c, c.table(doc, "belief"), "belief", catalog, default="lazy")
 
     cm = c.table(doc, "comms")
-    c.unknown(cm, "comms", {"latency"})
-    comms = CommsSettings(latency=c.number(cm, "comms", "latency", 0.0, minimum=0.0))
+    c.unknown(cm, "comms", {"latency", "range", "loss"})
+    comm_range = c.number(cm, "comms", "range", math.inf, minimum=0.0)
+    loss = c.get(cm, "comms", "loss", (int, float), 0.0, "a probability in [0, 1]", lambda v: 0 <= v <= 1)
+    comms = CommsSettings(
+        latency=c.number(cm, "comms", "latency", 0.0, minimum=0.0),
+        range=None if math.isinf(comm_range) else comm_range,
+        loss=float(loss),
+    )
 
     out = c.table(doc, "output")
     c.unknown(out, "output", {"dir", "idleness_interval", "plot"})

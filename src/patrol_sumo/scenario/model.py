@@ -62,9 +62,14 @@ class CommsSettings:
 
     Attributes:
         latency: Message delivery delay (s).
+        range: Largest sender-receiver distance (m, straight line between the vehicles at the send
+            time) at which a message arrives; ``None`` (the TOML default, or ``inf``) is unlimited.
+        loss: Probability that a broadcast is lost for every receiver (one seeded draw per broadcast).
     """
 
     latency: float = 0.0
+    range: float | None = None
+    loss: float = 0.0
 
 
 @dataclass(frozen=True)

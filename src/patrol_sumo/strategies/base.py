@@ -91,7 +91,9 @@ class DecisionView:
         previous: The vertex it came from (equal to ``vertex`` at the start).
         neighbours: Out-neighbours of ``vertex``, ascending.
         idleness: The agent's idleness estimates (strategies may update them).
-        weights: Believed travel times, ``n × n``, 0 where there is no edge (read-only).
+        weights: Believed travel times, ``n × n``, 0 where there is no edge. Read-only; a belief
+            hands out a new array whenever its values change, so strategies may cache what they
+            derive from it (shortest paths, tensors) keyed on the array's identity.
     """
 
     time: float
@@ -136,6 +138,9 @@ class Strategy(ABC):
 
     def begin(self, idleness: IdlenessEstimate, vertex: int) -> None:  # noqa: B027 (optional hook)
         """Called once at time 0 with the start vertex, before the first decision."""
+
+    def arrived(self, idleness: IdlenessEstimate, vertex: int, t: float) -> None:  # noqa: B027 (optional hook)
+        """Called on every own arrival at ``vertex``, before its idleness estimate is reset."""
 
     @abstractmethod
     def decide(self, view: DecisionView) -> Decision:

@@ -112,3 +112,54 @@ class SebsStrategy(Strategy):
         else:
             target = self.argmax_random_ties(nbrs, self.scores(view))
         return Decision(target, [ArriveSebs(view.vertex, target)])
+
+
+#: patrolling_sim's G2 for GBS on the grid map, by team size, in pixel-cost units.
+GBS_G2_GRID = {1: 20.54, 2: 17.70, 4: 11.15, 6: 10.71, 8: 10.29, 12: 9.13}
+
+
+def gbs_table_g2(team_size: int, cost_unit: float) -> float:
+    """G2 from the grid table for the largest listed team size not above ``team_size``, in our units.
+
+    patrolling_sim divides idleness by the edge cost in pixels, we by the travel time in seconds;
+    at 1 m/s that is a factor of ``1 / cost_unit`` (metres per pixel).
+    """
+    listed = max((r for r in GBS_G2_GRID if r <= team_size), default=1)
+    return GBS_G2_GRID[listed] / cost_unit
+
+
+@dataclass(frozen=True)
+class GbsParams:
+    """Parameters of GBS.
+
+    Attributes:
+        g1: Posterior floor G1.
+        g2: Saturation gain G2; unset takes patrolling_sim's grid table for the team size.
+        cost_unit: Metres per edge-cost unit of the G2 table (0.075: the grid map's resolution).
+    """
+
+    g1: float = 0.1
+    g2: float | None = None
+    cost_unit: float = 0.075
+
+
+@STRATEGIES.register("gbs")
+class GbsStrategy(Strategy):
+    """GBS: SEBS's posterior on own idleness per believed edge time, without messages or intentions."""
+
+    Params = GbsParams
+    summary = "Greedy Bayesian Strategy: SEBS posterior on own visits only, no communication, random ties"
+
+    def __init__(self, params: GbsParams, context: StrategyContext) -> None:
+        super().__init__(params, context)
+        self.g2 = params.g2 if params.g2 is not None else gbs_table_g2(context.team_size, params.cost_unit)
+
+    def decide(self, view: DecisionView) -> Decision:  # noqa: D102
+        idle = view.idleness.at(view.time)
+        scores = np.array(
+            [
+                sebs_posterior(idle[j] / view.weights[view.vertex, j], self.params.g1, self.g2)
+                for j in view.neighbours
+            ]
+        )
+        return Decision(self.argmax_random_ties(view.neighbours, scores))

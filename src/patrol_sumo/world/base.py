@@ -8,6 +8,9 @@ from dataclasses import dataclass
 from types import TracebackType
 from typing import Self
 
+import numpy as np
+from numpy.typing import NDArray
+
 
 @dataclass(frozen=True)
 class Arrival:
@@ -75,6 +78,10 @@ class World(ABC):
         Returns:
             The arrivals of the last step, ordered by agent index (empty if ``until`` was reached).
         """
+
+    @abstractmethod
+    def agent_positions(self) -> NDArray[np.float64]:
+        """Where every agent is now, ``(n_agents, 2)`` in metres (its vertex if it is not driving)."""
 
     @property
     @abstractmethod

@@ -13,7 +13,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import traci.constants as tc
+from numpy.typing import NDArray
 
 from patrol_sumo.errors import SimulationError
 from patrol_sumo.sumo_env import sumo_binary
@@ -99,6 +101,7 @@ class SumoWorld(World):
         self._by_id: dict[str, int] = {}
         self._stats = WorldStats()
         self._time = 0.0
+        self._positions: tuple[float, NDArray[np.float64]] | None = None  # (time, positions) cache
 
     # --- lifecycle -----------------------------------------------------------------------
     def command(self) -> list[str]:
@@ -294,6 +297,21 @@ class SumoWorld(World):
                 duration=self.vehicle.dwell,
                 flags=1 if self.layout.parking else 0,
             )
+
+    def agent_positions(self) -> NDArray[np.float64]:  # noqa: D102
+        # queried only when a finite comms range needs it, at most once per step
+        if self._positions is not None and self._positions[0] == self._time:
+            return self._positions[1]
+        api = self._api
+        live = set(api.vehicle.getIDList())
+        graph = self.layout.graph
+        pos = np.empty((len(self._vehicles), 2))
+        for i, veh in enumerate(self._vehicles):
+            # not yet inserted, or waiting to be put back: it stands at its last vertex
+            pos[i] = api.vehicle.getPosition(veh.vid) if veh.vid in live else graph.position(veh.at)
+        pos.setflags(write=False)
+        self._positions = (self._time, pos)
+        return pos
 
     @property
     def time(self) -> float:  # noqa: D102

@@ -1,0 +1,117 @@
+"""ER: Expected Reactive (Yan & Zhang 2016), as MAGESim implements it (spec §2.2)."""
+
+from __future__ import annotations
+
+import bisect
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from patrol_sumo.strategies.base import (
+    STRATEGIES,
+    Decision,
+    DecisionView,
+    IdlenessEstimate,
+    Message,
+    Strategy,
+    StrategyContext,
+)
+from patrol_sumo.strategies.messages import TargetBook
+
+
+@dataclass(frozen=True)
+class Visited:
+    """``VISITED(x)``: receivers reset their idleness of ``vertex``.
+
+    Attributes:
+        vertex: The sender's new target (code-faithful) or the vertex it just reached.
+    """
+
+    vertex: int
+
+
+@dataclass(frozen=True)
+class Eta:
+    """``ETA(x, τ)``: the sender expects to reach ``vertex`` at ``time``.
+
+    Attributes:
+        vertex: The sender's target.
+        time: Its announced arrival time (s).
+    """
+
+    vertex: int
+    time: float
+
+
+@dataclass(frozen=True)
+class ErParams:
+    """Parameters of ER.
+
+    Attributes:
+        er_reset_on_commit: ``VISITED`` names the vertex the sender commits to, so receivers treat it
+            as visited at commitment (MAGESim); false sends the vertex the sender just reached.
+        er_abs_utility: Utility ``|t_next - t_exp| / d`` (MAGESim); false uses the signed
+            ``(t_next - t_exp) / d``, the expected idleness at my arrival per second of travel.
+    """
+
+    er_reset_on_commit: bool = True
+    er_abs_utility: bool = True
+
+
+def er_utility(t: float, d: float, expected: float, absolute: bool = True) -> float:
+    """``U = |t + d - t_exp| / d`` (or the signed version)."""
+    gap = t + d - expected
+    return (abs(gap) if absolute else gap) / d
+
+
+@STRATEGIES.register("er")
+class ExpectedReactiveStrategy(Strategy):
+    """Go where the expected idleness at arrival is largest per second of travel.
+
+    The expected last visit of a neighbour is the earliest arrival another agent announced for it
+    (``ETA``), else the believed last visit. Every decision broadcasts ``VISITED`` then ``ETA``.
+    """
+
+    Params = ErParams
+    summary = "Expected Reactive: expected idleness at arrival from announced arrival times (ETA)"
+
+    def __init__(self, params: ErParams, context: StrategyContext) -> None:
+        super().__init__(params, context)
+        # announced future arrival times of other agents, per vertex; sorted, equal times merged
+        self.queue: list[list[float]] = [[] for _ in range(context.n)]
+        self.intent = TargetBook(context.team_size, context.agent)  # recorded, unused by decisions
+
+    def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: D102
+        p = message.payload
+        if isinstance(p, Visited):
+            # written without SEBS's latency correction: the vertex counts as visited on receipt
+            if message.delivered_at > idleness.last_visit[p.vertex]:
+                idleness.visit(p.vertex, message.delivered_at)
+        elif isinstance(p, Eta):
+            q = self.queue[p.vertex]
+            i = bisect.bisect_left(q, p.time)
+            if i == len(q) or q[i] != p.time:
+                q.insert(i, p.time)
+            self.intent.announce(message.sender, p.vertex)
+
+    def utilities(self, view: DecisionView) -> np.ndarray:
+        """``U_j`` for each neighbour (after pruning announcements older than now)."""
+        t = view.time
+        for q in self.queue:
+            if q and q[0] < t:
+                del q[: bisect.bisect_left(q, t)]
+        out = np.empty(len(view.neighbours))
+        for k, j in enumerate(view.neighbours):
+            d = float(view.weights[view.vertex, j])
+            q = self.queue[j]
+            expected = q[0] if q else float(view.idleness.last_visit[j])
+            out[k] = er_utility(t, d, expected, self.params.er_abs_utility)
+        return out
+
+    def decide(self, view: DecisionView) -> Decision:  # noqa: D102
+        nbrs = view.neighbours
+        target = nbrs[0] if len(nbrs) == 1 else nbrs[int(np.argmax(self.utilities(view)))]
+        reset = target if self.params.er_reset_on_commit else view.vertex
+        eta = view.time + math.ceil(view.weights[view.vertex, target] - 1e-9)
+        return Decision(target, [Visited(reset), Eta(target, eta)])

@@ -1,0 +1,72 @@
+"""Message payloads that several strategies share."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from patrol_sumo.strategies.base import IdlenessEstimate, Message
+
+
+@dataclass(frozen=True, eq=False)
+class IdleTable:
+    """``IDLE_TABLE(Î)``: the sender's whole idleness table at the send time (a read-only copy).
+
+    Attributes:
+        idleness: ``Î`` of every vertex, in seconds, at the message's ``sent_at``.
+    """
+
+    idleness: NDArray[np.float64]
+
+    @classmethod
+    def of(cls, estimate: IdlenessEstimate, t: float) -> IdleTable:
+        """A snapshot of ``estimate`` at time ``t``."""
+        values = estimate.at(t)
+        values.setflags(write=False)
+        return cls(values)
+
+
+@dataclass(frozen=True)
+class GoingTo:
+    """``GOING_TO(x)``: the sender's next target.
+
+    Attributes:
+        target: The vertex the sender heads for.
+    """
+
+    target: int
+
+
+def pool_idleness(estimate: IdlenessEstimate, message: Message) -> None:
+    """Pool a received table into ``estimate`` by elementwise minimum.
+
+    The sender's values are aged by the delivery delay, i.e. the minimum is taken on last-visit
+    times (``max``), so latency never makes a vertex look fresher than it is.
+    """
+    table: IdleTable = message.payload
+    np.maximum(estimate.last_visit, message.sent_at - table.idleness, out=estimate.last_visit)
+
+
+class TargetBook:
+    """The last announced target of every other agent (-1 = none yet).
+
+    Args:
+        team_size: Number of agents.
+        me: This agent's index (never recorded).
+    """
+
+    def __init__(self, team_size: int, me: int) -> None:
+        self.me = me
+        self.targets = np.full(team_size, -1, dtype=int)
+
+    def announce(self, sender: int, target: int) -> None:
+        """Record that ``sender`` heads for ``target``."""
+        if sender != self.me:
+            self.targets[sender] = target
+
+    def count(self, n: int) -> NDArray[np.int64]:
+        """How many other agents target each of the ``n`` vertices."""
+        known = self.targets[self.targets >= 0]
+        return np.bincount(known, minlength=n)

@@ -1,0 +1,71 @@
+"""MNS and SUNS: neural priority networks with MNS-style coordination (spec §2.3)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from patrol_sumo.strategies.base import STRATEGIES, DecisionView, StrategyContext
+from patrol_sumo.strategies.pooled import PooledTableStrategy
+
+
+@STRATEGIES.register("mns")
+class MinimalNetworkStrategy(PooledTableStrategy):
+    """MNS: a three-neuron network scores every vertex from normalised idleness and distance.
+
+    Distances are shortest paths on the belief matrix; tables are pooled by minimum and other
+    agents' targets are avoided.
+    """
+
+    summary = "Minimal Network Strategy: 3-neuron net on (idleness, distance), pooled tables, avoids targets"
+
+    def __init__(self, params: Any, context: StrategyContext) -> None:
+        super().__init__(params, context)
+        import torch  # only neural strategies pay for importing torch
+
+        from patrol_sumo.strategies.networks import DTYPE, MinimalNetwork
+
+        self._torch, self._dtype = torch, DTYPE
+        self.network = MinimalNetwork().eval()
+
+    def priorities(self, view: DecisionView) -> NDArray[np.float64]:  # noqa: D102
+        torch = self._torch
+        with torch.no_grad():
+            x = torch.from_numpy(self.features(view))
+            return np.asarray(self.network(x).numpy(), dtype=float)
+
+
+@STRATEGIES.register("suns")
+class SunsStrategy(PooledTableStrategy):
+    """SUNS: the larger graph network; nodes also hear their in-neighbours over the edge weights.
+
+    Edge weights are the belief matrix divided by its mean non-zero entry.
+    """
+
+    summary = "SUNS graph network on (idleness, distance) and normalised edge times, MNS coordination"
+
+    def __init__(self, params: Any, context: StrategyContext) -> None:
+        super().__init__(params, context)
+        import torch
+
+        from patrol_sumo.strategies.networks import DTYPE, SunsNetwork
+
+        self._torch, self._dtype = torch, DTYPE
+        self.network = SunsNetwork().eval()
+        self._adjacency_of: tuple[NDArray[np.float64], Any] | None = None
+
+    def adjacency(self, weights: NDArray[np.float64]) -> Any:
+        """``A = Ŵ / mean non-zero Ŵ`` as a tensor, rebuilt only when the belief matrix changes."""
+        if self._adjacency_of is None or self._adjacency_of[0] is not weights:
+            nonzero = weights[weights > 0]
+            scale = float(nonzero.mean()) if nonzero.size else 1.0
+            self._adjacency_of = (weights, self._torch.from_numpy(weights / scale))
+        return self._adjacency_of[1]
+
+    def priorities(self, view: DecisionView) -> NDArray[np.float64]:  # noqa: D102
+        torch = self._torch
+        with torch.no_grad():
+            x = torch.from_numpy(self.features(view))
+            return np.asarray(self.network(x, self.adjacency(view.weights)).numpy(), dtype=float)
