@@ -18,7 +18,7 @@ def _net_cache(tmp_path_factory: pytest.TempPathFactory) -> None:
     os.environ["PATROL_SUMO_CACHE"] = str(tmp_path_factory.mktemp("net-cache"))
 
 
-@pytest.fixture
+@pytest.fixture(scope="session")
 def shared_maps() -> Path:
     maps = SHARED / "maps"
     if not (maps / "grid.graph").exists():

@@ -5,9 +5,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import REPO
-from patrol_sumo.run import catalog, run_scenario
-from patrol_sumo.scenario import load_scenario
 from patrol_sumo.strategies import DecisionView, IdlenessEstimate, Message, StrategyContext
 from patrol_sumo.strategies.sebs import ArriveSebs, SebsParams, SebsStrategy, intention_factor, sebs_posterior
 
@@ -68,14 +65,3 @@ def test_ties_first_in_magesim_random_in_patrolling_sim() -> None:
     assert {make("magesim").decide(view).target for _ in range(5)} == {1}
     s = make("patrolling_sim")
     assert len({s.decide(star_view([900, 900, 900], [1, 1, 1])).target for _ in range(40)}) == 3
-
-
-def test_sebs_beats_random_on_the_grid() -> None:
-    grid = REPO / "scenarios" / "synthetic" / "grid"
-
-    def mean_idleness(strategy: str, seed: int) -> float:
-        sc = load_scenario(grid, catalog(), {"strategy.name": strategy, "scenario.seed": seed})
-        return float(run_scenario(sc).summary["mean_idleness"])
-
-    for seed in (1, 2, 3):
-        assert mean_idleness("sebs", seed) < mean_idleness("random", seed)

@@ -20,8 +20,9 @@ class CommsBus:
     """Broadcast with a latency, a range and a loss probability.
 
     A message broadcast at ``t`` reaches every other agent within ``range_m`` metres of the sender
-    (vehicle positions at the send time) at ``t + latency``. With probability ``loss`` a broadcast
-    is lost for all receivers together: one draw per broadcast from ``rng``. An agent reads its
+    (vehicle positions at the send time) at ``t + latency``; range 0 means nobody hears anybody.
+    With probability ``loss`` a broadcast is lost for all receivers together: one draw per
+    broadcast from ``rng``. An agent reads its
     inbox when it next decides, in send order (senders in ascending id within a time).
 
     Args:
@@ -84,6 +85,8 @@ class CommsBus:
         if self.range_m is None or self._positions is None:
             return None
         pos = self._positions()
+        if self.range_m == 0:  # range 0: nobody hears anybody, even a vehicle on the same spot
+            return np.zeros(len(pos), dtype=bool)
         dist = np.hypot(*(pos - pos[sender]).T)
         return np.asarray(dist <= self.range_m)
 

@@ -68,8 +68,8 @@ class SunsNetwork(nn.Module):
         self.edge_out = _linear(w["edge_out"])
         self.combine = _linear(w["combine"])
 
-    def forward(self, features: torch.Tensor, adjacency: torch.Tensor) -> torch.Tensor:
-        """Priorities ``y`` (shape ``(n,)``).
+    def branches(self, features: torch.Tensor, adjacency: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """The self term ``s`` and the aggregated incoming messages ``n`` of every vertex.
 
         Args:
             features: ``(n, 2)`` node features ``(ι, δ)``.
@@ -83,6 +83,10 @@ class SunsNetwork(nn.Module):
         e = leaky(self.edge_out(leaky(self.edge_hidden(pair), a)), a).squeeze(-1)
         # n_v = Σ_q B_vq e_qv, B the 0/1 pattern of A
         pattern = (adjacency != 0).to(DTYPE)
-        incoming = (pattern.T * e).sum(dim=0)
-        out: torch.Tensor = leaky(self.combine(torch.stack([s, incoming], dim=-1)), a).squeeze(-1)
+        return s, (pattern.T * e).sum(dim=0)
+
+    def forward(self, features: torch.Tensor, adjacency: torch.Tensor) -> torch.Tensor:
+        """Priorities ``y`` (shape ``(n,)``); arguments as in :meth:`branches`."""
+        s, incoming = self.branches(features, adjacency)
+        out: torch.Tensor = leaky(self.combine(torch.stack([s, incoming], dim=-1)), self.slope).squeeze(-1)
         return out

@@ -1,0 +1,36 @@
+"""Hand-built graphs and decision views for strategy unit tests (no SUMO)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from patrol_sumo.strategies import DecisionView, IdlenessEstimate, Strategy, StrategyContext
+
+
+def weights_of(n: int, edges: dict[tuple[int, int], float]) -> np.ndarray:
+    """A symmetric weight matrix from undirected edges."""
+    w = np.zeros((n, n))
+    for (u, v), x in edges.items():
+        w[u, v] = w[v, u] = x
+    w.setflags(write=False)
+    return w
+
+
+def neighbours_of(w: np.ndarray) -> tuple[tuple[int, ...], ...]:
+    return tuple(tuple(int(v) for v in np.flatnonzero(row > 0)) for row in w)
+
+
+def build(cls: type[Strategy], w: np.ndarray, params: Any = None, agent: int = 0, team: int = 4) -> Strategy:
+    ctx = StrategyContext(agent, team, neighbours_of(w), np.zeros((len(w), 2)), np.random.default_rng(0))
+    return cls(params if params is not None else cls.Params(), ctx)
+
+
+def view(w: np.ndarray, at: int, idle: dict[int, float], t: float = 100.0) -> DecisionView:
+    """Agent at ``at`` at time ``t`` with the given idleness (others 0)."""
+    est = IdlenessEstimate(len(w))
+    est.last_visit[:] = t
+    for v, value in idle.items():
+        est.set(v, value, t)
+    return DecisionView(t, at, at, neighbours_of(w)[at], est, w)

@@ -1,0 +1,111 @@
+"""The comms bus: latency, range (vehicle positions at send time) and seeded loss."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import write_scenario
+from patrol_sumo.agents import CommsBus
+from patrol_sumo.errors import InputError
+from patrol_sumo.run import catalog
+from patrol_sumo.run.runner import build_layout
+from patrol_sumo.scenario import load_scenario
+from patrol_sumo.world.sumo_world import SumoOptions, SumoWorld
+from test_sumo_runs import GRID
+
+LINE = np.array([[0.0, 0.0], [3.0, 4.0], [30.0, 0.0]])  # 5 m and 30 m from agent 0
+
+
+def inbox_sizes(bus: CommsBus, t: float = 0.0) -> list[int]:
+    return [len(bus.receive(i, t)) for i in range(3)]
+
+
+def test_range_uses_distance_at_send_time() -> None:
+    where = LINE.copy()
+    bus = CommsBus(3, range_m=5.0, positions=lambda: where)
+    bus.broadcast(0, 0.0, "hello")
+    assert inbox_sizes(bus) == [0, 1, 0] and bus.out_of_range == 1
+    where[2] = [0.0, 5.0]  # agent 2 drives closer before the next broadcast
+    bus.broadcast(0, 1.0, "again")
+    assert inbox_sizes(bus, 1.0) == [0, 1, 1]
+
+
+def test_range_zero_reaches_nobody_and_unlimited_everybody() -> None:
+    same_spot = np.zeros((3, 2))
+    deaf = CommsBus(3, range_m=0.0, positions=lambda: same_spot)
+    deaf.broadcast(1, 0.0, "x")
+    assert inbox_sizes(deaf) == [0, 0, 0]
+    loud = CommsBus(3, range_m=None)
+    loud.broadcast(1, 0.0, "x")
+    assert inbox_sizes(loud) == [1, 0, 1]
+
+
+def test_latency_delays_delivery() -> None:
+    bus = CommsBus(2, latency=2.0)
+    bus.broadcast(0, 10.0, "x")
+    assert bus.receive(1, 11.0) == []
+    (msg,) = bus.receive(1, 12.0)
+    assert msg.sent_at == 10.0 and msg.delivered_at == 12.0
+
+
+def test_loss_is_one_seeded_draw_per_broadcast() -> None:
+    def run(seed: int) -> list[list[int]]:
+        bus = CommsBus(3, loss=0.5, rng=np.random.default_rng(seed))
+        out = []
+        for k in range(1000):
+            bus.broadcast(0, float(k), k)
+            out.append(inbox_sizes(bus, float(k)))
+        assert bus.lost + sum(1 for o in out if o == [0, 1, 1]) == 1000
+        return out
+
+    a = run(7)
+    assert all(o in ([0, 0, 0], [0, 1, 1]) for o in a)  # all receivers together, or none
+    assert 400 < sum(o == [0, 0, 0] for o in a) < 600
+    assert run(7) == a and run(8) != a
+    everything_lost = CommsBus(3, loss=1.0, rng=np.random.default_rng(0))
+    everything_lost.broadcast(0, 0.0, "x")
+    assert inbox_sizes(everything_lost) == [0, 0, 0] and everything_lost.lost == 1
+
+
+def test_bus_rejects_bad_settings() -> None:
+    with pytest.raises(ValueError, match="loss"):
+        CommsBus(2, loss=1.5, rng=np.random.default_rng(0))
+    with pytest.raises(ValueError, match="positions"):
+        CommsBus(2, range_m=10.0)
+
+
+def test_sumo_world_reports_vehicle_positions() -> None:
+    sc = load_scenario(GRID, catalog(), {"team.size": 2})
+    layout = build_layout(sc)
+    g = layout.graph
+    with SumoWorld(layout, sc.vehicle, SumoOptions()) as world:
+        world.start([0, 12])
+        assert world.agent_positions() == pytest.approx(np.array([g.position(0), g.position(12)]))
+        world.dispatch(0, 1)
+        world.dispatch(1, 13)
+        world.advance(until=3.0)
+        p = world.agent_positions()
+        # mid-trip: between the two vertices (within the lane offset)
+        assert g.position(1)[1] - 1 < p[0, 1] < g.position(0)[1] - 1 and abs(p[0, 0] - g.position(0)[0]) < 1
+        world.advance(until=100.0)
+        p = world.agent_positions()
+        for agent, v in ((0, 1), (1, 13)):
+            assert np.hypot(*(p[agent] - g.position(v))) < 1.5  # at the stop, just before the vertex
+
+
+def test_scenario_comms_settings_are_validated(tmp_path: Path) -> None:
+    body = (
+        (GRID / "scenario.toml").read_text().replace("latency = 0.0", "latency = 0.0\nrange = -3\nloss = 1.5")
+    )
+    folder = write_scenario(tmp_path / "bad", body)
+    with pytest.raises(InputError) as err:
+        load_scenario(folder, catalog())
+    text = str(err.value)
+    assert "comms.range" in text and "a number >= 0" in text
+    assert "comms.loss" in text and "probability" in text
+    ok = write_scenario(tmp_path / "ok", body.replace("range = -3", "range = inf").replace("1.5", "0.25"))
+    sc = load_scenario(ok, catalog())
+    assert sc.comms.range is None and sc.comms.loss == 0.25

@@ -1,0 +1,257 @@
+"""Strategies against the spec's worked values (§2.2-§2.8), without SUMO."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+from patrol_sumo.strategies import STRATEGIES, IdlenessEstimate, Message
+from patrol_sumo.strategies.cbls import CblsStrategy, normalised_entropy
+from patrol_sumo.strategies.dta import DtaGreedyParams, DtaGreedyStrategy, dta_utility
+from patrol_sumo.strategies.er import ErParams, Eta, ExpectedReactiveStrategy, Visited, er_utility
+from patrol_sumo.strategies.greedy import GreedyRatioStrategy
+from patrol_sumo.strategies.heuristic import HeuristicPathfinderStrategy, hcr_scores, hpcc_edge_costs
+from patrol_sumo.strategies.messages import GoingTo, IdleTable
+from patrol_sumo.strategies.networks import DTYPE, MinimalNetwork, SunsNetwork
+from patrol_sumo.strategies.neural import MinimalNetworkStrategy
+from patrol_sumo.strategies.pooled import normalised_features
+from patrol_sumo.strategies.sebs import ArriveSebs, GbsParams, GbsStrategy, gbs_table_g2
+from strategy_views import build, view, weights_of
+
+STAR = weights_of(4, {(0, 1): 6.0, (0, 2): 6.0, (0, 3): 6.0})
+
+
+# --- ER (§2.2) -----------------------------------------------------------------------------------
+def test_er_utilities_of_the_worked_example() -> None:
+    # t = 100, Î = 30, d = 6
+    assert er_utility(100, 6, 100 - 30) == pytest.approx(6.0)
+    assert er_utility(100, 6, 103) == pytest.approx(0.5)
+    assert er_utility(100, 6, 110) == pytest.approx(0.667, abs=1e-3)
+    assert er_utility(100, 6, 110, absolute=False) == pytest.approx(-0.667, abs=1e-3)
+
+
+def test_er_uses_the_earliest_current_announcement_and_prunes_old_ones() -> None:
+    er = build(ExpectedReactiveStrategy, STAR)
+    est = IdlenessEstimate(4)
+    for tau, j in ((103.0, 2), (110.0, 2), (110.0, 3), (95.0, 1)):
+        er.receive(Message(1, 90.0, Eta(j, tau)), est)
+    v = view(STAR, 0, {1: 30, 2: 30, 3: 30})
+    # 1: the ETA at 95 is in the past -> believed last visit 70 -> 6.0; 2: 103 -> 0.5; 3: 110 -> 0.667
+    assert er.utilities(v) == pytest.approx([6.0, 0.5, 4 / 6])
+    assert er.queue[1] == [] and er.queue[2] == [103.0, 110.0]
+    d = er.decide(v)
+    assert d.target == 1 and d.messages == [Visited(1), Eta(1, 106.0)]
+
+
+def test_er_visited_resets_on_receipt_and_flags_switch_semantics() -> None:
+    er = build(ExpectedReactiveStrategy, STAR)
+    est = IdlenessEstimate(4)
+    er.receive(Message(2, 50.0, Visited(3), delivered_at=51.0), est)
+    assert est.at(60.0)[3] == pytest.approx(9.0)  # no +1 correction: reset at receipt
+    on_arrival = build(ExpectedReactiveStrategy, STAR, ErParams(er_reset_on_commit=False))
+    d = on_arrival.decide(view(STAR, 0, {1: 30, 2: 10, 3: 10}))
+    assert d.messages[0] == Visited(0)  # the vertex just reached, not the target
+    # ETA rounds the believed edge time up: 5.2 s -> arrival announced 6 s ahead
+    w = weights_of(2, {(0, 1): 5.2})
+    assert build(ExpectedReactiveStrategy, w).decide(view(w, 0, {1: 5})).messages[1] == Eta(1, 106.0)
+
+
+# --- MNS and SUNS (§2.3) ---------------------------------------------------------------------------
+MNS_POINTS = [
+    ((1.0, 0.0), 1.23416925),
+    ((0.5, 0.5), 0.33542453),
+    ((0.2, 0.6), 0.11245327),
+    ((1.0, 1.0), 0.67084905),
+    ((0.1, 0.05), 0.06979947),
+]
+
+
+def test_mns_network_reproduces_the_published_test_points() -> None:
+    net = MinimalNetwork()
+    assert isinstance(net, torch.nn.Module)
+    with torch.no_grad():
+        y = net(torch.tensor([p for p, _ in MNS_POINTS], dtype=DTYPE))
+    assert y.numpy() == pytest.approx([v for _, v in MNS_POINTS], abs=1e-6)
+
+
+def test_mns_leaky_slope_is_the_negative_side_of_each_unit() -> None:
+    # unit 1 has slope 2.571 > 1: with ι = 0, δ = 1 each unit is negative; max(a·x, x) would differ
+    with torch.no_grad():
+        y = float(MinimalNetwork()(torch.tensor([[0.0, 1.0]], dtype=DTYPE))[0])
+    expected = -1.036573603 * -0.21384633 + -0.262816527 * 2.57125805 + -0.027082452 * 0.48526923
+    assert y == pytest.approx(expected, abs=1e-9)
+
+
+def test_mns_decision_on_a_path_graph() -> None:
+    # 0 -2- 1 -4- 2 -4- 3, agent at 1: D = (2, 0, 4, 8), Î = (10, 0, 20, 40) -> ι = δ = (.25, 0, .5, 1)
+    w = weights_of(4, {(0, 1): 2.0, (1, 2): 4.0, (2, 3): 4.0})
+    mns = build(MinimalNetworkStrategy, w)
+    v = view(w, 1, {0: 10, 2: 20, 3: 40})
+    assert mns.features(v) == pytest.approx(np.array([[0.25, 0.25], [0, 0], [0.5, 0.5], [1, 1]]))
+    y = mns.priorities(v)
+    assert y[2] == pytest.approx(0.33542453, abs=1e-6) and y[0] == pytest.approx(0.33542453 / 2, abs=1e-6)
+    d = mns.decide(v)
+    assert d.target == 2 and isinstance(d.messages[0], IdleTable) and d.messages[1] == GoingTo(2)
+    assert d.messages[0].idleness == pytest.approx([10, 0, 20, 40])
+    # another agent heading for 2 costs it 9999: the agent goes to 0 instead
+    mns.receive(Message(3, 99.0, GoingTo(2)), v.idleness)
+    assert mns.decide(v).target == 0
+
+
+def test_pooled_tables_take_the_minimum_aged_by_the_delay() -> None:
+    w = weights_of(3, {(0, 1): 1.0, (1, 2): 1.0})
+    mns = build(MinimalNetworkStrategy, w)
+    est = IdlenessEstimate(3)
+    est.last_visit[:] = [90.0, 80.0, 95.0]  # Î(100) = 10, 20, 5
+    table = np.array([30.0, 4.0, 1.0])  # the sender's Î at its send time 98
+    mns.receive(Message(1, 98.0, IdleTable(table), delivered_at=99.0), est)
+    assert est.at(100.0) == pytest.approx([10.0, 6.0, 3.0])
+
+
+def test_normalised_features_handle_zero_maxima() -> None:
+    f = normalised_features(np.zeros(3), np.array([0.0, 1.0, 2.0]))
+    assert f[:, 0] == pytest.approx([0, 0, 0]) and f[:, 1] == pytest.approx([0, 0.5, 1])
+
+
+def test_suns_on_the_path_graph_test() -> None:
+    net = SunsNetwork()
+    a = torch.tensor([[0, 1, 0], [1, 0, 1], [0, 1, 0]], dtype=DTYPE)
+    x = torch.tensor([(0, 0), (0.5, 0.5), (1, 1)], dtype=DTYPE)
+    with torch.no_grad():
+        s, n = net.branches(x, a)
+        y = net(x, a)
+    assert s.numpy() == pytest.approx([0, -0.050801, -0.101602], abs=1e-6)
+    assert n.numpy() == pytest.approx([-1.228023, -1.693497, -1.228023], abs=1e-6)
+    assert y.numpy() == pytest.approx([-0.057696, -0.042522, 0.054636], abs=1e-6)
+
+
+# --- HCR and HPCC (§2.5) ---------------------------------------------------------------------------
+def test_hcr_scores() -> None:
+    # d = (2, 4), Î = (10, 40): H = ((4-2)/4 + 10/40, 0 + 1) = (0.75, 1.0)
+    assert hcr_scores(np.array([2.0, 4.0]), np.array([10.0, 40.0])) == pytest.approx([0.75, 1.0])
+    assert hcr_scores(np.array([3.0, 3.0]), np.zeros(2)) == pytest.approx([0.0, 0.0])
+
+
+HPCC_GRAPH = weights_of(4, {(0, 1): 2.0, (1, 3): 2.0, (0, 2): 4.0, (2, 3): 4.0})
+
+
+def test_hpcc_path_costs_favour_idle_vertices_and_short_edges() -> None:
+    idle = np.array([0.0, 10.0, 20.0, 40.0])  # Imax = 40, cmin = 2, cmax = 4
+    c = hpcc_edge_costs(HPCC_GRAPH, idle)
+    assert c[0, 1] == pytest.approx(0.75)  # (40-10)/40 + 0
+    assert c[1, 3] == pytest.approx(0.0)  # the most idle vertex over a shortest edge
+    assert c[0, 2] == pytest.approx(1.5)  # (40-20)/40 + 1
+    assert c[2, 3] == pytest.approx(1.0)
+    assert c[1, 0] == pytest.approx(1.0) and c[1, 2] == 0.0  # 1-2 is not an edge
+
+
+def test_hpcc_picks_a_global_goal_and_walks_its_route() -> None:
+    hpcc = build(HeuristicPathfinderStrategy, HPCC_GRAPH)
+    v = view(HPCC_GRAPH, 0, {1: 10, 2: 20, 3: 40})
+    # goal scores from 0: H1 = 0.5 + 0.25, H2 = 0 + 0.5, H3 = 0 + 1 -> goal 3; route 0-1-3 costs 0.75
+    assert hpcc.plan(v) == [1, 3]
+    assert hpcc.decide(v).target == 1 and hpcc.route == [3]
+    at1 = view(HPCC_GRAPH, 1, {0: 2, 2: 22, 3: 42}, t=102.0)
+    assert hpcc.decide(at1).target == 3 and hpcc.route == []  # no re-plan mid-route
+
+
+# --- CBLS (§2.8) -----------------------------------------------------------------------------------
+def test_cbls_entropy() -> None:
+    assert normalised_entropy(np.array([0.5, 0.5])) == pytest.approx(1.0)
+    assert normalised_entropy(np.array([0.75, 0.25])) == pytest.approx(0.811278, abs=1e-6)
+    assert normalised_entropy(np.array([1.0, 0.0, 0.0])) == pytest.approx(0.0)
+
+
+def test_cbls_decision_and_arc_update_by_hand() -> None:
+    w = weights_of(3, {(0, 1): 5.0, (0, 2): 5.0})
+    cbls = build(CblsStrategy, w)
+    assert isinstance(cbls, CblsStrategy)
+    # never visited: curavg = Î; leaves 1 and 2 have degree 1 -> priors 30/40, 10/40; h uniform
+    d = cbls.decide(view(w, 0, {1: 30, 2: 10}))
+    assert d.target == 1 and d.messages == [ArriveSebs(0, 1)]
+    assert cbls.last is not None and cbls.last.entropy == pytest.approx(0.811278, abs=1e-6)
+    # next arrival, at 1: Î1 = 0 is the minimum (punished), Î2 the maximum (rewarded), by 1 - ε
+    cbls.decide(view(w, 1, {0: 5, 2: 15}, t=105.0))
+    assert cbls.arcs[0, 1] == pytest.approx(0.811278, abs=1e-6)
+    assert cbls.arcs[0, 2] == pytest.approx(1.188722, abs=1e-6)
+    assert cbls.arc_weights.sum() == pytest.approx(1.0)
+    assert cbls.arc_weights[0, 2] == pytest.approx(1.188722 / 4, abs=1e-6)  # 4 arcs, total still 4
+    # clipped to [0.5, 2]
+    cbls.arcs[0, 1] = 0.6
+    cbls.last = type(cbls.last)(0, [1, 2], 0.0)
+    cbls.learn(np.array([0.0, 0.0, 9.0]))
+    assert cbls.arcs[0, 1] == 0.5 and cbls.arcs[0, 2] == 2.0
+
+
+def test_cbls_counts_visits_into_the_running_mean() -> None:
+    w = weights_of(3, {(0, 1): 5.0, (0, 2): 5.0})
+    cbls = build(CblsStrategy, w)
+    assert isinstance(cbls, CblsStrategy)
+    est = IdlenessEstimate(3)
+    cbls.begin(est, 0)
+    assert cbls.count[0] == 1
+    cbls.arrived(est, 1, 20.0)  # Î1 = 20 at the visit; the agent then resets it
+    est.visit(1, 20.0)
+    cbls.receive(Message(1, 29.0, ArriveSebs(1, 0), delivered_at=30.0), est)  # Î1 = 10 then
+    assert cbls.count[1] == 2 and cbls.mean_idleness[1] == pytest.approx(15.0)
+    assert cbls.current_mean(np.array([0.0, 6.0, 0.0]))[1] == pytest.approx((15 * 2 + 6) / 3)
+
+
+# --- greedy family (§2.7) ----------------------------------------------------------------------------
+def test_dta_greedy_utility_start_table_and_goal_cancel() -> None:
+    p = DtaGreedyParams()
+    u = dta_utility(np.array([100.0]), np.array([8.0]), np.array([2.0]), p)
+    assert u == pytest.approx([100 - 0.75 * 8 - 5 * 2])
+    w = weights_of(3, {(0, 1): 2.0, (1, 2): 2.0})
+    dta = build(DtaGreedyStrategy, w, p)
+    est = IdlenessEstimate(3)
+    est.visit(0, 0.0)
+    dta.begin(est, 0)
+    assert est.at(0.0) == pytest.approx([0.0, 100.0, 100.0])
+    # positions are all 0 here: U(1) = 100 - 1.5, U(2) = 100 - 3 -> goal 1
+    d = dta.decide(view(w, 0, {1: 100, 2: 100}, t=0.0))
+    assert d.target == 1 and d.messages[1] == GoingTo(1)
+    # goal 2 taken by another agent: the agent avoids it
+    dta2 = build(DtaGreedyStrategy, w, p)
+    dta2.receive(Message(1, 0.0, GoingTo(2)), est)
+    assert dta2.decide(view(w, 1, {0: 50, 2: 200}, t=10.0)).target == 0
+    # the agent drops its goal when another one announces it
+    dta3 = build(DtaGreedyStrategy, w, p)
+    dta3.decide(view(w, 0, {1: 0, 2: 100}))
+    assert dta3.route == [2]
+    dta3.receive(Message(2, 100.0, GoingTo(2)), est)
+    assert dta3.route == []
+
+
+def test_gbs_g2_from_the_grid_table() -> None:
+    assert gbs_table_g2(4, 0.075) == pytest.approx(11.15 / 0.075)
+    assert gbs_table_g2(5, 0.075) == pytest.approx(11.15 / 0.075)  # largest listed team size below
+    assert gbs_table_g2(30, 1.0) == pytest.approx(9.13)
+    gbs = build(GbsStrategy, STAR, GbsParams(g2=50.0))
+    assert isinstance(gbs, GbsStrategy) and gbs.g2 == 50.0
+    assert gbs.decide(view(STAR, 0, {1: 30, 2: 60, 3: 10})).messages == []
+
+
+def test_g_ratio_skips_targeted_neighbours_unless_all_are() -> None:
+    g = build(GreedyRatioStrategy, STAR)
+    est = IdlenessEstimate(4)
+    assert g.decide(view(STAR, 0, {1: 10, 2: 60, 3: 30})).target == 2
+    g.receive(Message(1, 99.0, ArriveSebs(2, 2)), est)
+    assert g.decide(view(STAR, 0, {1: 10, 2: 60, 3: 30})).target == 3
+    g.receive(Message(2, 99.0, ArriveSebs(1, 1)), est)
+    g.receive(Message(3, 99.0, ArriveSebs(3, 3)), est)
+    assert g.decide(view(STAR, 0, {1: 10, 2: 60, 3: 30})).target == 2
+
+
+def test_every_strategy_has_a_summary_and_documented_params() -> None:
+    from patrol_sumo.params import describe_params
+
+    names = [name for name, _ in STRATEGIES]
+    for expected in ("sebs", "gbs", "er", "mns", "suns", "cr", "hcr", "hpcc", "cbls", "random", "dta-greedy"):
+        assert expected in names
+    for _, cls in STRATEGIES:
+        if not cls.__module__.startswith("patrol_sumo."):
+            continue  # test doubles registered by other test modules
+        assert cls.summary
+        assert all(doc for *_, doc in describe_params(cls.Params))
