@@ -4,7 +4,7 @@ For each team size the patrol run (libsumo, the grid scenario) is timed first; i
 turned into fixed routes with the same stops, and bare SUMO (libsumo step loop, no controller) drives
 them for the same duration. The ratio is patrol wall time / bare wall time, medians of the repeats.
 
-    .venv/bin/python bench/overhead.py [--agents 1 4 16] [--repeats 3] [--duration 2500]
+    .venv/bin/python bench/overhead.py [--agents 1 4 16] [--repeats 3] [--duration 2500] [--strategy cr]
 """
 
 from __future__ import annotations
@@ -94,11 +94,16 @@ def main() -> None:
     ap.add_argument("--agents", type=int, nargs="+", default=[1, 4, 16])
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--duration", type=float, default=2500.0)
+    ap.add_argument("--strategy", default="cr", help="registered strategy of the patrol run")
     args = ap.parse_args()
-    print(f"grid, cr/lazy, {args.duration:g} s, libsumo, median of {args.repeats}")
+    print(f"grid, {args.strategy}/lazy, {args.duration:g} s, libsumo, median of {args.repeats}")
     print(f"{'n':>3} {'patrol s':>9} {'bare s':>8} {'ratio':>6} {'trips':>6} {'bare stops':>10}")
     for n in args.agents:
-        sc = load_scenario(GRID, catalog(), {"team.size": n, "scenario.duration": args.duration})
+        sc = load_scenario(
+            GRID,
+            catalog(),
+            {"team.size": n, "scenario.duration": args.duration, "strategy.name": args.strategy},
+        )
         layout = build_layout(sc)
         assert isinstance(layout, JunctionLayout)
         patrol_times, bare_times = [], []

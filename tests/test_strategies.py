@@ -255,3 +255,22 @@ def test_every_strategy_has_a_summary_and_documented_params() -> None:
             continue  # test doubles registered by other test modules
         assert cls.summary
         assert all(doc for *_, doc in describe_params(cls.Params))
+
+
+def test_suns_aggregation_follows_the_formula_on_a_directed_graph() -> None:
+    # n_v = Σ_q B_vq e_qv with f_qv = (ι_q, δ_q, A_qv): check the edge-list version term by term
+    rng = np.random.default_rng(3)
+    a = np.where(rng.random((6, 6)) < 0.4, rng.uniform(0.5, 2.0, (6, 6)), 0.0)
+    np.fill_diagonal(a, 0.0)
+    x = rng.random((6, 2))
+    net = SunsNetwork()
+    phi = torch.nn.functional.leaky_relu
+    with torch.no_grad():
+        _, n = net.branches(torch.tensor(x), torch.tensor(a))
+
+        def e(q: int, v: int) -> float:
+            f = torch.tensor([x[q, 0], x[q, 1], a[q, v]], dtype=DTYPE)
+            return float(phi(net.edge_out(phi(net.edge_hidden(f), 0.3)), 0.3))
+
+        expected = [sum(e(q, v) for q in range(6) if a[v, q] != 0) for v in range(6)]
+    assert n.numpy() == pytest.approx(expected, abs=1e-12)

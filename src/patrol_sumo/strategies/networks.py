@@ -55,6 +55,15 @@ class MinimalNetwork(nn.Module):
         return out
 
 
+def message_edges(adjacency: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """The terms of SUNS's aggregation: ``(v, q, A_qv)`` for every ``B_vq = 1``.
+
+    Only these pairs carry messages, so SUNS costs O(edges) per decision, not O(n²).
+    """
+    receiver, sender = torch.nonzero(adjacency, as_tuple=True)
+    return receiver, sender, adjacency[sender, receiver]
+
+
 class SunsNetwork(nn.Module):
     """SUNS: a self branch on ``(ι, δ)`` plus messages from in-neighbours over the edge weight."""
 
@@ -75,18 +84,26 @@ class SunsNetwork(nn.Module):
             features: ``(n, 2)`` node features ``(ι, δ)``.
             adjacency: ``(n, n)`` normalised travel times ``A``; zero where there is no edge.
         """
+        return self.branches_on(features, message_edges(adjacency))
+
+    def branches_on(
+        self, features: torch.Tensor, edges: tuple[torch.Tensor, torch.Tensor, torch.Tensor]
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        """:meth:`branches` with the message edges from :func:`message_edges` (reusable per matrix)."""
         a = self.slope
         s = leaky(self.self_out(leaky(self.self_hidden(features), a)), a).squeeze(-1)
-        n = features.shape[0]
-        # f_qv = (ι_q, δ_q, A_qv) for every ordered pair; e_qv is the message q sends to v
-        pair = torch.cat([features.unsqueeze(1).expand(n, n, 2), adjacency.unsqueeze(-1)], dim=-1)
+        receiver, sender, weight = edges
+        # e_qv from f_qv = (ι_q, δ_q, A_qv); n_v = Σ_q B_vq e_qv
+        pair = torch.cat([features[sender], weight.unsqueeze(-1)], dim=-1)
         e = leaky(self.edge_out(leaky(self.edge_hidden(pair), a)), a).squeeze(-1)
-        # n_v = Σ_q B_vq e_qv, B the 0/1 pattern of A
-        pattern = (adjacency != 0).to(DTYPE)
-        return s, (pattern.T * e).sum(dim=0)
+        incoming = torch.zeros(features.shape[0], dtype=features.dtype).index_add_(0, receiver, e)
+        return s, incoming
 
     def forward(self, features: torch.Tensor, adjacency: torch.Tensor) -> torch.Tensor:
         """Priorities ``y`` (shape ``(n,)``); arguments as in :meth:`branches`."""
-        s, incoming = self.branches(features, adjacency)
+        return self.output(*self.branches(features, adjacency))
+
+    def output(self, s: torch.Tensor, incoming: torch.Tensor) -> torch.Tensor:
+        """``y = φ(c_s·s + c_n·n)`` from the two branches."""
         out: torch.Tensor = leaky(self.combine(torch.stack([s, incoming], dim=-1)), self.slope).squeeze(-1)
         return out

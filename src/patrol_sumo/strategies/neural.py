@@ -50,22 +50,23 @@ class SunsStrategy(PooledTableStrategy):
         super().__init__(params, context)
         import torch
 
-        from patrol_sumo.strategies.networks import DTYPE, SunsNetwork
+        from patrol_sumo.strategies.networks import DTYPE, SunsNetwork, message_edges
 
-        self._torch, self._dtype = torch, DTYPE
+        self._torch, self._dtype, self._message_edges = torch, DTYPE, message_edges
         self.network = SunsNetwork().eval()
-        self._adjacency_of: tuple[NDArray[np.float64], Any] | None = None
+        self._edges_of: tuple[NDArray[np.float64], Any] | None = None
 
-    def adjacency(self, weights: NDArray[np.float64]) -> Any:
-        """``A = Ŵ / mean non-zero Ŵ`` as a tensor, rebuilt only when the belief matrix changes."""
-        if self._adjacency_of is None or self._adjacency_of[0] is not weights:
+    def edges(self, weights: NDArray[np.float64]) -> Any:
+        """SUNS's message edges of ``A = Ŵ / mean non-zero Ŵ``, rebuilt only when the belief changes."""
+        if self._edges_of is None or self._edges_of[0] is not weights:
             nonzero = weights[weights > 0]
             scale = float(nonzero.mean()) if nonzero.size else 1.0
-            self._adjacency_of = (weights, self._torch.from_numpy(weights / scale))
-        return self._adjacency_of[1]
+            self._edges_of = (weights, self._message_edges(self._torch.from_numpy(weights / scale)))
+        return self._edges_of[1]
 
     def priorities(self, view: DecisionView) -> NDArray[np.float64]:  # noqa: D102
         torch = self._torch
         with torch.no_grad():
             x = torch.from_numpy(self.features(view))
-            return np.asarray(self.network(x, self.adjacency(view.weights)).numpy(), dtype=float)
+            y = self.network.output(*self.network.branches_on(x, self.edges(view.weights)))
+            return np.asarray(y.numpy(), dtype=float)
