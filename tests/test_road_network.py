@@ -11,6 +11,7 @@ from conftest import write_scenario
 from patrol_sumo.errors import InputError
 from patrol_sumo.run import catalog, run_scenario
 from patrol_sumo.scenario import load_scenario
+from patrol_sumo.strategies import STRATEGIES
 from patrol_sumo.sumo_env import sumo_binary
 
 # points a few metres off distinct roads of a 4x4 grid with 150 m blocks
@@ -96,3 +97,19 @@ def test_poi_far_from_any_road_is_an_input_error(city: Path, tmp_path: Path) -> 
     (folder / "pois.csv").write_text(POIS + "5,Faraway,5000,5000\n")
     with pytest.raises(InputError, match="Faraway: no road for passenger within 200 m"):
         load_scenario(folder, catalog())
+
+
+@pytest.mark.parametrize(
+    "strategy", [name for name, cls in STRATEGIES if cls.__module__.startswith("patrol_sumo.")]
+)
+def test_every_strategy_drives_cars_on_the_directed_road_graph(city: Path, strategy: str) -> None:
+    # routed free-flow times differ by direction here: (u, v) and (v, u) are separate belief entries
+    sc = load_scenario(city, catalog(), {"strategy.name": strategy, "scenario.duration": 900.0})
+    result = run_scenario(sc)
+    trips = result.visits[result.visits["trip_time"] > 0]
+    assert sorted(trips["agent"].unique()) == [0, 1]
+    graph = sc.graph.load(sc.vehicle.max_speed).graph
+    assert all(
+        graph.has_edge(int(u), int(v)) for u, v in zip(trips["from_vertex"], trips["vertex"], strict=True)
+    )
+    assert result.summary["teleports"] == 0
