@@ -114,3 +114,34 @@ def test_run_id_does_not_depend_on_where_the_folder_is(tmp_path: Path) -> None:
     assert run_id(a) == run_id(b)
     assert run_id(a) != run_id(load_scenario(grid, catalog(), {"scenario.seed": 2}))
     assert run_id(a).startswith("cr-lazy-n4-seed1-")
+
+
+def test_set_options_are_toml_values_applied_after_a_new_strategy_name() -> None:
+    from patrol_sumo.cli.main import parse_setting
+
+    assert parse_setting("comms.range=10") == ("comms.range", 10)
+    assert parse_setting("comms.range = inf")[1] == float("inf")
+    assert parse_setting("strategy.name=sebs") == ("strategy.name", "sebs")  # bare word: a string
+    assert parse_setting("team.starts=[1, 2]") == ("team.starts", [1, 2])
+    with pytest.raises(InputError, match="KEY=VALUE"):
+        parse_setting("junk")
+    grid = REPO / "scenarios" / "synthetic" / "grid"
+    # params given with a new name survive, whatever the order on the command line
+    sc = load_scenario(
+        grid, catalog(), {"strategy.params.variant": "patrolling_sim", "strategy.name": "sebs"}
+    )
+    assert sc.strategy.name == "sebs" and sc.strategy.params.variant == "patrolling_sim"
+
+
+def test_cli_set_reports_bad_values_with_exit_2() -> None:
+    grid = REPO / "scenarios" / "synthetic" / "grid"
+    proc = subprocess.run(
+        [sys.executable, "-m", "patrol_sumo.cli.main", "validate", str(grid), "--set", "comms.loss=2"],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert proc.returncode == 2
+    assert proc.stderr.strip() == (
+        f"error: {grid}/scenario.toml: comms.loss: expected a probability in [0, 1], got 2"
+    )

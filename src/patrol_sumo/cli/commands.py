@@ -21,7 +21,9 @@ def _load(folder: Path, overrides: dict[str, Any] | None = None) -> Any:
 
 def cmd_validate(args: argparse.Namespace) -> int:
     """``validate DIR``: every problem at once, or a one-line OK."""
-    sc = _load(args.scenario)
+    from patrol_sumo.cli.main import parse_setting
+
+    sc = _load(args.scenario, dict(parse_setting(item) for item in args.set))
     print(
         f"ok: {args.scenario} ({sc.name}: {sc.strategy.name}/{sc.belief.name}, {sc.team.size} agents, "
         f"{sc.duration:g} s)"
@@ -67,6 +69,14 @@ def cmd_run(args: argparse.Namespace) -> int:
         if trip is not None
         else f"  visits {s['visits']}   no completed trips"
     )
+    if s["messages_sent"]:
+        dropped = []
+        if s["messages_lost"]:
+            dropped.append(f"{s['messages_lost']} lost")
+        if s["messages_out_of_range"]:
+            dropped.append(f"{s['messages_out_of_range']} copies out of range")
+        extra = f" ({', '.join(dropped)})" if dropped else ""
+        print(f"  messages {s['messages_sent']} broadcast, {s['messages_delivered']} copies read{extra}")
     if s["teleports"] or s["collisions"]:
         print(f"  teleports {s['teleports']} (patrol {s['patrol_teleports']})   collisions {s['collisions']}")
     print(f"  wall time {result.manifest['wall_time_s']:.1f} s")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import logging
 import sys
+import tomllib
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -31,6 +32,14 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--duration", type=float, help="simulated seconds (overrides scenario.duration)")
     r.add_argument("--output", type=Path, help="results root (overrides output.dir)")
     r.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="any scenario key, VALUE in TOML (comms.range=10, strategy.params.g2=50; a bare word is a"
+        " string); repeatable, applied after the other options",
+    )
+    r.add_argument(
         "--backend", choices=("libsumo", "traci"), default="libsumo", help="SUMO API (default libsumo)"
     )
     r.add_argument("--gui", action="store_true", help="watch it in sumo-gui (uses traci)")
@@ -39,6 +48,7 @@ def _parser() -> argparse.ArgumentParser:
 
     v = sub.add_parser("validate", help="check a scenario folder and list every problem")
     v.add_argument("scenario", type=Path)
+    v.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="as for run")
 
     sub.add_parser("doctor", help="show SUMO's version and binaries and check that libsumo loads")
 
@@ -108,7 +118,25 @@ def overrides_from(args: Any) -> dict[str, Any]:
         out["scenario.duration"] = args.duration
     if args.output is not None:
         out["output.dir"] = str(args.output)
+    for item in getattr(args, "set", []):
+        key, value = parse_setting(item)
+        out[key] = value
     return out
+
+
+def parse_setting(item: str) -> tuple[str, Any]:
+    """``KEY=VALUE`` with VALUE read as TOML (``10``, ``inf``, ``true``, ``"text"``, ``[1, 2]``).
+
+    A value that is not TOML is taken as a plain string, so ``strategy.name=sebs`` works unquoted.
+    """
+    key, sep, raw = item.partition("=")
+    key = key.strip()
+    if not sep or not key or any(not part for part in key.split(".")):
+        raise InputError([Problem("--set", item, "expected KEY=VALUE with a dotted scenario key")])
+    try:
+        return key, tomllib.loads(f"v = {raw.strip()}")["v"]
+    except tomllib.TOMLDecodeError:
+        return key, raw.strip()
 
 
 if __name__ == "__main__":

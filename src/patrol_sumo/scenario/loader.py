@@ -181,7 +181,9 @@ def load_scenario(folder: Path, catalog: Catalog, overrides: Mapping[str, Any] |
         doc = tomllib.loads(file.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as exc:
         raise InputError([Problem(label, "", f"not valid TOML: {exc}")]) from None
-    for dotted, value in (overrides or {}).items():
+    # a new strategy/belief name drops the file's params first, so params given with it survive
+    ordered = sorted((overrides or {}).items(), key=lambda kv: kv[0] not in ("strategy.name", "belief.name"))
+    for dotted, value in ordered:
         section, _, key = dotted.partition(".")
         if key == "name" and section in ("strategy", "belief"):
             old = doc.get(section, {}) if isinstance(doc.get(section), dict) else {}
