@@ -84,11 +84,16 @@ def build_params(cls: type[P], raw: Any, file: str, key: str) -> tuple[P | None,
             )
     if problems:
         return None, problems
-    values = {k: tuple(v) if isinstance(v, list) else v for k, v in raw.items()}
+    values = {k: _tuples(v) for k, v in raw.items()}
     try:
         return cls(**values), []
     except (TypeError, ValueError) as exc:
         return None, [Problem(file, key, str(exc))]
+
+
+def _tuples(value: Any) -> Any:
+    """TOML arrays as (nested) tuples, so parameter blocks stay immutable and hashable."""
+    return tuple(_tuples(v) for v in value) if isinstance(value, list) else value
 
 
 def describe_params(cls: type[Any]) -> list[tuple[str, str, Any, str]]:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
 
@@ -30,6 +31,74 @@ def plot_idleness(idleness: pd.DataFrame, path: Path, title: str = "") -> None:
     ax.set_title(title, fontsize=9)
     ax.grid(alpha=0.3)
     ax.legend(loc="upper left")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def _pyplot() -> Any:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def plot_weights(weights: pd.DataFrame, path: Path, title: str = "") -> None:
+    """True and believed travel time of each recorded edge over time, one panel per edge.
+
+    Args:
+        weights: Long table: time, agent, from_vertex, to_vertex, believed, true.
+        path: PNG to write.
+        title: Figure title.
+    """
+    plt = _pyplot()
+    groups = list(weights.groupby(["from_vertex", "to_vertex"]))
+    fig, axes = plt.subplots(len(groups), 1, figsize=(9, 2.2 * len(groups) + 0.6), dpi=120, squeeze=False)
+    for ax, ((u, v), g) in zip(axes[:, 0], groups, strict=True):
+        truth = g.drop_duplicates("time").sort_values("time")
+        ax.step(truth["time"], truth["true"], where="post", color="black", linewidth=1.5, label="true")
+        for agent, a in g.groupby("agent"):
+            ax.step(a["time"], a["believed"], where="post", linewidth=0.8, alpha=0.8, label=f"agent {agent}")
+        ax.set_ylabel(f"edge {u}→{v} (s)")
+        ax.grid(alpha=0.3)
+    axes[0, 0].legend(loc="upper right", fontsize=7, ncol=min(6, weights["agent"].nunique() + 1))
+    axes[-1, 0].set_xlabel("simulation time (s)")
+    fig.suptitle(title or "true and believed travel times", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def plot_profile(
+    profile: Any, edges: list[tuple[int, int]], path: Path, title: str = "", horizon: float | None = None
+) -> None:
+    """Speed factor of some edges over time (like the paper's profile figures).
+
+    Args:
+        profile: A :class:`~patrol_sumo.dynamics.SpeedProfile`.
+        edges: The edges to draw.
+        path: PNG to write.
+        title: Figure title.
+        horizon: Last time to draw (default: the last sample).
+    """
+    import numpy as np
+
+    plt = _pyplot()
+    end = horizon if horizon is not None else float(profile.times[-1])
+    t = np.linspace(0.0, end, min(4000, max(int(end) + 1, 2)))
+    index = profile.index
+    fig, ax = plt.subplots(figsize=(9, 3.6), dpi=120)
+    for e in edges:
+        series = np.array([profile.at(x)[index[e]] for x in t])
+        ax.plot(t, series, linewidth=0.9, label=f"{e[0]}→{e[1]}")
+    ax.set_xlabel("simulation time (s)")
+    ax.set_ylabel("speed factor")
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper right", fontsize=7, ncol=min(len(edges), 5))
+    ax.set_title(title, fontsize=9)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)

@@ -35,6 +35,16 @@ def write_run(result: RunResult, root: Path, *, plot: bool = False) -> Path:
         (tmp / "summary.json").write_text(_json(result.summary), encoding="utf-8")
         result.visits.to_parquet(tmp / "visits.parquet", index=False)
         result.idleness.to_parquet(tmp / "idleness.parquet", index=False)
+        if result.profile is not None:
+            result.profile.save(tmp / "profile.parquet")
+        if len(result.weights):
+            result.weights.to_parquet(tmp / "weights.parquet", index=False)
+        if plot and len(result.weights):
+            from patrol_sumo.report.plots import plot_weights
+
+            plot_weights(
+                result.weights, tmp / "weights.png", title=f"{result.scenario.name} · {result.run_id}"
+            )
         if plot:
             from patrol_sumo.report.plots import plot_idleness
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -18,10 +19,14 @@ import pandas as pd
 from patrol_sumo import __version__
 from patrol_sumo.agents import Agent, CommsBus
 from patrol_sumo.beliefs import BELIEFS, BeliefContext
+from patrol_sumo.beliefs.prior import noisy_prior
+from patrol_sumo.dynamics import BuildContext, SpeedProfile, source_name
 from patrol_sumo.graph.sumo_net import RoadStyle, build_sumo_net
 from patrol_sumo.monitor import IdlenessMonitor
 from patrol_sumo.run.manifest import environment_manifest
+from patrol_sumo.run.recorder import WeightRecorder
 from patrol_sumo.run.seeds import RunSeeds, draw_starts
+from patrol_sumo.run.truth import TrueWeights, edge_matrix
 from patrol_sumo.scenario import Catalog, Scenario
 from patrol_sumo.strategies import STRATEGIES, StrategyContext
 from patrol_sumo.world.layout import JunctionLayout, Layout, RoadLayout
@@ -66,6 +71,9 @@ class RunResult:
         visits: One row per visit: time, agent, vertex, from_vertex, trip_time.
         idleness: Idleness time series, long format: time, vertex, idleness.
         manifest: Versions, seed, git commit, start/end time and wall time.
+        profile: The speed-factor profile the run applied, if any.
+        weights: True and believed weights of the recorded edges at each decision (long format:
+            time, agent, from_vertex, to_vertex, believed, true); empty if none were recorded.
     """
 
     scenario: Scenario
@@ -75,6 +83,8 @@ class RunResult:
     visits: pd.DataFrame
     idleness: pd.DataFrame
     manifest: dict[str, Any] = field(default_factory=dict)
+    profile: SpeedProfile | None = None
+    weights: pd.DataFrame = field(default_factory=pd.DataFrame)
 
 
 def build_layout(scenario: Scenario, cache_dir: Path | None = None) -> Layout:
@@ -116,11 +126,17 @@ def run_scenario(
     starts = scenario.team.starts or draw_starts(seeds.starts(), graph.n, scenario.team.size)
     n = len(starts)
 
+    plan = scenario.dynamics.build(
+        BuildContext(graph, scenario.duration, scenario.seed, layout.net_file, cache_dir)
+    )
+    profile = plan.profile
+
     extra: list[str] = []
     if scenario.sumo.additional:
         extra += ["-a", ",".join(str(p) for p in scenario.sumo.additional)]
-    if scenario.sumo.route_files:
-        extra += ["-r", ",".join(str(p) for p in scenario.sumo.route_files)]
+    route_files = [*scenario.sumo.route_files, *plan.route_files]
+    if route_files:
+        extra += ["-r", ",".join(str(p) for p in route_files)]
     options = SumoOptions(
         step_length=scenario.sumo.step_length,
         seed=seeds.sumo(),
@@ -129,9 +145,24 @@ def run_scenario(
         time_to_teleport=scenario.sumo.time_to_teleport,
         extra_args=(*extra, *scenario.sumo.extra_args),
         log_file=sumo_log,
+        speed_headroom=max(1.0, float(profile.factors.max())) if profile is not None else 1.0,
+    )
+    world = SumoWorld(layout, scenario.vehicle, options)
+
+    step = scenario.sumo.step_length
+    free_flow = edge_matrix(graph, layout.free_flow_times(scenario.vehicle, step))
+    prior = free_flow if scenario.prior.kind == "free-flow" else graph.nominal_matrix()
+    noise_clipped = None
+    if scenario.prior.noise > 0:
+        p = scenario.prior
+        noisy = noisy_prior(prior, p.noise, seeds.prior(), p.noise_floor, p.noise_redraw)
+        prior, noise_clipped = noisy.weights, noisy.clipped_fraction
+        log.info("noisy prior: sigma %.3g, %.1f%% of edges raised to the floor", p.noise, 100 * noise_clipped)
+    prior.setflags(write=False)
+    truth = TrueWeights(
+        layout, scenario.vehicle, step, free_flow, profile, world if plan.traffic else None, plan.truth_window
     )
 
-    world = SumoWorld(layout, scenario.vehicle, options)
     comms = scenario.comms
     bus = CommsBus(
         n,
@@ -142,13 +173,15 @@ def run_scenario(
         positions=world.agent_positions,
     )
     neighbours = tuple(graph.neighbours(v) for v in graph.vertices)
-    nominal = graph.nominal_matrix()
     strategy_cls, belief_cls = STRATEGIES.get(scenario.strategy.name), BELIEFS.get(scenario.belief.name)
     agents = []
     for i, (rng, belief_rng) in enumerate(zip(seeds.agents(n), seeds.beliefs(n), strict=True)):
         ctx = StrategyContext(agent=i, team_size=n, neighbours=neighbours, positions=graph.positions, rng=rng)
-        belief = belief_cls(scenario.belief.params, BeliefContext(i, nominal, graph.is_symmetric, belief_rng))
+        belief = belief_cls(
+            scenario.belief.params, BeliefContext(i, prior, graph.is_symmetric, belief_rng, truth.at)
+        )
         agents.append(Agent(ctx, strategy_cls(scenario.strategy.params, ctx), belief, bus))
+    recorder = WeightRecorder(scenario.output.record_edges, truth.at)
 
     monitor = IdlenessMonitor(graph.n)
     T = scenario.duration
@@ -162,16 +195,23 @@ def run_scenario(
         graph.n,
         T,
     )
+    next_edit = 0.0 if profile is not None else math.inf
     with world:
         world.start(starts)
         for agent, v in zip(agents, starts, strict=True):
             monitor.visit(v, 0.0, agent.index)
             world.dispatch(agent.index, agent.begin(v, 0.0))
+            recorder.record(agent, 0.0)
         while world.time < T:
-            arrivals = world.advance(until=T)
+            if profile is not None and world.time >= next_edit - 1e-9:
+                # factors of second t hold for the step from t to t + 1
+                world.apply_speed_factors(profile.at(world.time))
+                next_edit = profile.next_change(world.time, step)
+            arrivals = world.advance(until=min(T, next_edit))
             for a in arrivals:
                 monitor.visit(a.vertex, a.time, a.agent, a.from_vertex, a.trip_time)
                 world.dispatch(a.agent, agents[a.agent].arrive(a.vertex, a.from_vertex, a.time, a.trip_time))
+                recorder.record(agents[a.agent], a.time)
             if progress is not None:
                 progress(world.time)
         stats = world.stats
@@ -213,6 +253,13 @@ def run_scenario(
         **idle.as_dict(),
         "trips": int(len(trips)),
         "mean_trip_time": float(trips.mean()) if len(trips) else None,
+        "dynamics": source_name(scenario.dynamics),
+        "profile_digest": profile.digest() if profile is not None else None,
+        "profile_inverse_mean": profile.inverse_mean(T) if profile is not None else None,
+        "profile_blocked_fraction": profile.blocked_fraction(T) if profile is not None else None,
+        "prior": scenario.prior.kind,
+        "prior_noise": scenario.prior.noise,
+        "prior_noise_clipped_fraction": noise_clipped,
         "messages_sent": bus.sent,
         "messages_lost": bus.lost,
         "messages_out_of_range": bus.out_of_range,
@@ -221,6 +268,7 @@ def run_scenario(
         "patrol_teleports": stats.patrol_teleports,
         "collisions": stats.collisions,
         "patrol_reinserted": stats.patrol_reinserted,
+        "speed_edits": stats.speed_edits,
     }
     wall = time.perf_counter() - wall0
     manifest = environment_manifest() | {
@@ -237,4 +285,6 @@ def run_scenario(
     log.info(
         "run %s done: mean idleness %.2f s, %d trips, %.1f s wall", rid, idle.mean_idleness, len(trips), wall
     )
-    return RunResult(scenario, rid, tuple(starts), summary, visits, idleness, manifest)
+    return RunResult(
+        scenario, rid, tuple(starts), summary, visits, idleness, manifest, profile, recorder.frame()
+    )

@@ -19,7 +19,7 @@ class RunSeeds:
 
     def _child(self, index: int) -> np.random.SeedSequence:
         # Fixed child positions keep each stream stable when another stream's use changes.
-        return np.random.SeedSequence(self.seed).spawn(5)[index]
+        return np.random.SeedSequence(self.seed).spawn(6)[index]
 
     def starts(self) -> np.random.Generator:
         """Generator for drawing start vertices."""
@@ -40,6 +40,10 @@ class RunSeeds:
     def comms(self) -> np.random.Generator:
         """Generator for message loss."""
         return np.random.default_rng(self._child(4))
+
+    def prior(self) -> np.random.Generator:
+        """Generator for the team's noisy prior."""
+        return np.random.default_rng(self._child(5))
 
 
 def draw_starts(rng: np.random.Generator, n_vertices: int, team_size: int) -> tuple[int, ...]:

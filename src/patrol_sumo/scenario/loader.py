@@ -14,6 +14,7 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
+from patrol_sumo.dynamics.sources import DYNAMICS, DynamicsSource, NoDynamics
 from patrol_sumo.errors import InputError, Problem
 from patrol_sumo.graph.sources import SOURCES, GraphSource, SumoNetSource
 from patrol_sumo.params import build_params
@@ -21,6 +22,7 @@ from patrol_sumo.scenario.model import (
     CommsSettings,
     Component,
     OutputSettings,
+    PriorSettings,
     Scenario,
     SumoSettings,
     TeamSettings,
@@ -35,7 +37,18 @@ SCENARIO_FILE = "scenario.toml"
 #: The run layer builds it from the registries, so this package never imports strategies.
 Catalog = Mapping[str, Mapping[str, type[Any]]]
 
-_SECTIONS = ("scenario", "graph", "vehicle", "sumo", "team", "strategy", "belief", "comms", "output")
+_SECTIONS = (
+    "scenario",
+    "graph",
+    "vehicle",
+    "sumo",
+    "team",
+    "strategy",
+    "belief",
+    "comms",
+    "dynamics",
+    "output",
+)
 
 
 class _Checker:
@@ -211,7 +224,24 @@ def load_scenario(folder: Path, catalog: Catalog, overrides: Mapping[str, Any] |
     sumo = _sumo(c, c.table(doc, "sumo"))
     team = _team(c, c.table(doc, "team"))
     strategy = _component(c, c.table(doc, "strategy"), "strategy", catalog, default="cr")
-    belief = _component(c, c.table(doc, "belief"), "belief", catalog, default="lazy")
+    bt = c.table(doc, "belief")
+    prior_keys = {"prior", "noise", "noise_floor", "noise_redraw"}
+    belief = _component(c, {k: v for k, v in bt.items() if k not in prior_keys}, "belief", catalog, "lazy")
+    prior = PriorSettings(
+        kind=c.get(
+            bt,
+            "belief",
+            "prior",
+            str,
+            "free-flow",
+            "'free-flow' or 'nominal'",
+            lambda v: v in ("free-flow", "nominal"),
+        ),
+        noise=c.number(bt, "belief", "noise", 0.0, minimum=0.0),
+        noise_floor=c.number(bt, "belief", "noise_floor", 0.05),
+        noise_redraw=bool(c.get(bt, "belief", "noise_redraw", bool, False, "true or false")),
+    )
+    dynamics = _dynamics(c, c.table(doc, "dynamics"), folder.resolve())
 
     cm = c.table(doc, "comms")
     c.unknown(cm, "comms", {"latency", "range", "loss"})
@@ -224,15 +254,25 @@ def load_scenario(folder: Path, catalog: Catalog, overrides: Mapping[str, Any] |
     )
 
     out = c.table(doc, "output")
-    c.unknown(out, "output", {"dir", "idleness_interval", "plot"})
+    c.unknown(out, "output", {"dir", "idleness_interval", "plot", "record_edges"})
+    record = c.get(
+        out,
+        "output",
+        "record_edges",
+        list,
+        [],
+        "a list of [u, v] patrol edges",
+        lambda v: all(isinstance(e, list) and len(e) == 2 and all(isinstance(x, int) for x in e) for e in v),
+    )
     output = OutputSettings(
         dir=Path(c.get(out, "output", "dir", str, "results", "a path")),
         idleness_interval=c.number(out, "output", "idleness_interval", 10.0),
         plot=bool(c.get(out, "output", "plot", bool, False, "true or false")),
+        record_edges=tuple((int(u), int(v)) for u, v in record),
     )
 
     if graph is not None and vehicle is not None:
-        _check_graph(c, graph, vehicle, team)
+        _check_graph(c, graph, vehicle, team, output)
     if c.problems or graph is None or vehicle is None or strategy is None or belief is None:
         raise InputError(c.problems)
     return Scenario(
@@ -249,7 +289,25 @@ def load_scenario(folder: Path, catalog: Catalog, overrides: Mapping[str, Any] |
         belief=belief,
         comms=comms,
         output=output,
+        prior=prior,
+        dynamics=dynamics if dynamics is not None else NoDynamics(),
     )
+
+
+def _dynamics(c: _Checker, t: dict[str, Any], folder: Path) -> DynamicsSource | None:
+    source = t.get("source", "none")
+    if source not in DYNAMICS:
+        c.add("dynamics.source", f"expected one of {', '.join(DYNAMICS)}, got {source!r}")
+        return None
+    params, problems = build_params(
+        DYNAMICS[source], {k: v for k, v in t.items() if k != "source"}, c.file, "dynamics"
+    )
+    c.problems.extend(problems)
+    if params is None:
+        return None
+    resolved, problems = params.resolve(folder, c.file)
+    c.problems.extend(problems)
+    return resolved
 
 
 def _graph(c: _Checker, g: dict[str, Any]) -> GraphSource | None:
@@ -373,7 +431,9 @@ def _component(c: _Checker, t: dict[str, Any], kind: str, catalog: Catalog, defa
     return None if params is None else Component(name, params)
 
 
-def _check_graph(c: _Checker, source: GraphSource, vehicle: VehicleSpec, team: TeamSettings) -> None:
+def _check_graph(
+    c: _Checker, source: GraphSource, vehicle: VehicleSpec, team: TeamSettings, output: OutputSettings
+) -> None:
     try:
         graph = source.load(vehicle.max_speed).graph
     except InputError as exc:
@@ -386,6 +446,9 @@ def _check_graph(c: _Checker, source: GraphSource, vehicle: VehicleSpec, team: T
         c.add(
             "graph", f"the patrol graph is not connected ({parts} parts): every vertex must reach every other"
         )
+    for i, (u, v) in enumerate(output.record_edges):
+        if not graph.has_edge(u, v):
+            c.add(f"output.record_edges[{i}]", f"[{u}, {v}] is not a patrol edge")
     for i, v in enumerate(team.starts or ()):
         if not 0 <= v < graph.n:
             c.add(f"team.starts[{i}]", f"vertex {v} is not in the graph (vertices are 0..{graph.n - 1})")

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from patrol_sumo.dynamics.sources import DynamicsSource, NoDynamics, source_name
 from patrol_sumo.graph.sources import SOURCES, GraphSource
 from patrol_sumo.world.vehicles import VehicleSpec
 
@@ -57,6 +58,26 @@ class Component:
 
 
 @dataclass(frozen=True)
+class PriorSettings:
+    """The belief every agent starts from (and the lazy belief keeps).
+
+    Attributes:
+        kind: ``"free-flow"``: the stop-to-stop trip time SUMO gives each edge with no dynamics
+            (acceleration and braking included, whole steps); ``"nominal"``: length / speed (the
+            paper's L, lower than any trip SUMO measures).
+        noise: σ of a fixed multiplicative noise ``1 + σZ`` per undirected edge, shared by the team
+            (the paper's noise test); 0 for none.
+        noise_floor: Lowest multiplier (negative weights would break the strategies).
+        noise_redraw: Draw a multiplier again instead of raising it to the floor.
+    """
+
+    kind: str = "free-flow"
+    noise: float = 0.0
+    noise_floor: float = 0.05
+    noise_redraw: bool = False
+
+
+@dataclass(frozen=True)
 class CommsSettings:
     """Communication between agents.
 
@@ -80,11 +101,14 @@ class OutputSettings:
         dir: Results root; ``results/<scenario>/<run-id>/`` goes under it (relative to the working directory).
         idleness_interval: Sampling interval of the idleness time series (s).
         plot: Also write an idleness-over-time PNG.
+        record_edges: Patrol edges whose true and believed weights are recorded at every decision
+            (``weights.parquet``), as ``(u, v)`` pairs; empty records none.
     """
 
     dir: Path = Path("results")
     idleness_interval: float = 10.0
     plot: bool = False
+    record_edges: tuple[tuple[int, int], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -105,6 +129,8 @@ class Scenario:
         belief: The belief and its parameters.
         comms: Communication settings.
         output: Output settings.
+        prior: The agents' starting belief.
+        dynamics: Where the run's dynamics come from.
     """
 
     folder: Path
@@ -120,6 +146,8 @@ class Scenario:
     belief: Component
     comms: CommsSettings
     output: OutputSettings
+    prior: PriorSettings = PriorSettings()
+    dynamics: DynamicsSource = NoDynamics()
 
     def replace(self, **changes: Any) -> Scenario:
         """A copy with some fields changed."""
@@ -130,6 +158,10 @@ class Scenario:
         doc: dict[str, Any] = _jsonable(dataclasses.asdict(self))
         return doc | {
             "graph": {"source": _source_name(self.graph), **_jsonable(dataclasses.asdict(self.graph))},
+            "dynamics": {
+                "source": source_name(self.dynamics),
+                **_jsonable(dataclasses.asdict(self.dynamics)),
+            },
         }
 
 

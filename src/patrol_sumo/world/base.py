@@ -46,6 +46,7 @@ class WorldStats:
         collisions: Vehicles involved in collisions (a collision of two vehicles counts 2).
         patrol_reinserted: Patrol vehicles that left the network and were put back.
         steps: Simulation steps taken.
+        speed_edits: SUMO edge speed changes applied for the dynamics.
     """
 
     teleports: int = 0
@@ -53,6 +54,7 @@ class WorldStats:
     collisions: int = 0
     patrol_reinserted: int = 0
     steps: int = 0
+    speed_edits: int = 0
 
 
 class World(ABC):
@@ -77,6 +79,21 @@ class World(ABC):
 
         Returns:
             The arrivals of the last step, ordered by agent index (empty if ``until`` was reached).
+        """
+
+    @abstractmethod
+    def apply_speed_factors(self, factors: NDArray[np.float64]) -> None:
+        """Set every patrol edge's speed to nominal × factor (``factors`` in the graph's edge order).
+
+        Only edges whose speed changes are edited; the new speeds hold from the next step on.
+        """
+
+    @abstractmethod
+    def current_edge_times(self) -> NDArray[np.float64]:
+        """The simulator's current travel-time estimate of every patrol edge (graph edge order, s).
+
+        Free-flow trip time plus the delay the simulator sees on the edge's roads now (traffic),
+        each road's delay capped at 9× its free-flow time (a standing queue reads as infinite).
         """
 
     @abstractmethod

@@ -6,9 +6,13 @@ from abc import ABC, abstractmethod
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
+from numpy.typing import NDArray
+
 from patrol_sumo.graph.patrol_graph import PatrolGraph
 from patrol_sumo.graph.road_net import RoadNetwork
 from patrol_sumo.graph.sumo_net import edge_id
+from patrol_sumo.world.vehicles import VehicleSpec
 
 STOP_BEFORE_END = 0.1  # metres: stops sit just before the end of an edge, at its junction
 
@@ -53,6 +57,22 @@ class Layout(ABC):
     def trip(self, current_edge: str, at: int, target: int) -> Trip:
         """The trip of a vehicle stopped on ``current_edge`` at vertex ``at``, sent to ``target``."""
 
+    @abstractmethod
+    def sumo_edges(self, u: int, v: int) -> tuple[str, ...]:
+        """The SUMO edges a trip along patrol edge ``(u, v)`` drives on (their speeds follow its factor)."""
+
+    @abstractmethod
+    def free_flow_times(
+        self, vehicle: VehicleSpec, step: float, factors: NDArray[np.float64] | None = None
+    ) -> NDArray[np.float64]:
+        """Stop-to-stop trip time of every patrol edge (in ``graph.edges`` order), whole steps.
+
+        Args:
+            vehicle: The patrol vehicle.
+            step: SUMO's step length; trips last whole steps, rounded up.
+            factors: Speed factor per edge (default 1): the time at the slowed speed.
+        """
+
     def vertex_path(self, at: int, target: int) -> list[int]:
         """Vertices visited from ``at`` to ``target`` (direct if adjacent, else the fastest path)."""
         if self.graph.has_edge(at, target):
@@ -66,6 +86,16 @@ class JunctionLayout(Layout):
     A vehicle at vertex v stands at the end of the road it arrived by, so the next trip starts
     on that road and turns (or U-turns) into the first patrol edge.
     """
+
+    def sumo_edges(self, u: int, v: int) -> tuple[str, ...]:  # noqa: D102
+        return (edge_id(u, v),)
+
+    def free_flow_times(  # noqa: D102
+        self, vehicle: VehicleSpec, step: float, factors: NDArray[np.float64] | None = None
+    ) -> NDArray[np.float64]:
+        lengths = np.array([self.graph.length(u, v) for u, v in self.graph.edges])
+        speed = vehicle.max_speed * (np.ones_like(lengths) if factors is None else np.asarray(factors))
+        return whole_steps(rest_to_rest(lengths, speed, vehicle.accel, vehicle.decel), step)
 
     def _stop(self, last: str, u: int, v: int) -> tuple[str, float]:
         return last, max(self.graph.length(u, v) - STOP_BEFORE_END, 0.0)
@@ -95,6 +125,18 @@ class RoadLayout(Layout):
         super().__init__(road.graph, road.net_file)
         self.road = road
 
+    def sumo_edges(self, u: int, v: int) -> tuple[str, ...]:  # noqa: D102
+        return self.road.routes[(u, v)]
+
+    def free_flow_times(  # noqa: D102
+        self, vehicle: VehicleSpec, step: float, factors: NDArray[np.float64] | None = None
+    ) -> NDArray[np.float64]:
+        # the routed free-flow time at the slowed speed, plus one acceleration and one braking
+        cruise = np.array([self.graph.nominal_time(u, v) for u, v in self.graph.edges])
+        f = np.ones_like(cruise) if factors is None else np.asarray(factors)
+        v = vehicle.max_speed * f
+        return whole_steps(cruise / f + v / (2 * vehicle.accel) + v / (2 * vehicle.decel), step)
+
     def _route(self, at: int, target: int) -> tuple[str, ...]:
         path = self.vertex_path(at, target)
         edges: list[str] = list(self.road.routes[(path[0], path[1])])
@@ -109,3 +151,18 @@ class RoadLayout(Layout):
     def trip(self, current_edge: str, at: int, target: int) -> Trip:  # noqa: D102
         stop = self.road.stops[target]
         return Trip(self._route(at, target), stop.edge, stop.pos)
+
+
+def rest_to_rest(
+    distance: NDArray[np.float64], speed: NDArray[np.float64], accel: float, decel: float
+) -> NDArray[np.float64]:
+    """Kinematic time to cover ``distance`` from rest to rest at cruise ``speed`` (trapezoid or triangle)."""
+    ramp = speed * speed / (2 * accel) + speed * speed / (2 * decel)
+    trapezoid = distance / speed + speed / (2 * accel) + speed / (2 * decel)
+    peak = np.sqrt(2 * distance * accel * decel / (accel + decel))
+    return np.asarray(np.where(distance >= ramp, trapezoid, peak / accel + peak / decel))
+
+
+def whole_steps(seconds: NDArray[np.float64], step: float) -> NDArray[np.float64]:
+    """Round up to whole simulation steps (SUMO reports arrivals at step ends)."""
+    return np.asarray(np.ceil(seconds / step - 1e-6) * step)

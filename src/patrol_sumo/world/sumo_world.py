@@ -60,6 +60,8 @@ class SumoOptions:
         time_to_teleport: SUMO's jam teleport time (s); negative disables teleports.
         extra_args: More SUMO command-line arguments.
         log_file: Where SUMO writes its messages (none if ``None``).
+        speed_headroom: Patrol vehicles may drive this many times their nominal maximum speed where
+            a speed factor above 1 raises an edge's limit (1: never faster than nominal).
     """
 
     step_length: float = 1.0
@@ -69,6 +71,52 @@ class SumoOptions:
     time_to_teleport: float = -1.0
     extra_args: tuple[str, ...] = ()
     log_file: Path | None = None
+    speed_headroom: float = 1.0
+
+
+@dataclass
+class _EdgeMap:
+    """Which SUMO roads each patrol edge drives on, their nominal speeds and the speeds applied."""
+
+    roads: list[str]
+    owner: NDArray[np.int64]  # per (patrol edge, road) pair: the road's index
+    patrol: NDArray[np.int64]  # per pair: the patrol edge's index
+    count: NDArray[np.float64]  # patrol edges per road
+    base_speed: NDArray[np.float64]
+    length: NDArray[np.float64]
+    applied: NDArray[np.float64]
+    cruise: NDArray[np.float64]  # per patrol edge: nominal cruise time of its roads
+
+    @classmethod
+    def build(cls, layout: Layout, api: Any) -> _EdgeMap:
+        index: dict[str, int] = {}
+        owner, patrol = [], []
+        for i, (u, v) in enumerate(layout.graph.edges):
+            for road in layout.sumo_edges(u, v):
+                owner.append(index.setdefault(road, len(index)))
+                patrol.append(i)
+        roads = list(index)
+        base = np.array([api.lane.getMaxSpeed(f"{r}_0") for r in roads])
+        length = np.array([api.lane.getLength(f"{r}_0") for r in roads])
+        o, p = np.array(owner, dtype=np.int64), np.array(patrol, dtype=np.int64)
+        cruise = np.asarray(
+            np.bincount(p, weights=(length / base)[o], minlength=len(layout.graph.edges)), dtype=float
+        )
+        return cls(
+            roads,
+            o,
+            p,
+            np.bincount(o, minlength=len(roads)).astype(float),
+            base,
+            length,
+            base.copy(),
+            cruise,
+        )
+
+    def slowdown(self, n_edges: int) -> NDArray[np.float64]:
+        """Per patrol edge, cruise time at the applied speeds over cruise time at nominal (1 = nominal)."""
+        slowed = np.bincount(self.patrol, weights=(self.length / self.applied)[self.owner], minlength=n_edges)
+        return np.asarray(slowed / np.where(self.cruise > 0, self.cruise, 1.0))
 
 
 @dataclass
@@ -102,6 +150,8 @@ class SumoWorld(World):
         self._stats = WorldStats()
         self._time = 0.0
         self._positions: tuple[float, NDArray[np.float64]] | None = None  # (time, positions) cache
+        self._edges: _EdgeMap | None = None
+        self._edge_times: tuple[float, NDArray[np.float64]] | None = None
 
     # --- lifecycle -----------------------------------------------------------------------
     def command(self) -> list[str]:
@@ -156,7 +206,7 @@ class SumoWorld(World):
         vt = api.vehicletype
         s = self.vehicle
         vt.copy("DEFAULT_VEHTYPE", VTYPE)
-        vt.setMaxSpeed(VTYPE, s.max_speed)
+        vt.setMaxSpeed(VTYPE, s.max_speed * max(self.options.speed_headroom, 1.0))
         vt.setAccel(VTYPE, s.accel)
         vt.setDecel(VTYPE, s.decel)
         vt.setLength(VTYPE, s.length)
@@ -297,6 +347,41 @@ class SumoWorld(World):
                 duration=self.vehicle.dwell,
                 flags=1 if self.layout.parking else 0,
             )
+
+    # --- dynamics ------------------------------------------------------------------------
+    def _edge_map(self) -> _EdgeMap:
+        if self._edges is None:
+            self._edges = _EdgeMap.build(self.layout, self._api)
+        return self._edges
+
+    def apply_speed_factors(self, factors: NDArray[np.float64]) -> None:  # noqa: D102
+        m = self._edge_map()
+        # a road shared by several patrol edges' routes takes the mean of their factors
+        per_road = np.bincount(m.owner, weights=np.asarray(factors)[m.patrol], minlength=len(m.roads))
+        speeds = m.base_speed * per_road / m.count
+        changed = np.flatnonzero(np.abs(speeds - m.applied) > 1e-9)
+        set_speed = self._api.edge.setMaxSpeed
+        for k in changed.tolist():
+            set_speed(m.roads[k], float(speeds[k]))
+        m.applied[changed] = speeds[changed]
+        self._stats.speed_edits += len(changed)
+
+    def current_edge_times(self) -> NDArray[np.float64]:  # noqa: D102
+        if self._edge_times is not None and self._edge_times[0] == self._time:
+            return self._edge_times[1]
+        m = self._edge_map()
+        travel = self._api.edge.getTraveltime
+        tt = np.array([travel(r) for r in m.roads])
+        free = m.length / m.applied
+        # a queue that stands still reads as near-infinite time: cap at 10x, the profiles' 0.1 floor
+        delay = np.clip(tt - free, 0.0, 9.0 * free)
+        per_patrol = np.bincount(m.patrol, weights=delay[m.owner], minlength=len(self.layout.graph.edges))
+        slowdown = m.slowdown(len(self.layout.graph.edges))
+        free_flow = self.layout.free_flow_times(self.vehicle, self.options.step_length, 1.0 / slowdown)
+        times = free_flow + per_patrol
+        times.setflags(write=False)
+        self._edge_times = (self._time, times)
+        return times
 
     def agent_positions(self) -> NDArray[np.float64]:  # noqa: D102
         # queried only when a finite comms range needs it, at most once per step

@@ -1,0 +1,78 @@
+"""Decay: observed edges take the observation, the others relax towards the mean belief (spec §3.3-§3.5)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Literal
+
+import numpy as np
+from numpy.typing import NDArray
+
+from patrol_sumo.beliefs.base import BELIEFS, BeliefContext, MatrixBelief
+
+
+@dataclass(frozen=True)
+class DecayParams:
+    """Parameters of the decay belief.
+
+    Attributes:
+        mode: ``"code"``: on each own arrival every edge moves ``1 - factor`` of the way to the mean,
+            received observations only overwrite (MAGESim, what produced the paper's tables);
+            ``"paper"``: at every update, own or received, every edge moves by ``1 - (1 - phi)^Δt``
+            with Δt the seconds since the last update, and once more before a decision.
+        factor: Per-arrival retention of the code mode.
+        phi: Decay rate per second of the paper mode.
+    """
+
+    mode: Literal["code", "paper"] = "code"
+    factor: float = 0.975
+    phi: float = 0.0025
+
+
+def relax(w: NDArray[np.float64], mask: NDArray[np.bool_], retain: float) -> NDArray[np.float64]:
+    """``W̄ + retain·(W - W̄)`` on the edges, with ``W̄`` the mean belief over the edges (a new array)."""
+    out = w.copy()
+    mean = float(w[mask].mean())
+    out[mask] = mean + retain * (w[mask] - mean)
+    return out
+
+
+@BELIEFS.register("decay")
+class DecayBelief(MatrixBelief):
+    """Observed edges take the measured time; every other edge relaxes towards the mean belief.
+
+    The mean is over this agent's own beliefs of all edges (each direction once), before the new
+    observation is written.
+    """
+
+    Params = DecayParams
+    summary = "observed edges take the trip time, the others relax towards the mean belief (Roth-Erev)"
+
+    def __init__(self, params: DecayParams, context: BeliefContext) -> None:
+        super().__init__(params, context)
+        self.last_update: float | None = 0.0  # the prior holds from time 0
+
+    def _decay_to(self, t: float) -> NDArray[np.float64]:
+        w = self._weights
+        if self.last_update is not None and t > self.last_update:
+            w = relax(w, self.edge_mask, (1.0 - self.params.phi) ** (t - self.last_update))
+        self.last_update = t
+        return w
+
+    def observe(self, edge: tuple[int, int], weight: float, t: float, own: bool) -> None:  # noqa: D102
+        p: Any = self.params
+        if p.mode == "code":
+            if not own:
+                self.overwrite(edge, weight)
+                return
+            w = relax(self._weights, self.edge_mask, p.factor)
+        else:
+            w = self._decay_to(t)
+            w = w.copy() if w is self._weights else w
+        self._write(w, edge, weight)
+        self._replace(w)
+
+    def weights(self, t: float) -> NDArray[np.float64]:  # noqa: D102
+        if self.params.mode == "paper" and self.last_update is not None and t > self.last_update:
+            self._replace(self._decay_to(t))  # catch-up decay before a decision between updates
+        return self._weights

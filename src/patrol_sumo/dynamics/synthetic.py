@@ -1,0 +1,110 @@
+"""Synthetic speed-factor series (spec §4): blockages, fast walk, smooth walk, fixed closures.
+
+Each generator makes one series per undirected edge from that edge's own generator, so edges are
+independent and an edge's series does not depend on how many other edges there are.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+
+@dataclass(frozen=True)
+class BlockagesParams:
+    """Blockages: each edge alternates between open (factor 1) and blocked (a low factor).
+
+    Attributes:
+        blocked_factor: Factor while blocked.
+        blocked_min: Shortest blockage (s).
+        blocked_max: Longest blockage (s); durations are uniform in between.
+        open_mean: Mean open period (s), exponentially distributed.
+        initial_blocked: Probability that an edge starts blocked (with a fresh duration).
+    """
+
+    blocked_factor: float = 0.1
+    blocked_min: float = 200.0
+    blocked_max: float = 600.0
+    open_mean: float = 1600.0
+    initial_blocked: float = 0.2
+
+
+def blockages(steps: int, dt: float, rng: np.random.Generator, p: BlockagesParams) -> NDArray[np.float64]:
+    """An alternating open/blocked renewal process sampled every ``dt`` seconds."""
+    s = np.ones(steps)
+    t, blocked = 0.0, bool(rng.random() < p.initial_blocked)
+    horizon = steps * dt
+    while t < horizon:
+        length = rng.uniform(p.blocked_min, p.blocked_max) if blocked else rng.exponential(p.open_mean)
+        if blocked:
+            s[int(np.ceil(t / dt)) : int(np.ceil(min(t + length, horizon) / dt))] = p.blocked_factor
+        t += length
+        blocked = not blocked
+    return s
+
+
+@dataclass(frozen=True)
+class FastWalkParams:
+    """Fast walk: per-second noise times a clamped random walk (MAGESim's generator).
+
+    Attributes:
+        noise_scale: σ_n of the noise ``1 - |σ_n Z|``.
+        walk_scale: σ_w of the walk's step per second.
+        blockage_chance: Probability that an edge is slowed for the whole run by a factor ``max(U, 0.1)``.
+        floor: Lowest factor.
+    """
+
+    noise_scale: float = 0.25
+    walk_scale: float = 0.05
+    blockage_chance: float = 0.0
+    floor: float = 0.1
+
+
+def fast_walk(steps: int, dt: float, rng: np.random.Generator, p: FastWalkParams) -> NDArray[np.float64]:
+    """``clip(n(t)·r(t)·b, floor, 1)`` sampled every ``dt`` s (the walk's variance scales with ``dt``)."""
+    noise = np.clip(1 - np.abs(p.noise_scale * rng.standard_normal(steps)), 0, 1)
+    steps_z = p.walk_scale * np.sqrt(dt) * rng.standard_normal(steps)
+    walk = np.empty(steps)
+    r = 1.0
+    for k in range(steps):
+        if k:
+            r = min(max(r + steps_z[k], 0.0), 1.0)
+        walk[k] = r
+    b = max(rng.random(), 0.1) if rng.random() < p.blockage_chance else 1.0
+    return np.asarray(np.clip(noise * walk * b, p.floor, 1.0))
+
+
+@dataclass(frozen=True)
+class SmoothWalkParams:
+    """Smooth walk: a random walk with momentum, smoothed by a trailing moving average; may exceed 1.
+
+    Attributes:
+        momentum: β in ``v(t) = β v(t-1) + σ_a Z``.
+        accel_scale: σ_a, per second.
+        window: Length of the trailing moving average (s).
+        floor: Lowest factor (no upper clip).
+    """
+
+    momentum: float = 0.99
+    accel_scale: float = 1e-4
+    window: float = 60.0
+    floor: float = 0.1
+
+
+def smooth_walk(steps: int, dt: float, rng: np.random.Generator, p: SmoothWalkParams) -> NDArray[np.float64]:
+    """Level ``x(t) = x(t-1) + v(t)``, x(0) = 1, averaged over the trailing window, floored."""
+    w = max(int(round(p.window / dt)), 1)
+    n = steps + w
+    z = p.accel_scale * rng.standard_normal(n)
+    x = np.empty(n)
+    v, level = 0.0, 1.0
+    for k in range(n):
+        if k:
+            v = p.momentum * v + z[k]
+            level += v
+        x[k] = level
+    c = np.cumsum(np.insert(x, 0, 0.0))
+    avg = (c[w:] - c[:-w]) / w  # avg[i] = mean of x[i .. i+w-1]
+    return np.maximum(avg[1 : steps + 1], p.floor)
