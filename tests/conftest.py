@@ -3,10 +3,13 @@
 from __future__ import annotations
 
 import os
+import subprocess
 import textwrap
 from pathlib import Path
 
 import pytest
+
+from patrol_sumo.sumo_env import sumo_binary
 
 REPO = Path(__file__).resolve().parent.parent
 SHARED = Path(os.environ.get("PATROL_SUMO_SHARED", REPO.parent / "shared"))
@@ -33,3 +36,50 @@ def write_scenario(folder: Path, body: str) -> Path:
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "scenario.toml").write_text(textwrap.dedent(body), encoding="utf-8")
     return folder
+
+
+# points a few metres off distinct roads of a 4x4 grid with 150 m blocks
+POIS = "id,name,x,y\n0,A,75,3\n1,B,303,225\n2,C,225,153\n3,D,3,375\n4,E,375,447\n"
+
+
+@pytest.fixture(scope="session")
+def city(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    folder = tmp_path_factory.mktemp("city")
+    subprocess.run(
+        [
+            str(sumo_binary("netgenerate")),
+            "--grid",
+            "--grid.number",
+            "4",
+            "--grid.length",
+            "150",
+            "--default.lanenumber",
+            "1",
+            "--default.speed",
+            "13.89",
+            "--no-turnarounds.geometry",
+            "false",
+            "-o",
+            str(folder / "city.net.xml"),
+        ],
+        check=True,
+        capture_output=True,
+    )
+    (folder / "pois.csv").write_text(POIS)
+    return write_scenario(
+        folder,
+        """
+        [scenario]
+        duration = 1800.0
+        [graph]
+        source = "sumo_net"
+        net = "city.net.xml"
+        pois = "pois.csv"
+        edges = "delaunay"
+        [team]
+        size = 2
+        starts = [0, 3]
+        [strategy]
+        name = "cr"
+        """,
+    )

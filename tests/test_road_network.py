@@ -2,63 +2,15 @@
 
 from __future__ import annotations
 
-import subprocess
 from pathlib import Path
 
 import pytest
 
-from conftest import write_scenario
+from conftest import POIS, write_scenario
 from patrol_sumo.errors import InputError
 from patrol_sumo.run import catalog, run_scenario
 from patrol_sumo.scenario import load_scenario
 from patrol_sumo.strategies import STRATEGIES
-from patrol_sumo.sumo_env import sumo_binary
-
-# points a few metres off distinct roads of a 4x4 grid with 150 m blocks
-POIS = "id,name,x,y\n0,A,75,3\n1,B,303,225\n2,C,225,153\n3,D,3,375\n4,E,375,447\n"
-
-
-@pytest.fixture(scope="module")
-def city(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    folder = tmp_path_factory.mktemp("city")
-    subprocess.run(
-        [
-            str(sumo_binary("netgenerate")),
-            "--grid",
-            "--grid.number",
-            "4",
-            "--grid.length",
-            "150",
-            "--default.lanenumber",
-            "1",
-            "--default.speed",
-            "13.89",
-            "--no-turnarounds.geometry",
-            "false",
-            "-o",
-            str(folder / "city.net.xml"),
-        ],
-        check=True,
-        capture_output=True,
-    )
-    (folder / "pois.csv").write_text(POIS)
-    return write_scenario(
-        folder,
-        """
-        [scenario]
-        duration = 1800.0
-        [graph]
-        source = "sumo_net"
-        net = "city.net.xml"
-        pois = "pois.csv"
-        edges = "delaunay"
-        [team]
-        size = 2
-        starts = [0, 3]
-        [strategy]
-        name = "cr"
-        """,
-    )
 
 
 def test_pois_snap_to_roads_and_patrol_edges_are_routed(city: Path) -> None:

@@ -9,6 +9,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from patrol_sumo.errors import InputError, Problem
 
 
@@ -160,12 +162,12 @@ name = "lazy"
     return 0
 
 
-def _catalogue(registry: Any) -> int:
+def _catalogue(registry: Any, params_of: Any = lambda cls: cls.Params) -> int:
     from patrol_sumo.params import describe_params
 
     for name, cls in registry:
         print(f"{name:<12} {cls.summary}")
-        for pname, ptype, default, doc in describe_params(cls.Params):
+        for pname, ptype, default, doc in describe_params(params_of(cls)):
             shown = "unset" if default is None else json.dumps(default)
             print(f"    {pname} ({ptype}, default {shown}): {doc}")
     return 0
@@ -183,3 +185,56 @@ def cmd_beliefs(args: argparse.Namespace) -> int:
     from patrol_sumo.beliefs import BELIEFS
 
     return _catalogue(BELIEFS)
+
+
+def cmd_dynamics(args: argparse.Namespace) -> int:
+    """``dynamics``: the catalogue of dynamics sources."""
+    from patrol_sumo.dynamics import DYNAMICS
+
+    return _catalogue(DYNAMICS.items(), params_of=lambda cls: cls)
+
+
+def cmd_plot_profile(args: argparse.Namespace) -> int:
+    """``plot-profile``: draw a speed-factor profile and print its statistics."""
+    from patrol_sumo.atomic import atomic_path
+    from patrol_sumo.cli.main import parse_setting
+    from patrol_sumo.dynamics import BuildContext, SpeedProfile
+    from patrol_sumo.report.plots import plot_profile
+
+    src: Path = args.source
+    if src.is_dir():
+        sc = _load(src, dict(parse_setting(item) for item in args.set))
+        graph = sc.graph.load(sc.vehicle.max_speed).graph
+        plan = sc.dynamics.build(BuildContext(graph, sc.duration, sc.seed))
+        if plan.profile is None:
+            what = "background traffic (congestion comes from SUMO)" if plan.traffic else "no speed profile"
+            raise InputError(
+                [Problem(str(src / "scenario.toml"), "dynamics.source", f"{what}: nothing to plot")]
+            )
+        profile, label, horizon = plan.profile, f"{sc.name}: {plan.profile.kind}", sc.duration
+    else:
+        profile, label, horizon = SpeedProfile.load(src), f"{src}", None
+    if args.edges:
+        try:
+            edges = [tuple(int(x) for x in part.split("-")) for part in args.edges.split(",")]
+        except ValueError:
+            raise InputError(
+                [Problem("--edges", "", f"expected edges like 0-1,5-6, got {args.edges!r}")]
+            ) from None
+        unknown = [e for e in edges if e not in profile.index]
+        if unknown or any(len(e) != 2 for e in edges):
+            raise InputError([Problem("--edges", "", f"not edges of the profile: {unknown or edges}")])
+    else:
+        k = max(1, min(args.count, len(profile.edges)))
+        edges = [profile.edges[i] for i in np.linspace(0, len(profile.edges) - 1, k).round().astype(int)]
+    out: Path = args.output or Path("profile.png")
+    with atomic_path(out) as tmp:
+        plot_profile(profile, [(int(e[0]), int(e[1])) for e in edges], tmp, title=label, horizon=horizon)
+    print(
+        f"{label}: {len(profile.edges)} edges, {len(profile.times)} samples, "
+        f"E[1/s] {profile.inverse_mean(horizon):.3f}, "
+        f"blocked {100 * profile.blocked_fraction(horizon):.1f}%, "
+        f"digest {profile.digest()}"
+    )
+    print(f"plot: {out}")
+    return 0

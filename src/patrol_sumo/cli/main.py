@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import os
 import sys
 import tomllib
 from collections.abc import Sequence
@@ -26,6 +27,9 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("scenario", type=Path, help="scenario folder (holding scenario.toml)")
     r.add_argument("--strategy", help="strategy name (overrides strategy.name; drops the file's params)")
     r.add_argument("--belief", help="belief name (overrides belief.name; drops the file's params)")
+    r.add_argument(
+        "--dynamics", help="dynamics source (overrides dynamics.source; drops the file's dynamics keys)"
+    )
     r.add_argument("--agents", type=int, help="team size (overrides team.size)")
     r.add_argument("--starts", help="comma-separated start vertices (overrides team.starts)")
     r.add_argument("--seed", type=int, help="run seed (overrides scenario.seed)")
@@ -63,8 +67,20 @@ def _parser() -> argparse.ArgumentParser:
     )
     m.add_argument("--force", action="store_true", help="replace OUTDIR if it exists")
 
+    pp = sub.add_parser(
+        "plot-profile", help="plot a scenario's speed-factor profile (or a saved profile.parquet) over time"
+    )
+    pp.add_argument("source", type=Path, help="scenario folder, or a profile.parquet from a run's results")
+    pp.add_argument("-o", "--output", type=Path, help="PNG to write (default: profile.png here)")
+    pp.add_argument(
+        "--edges", help="edges to draw, e.g. 0-1,5-6 (default: --count edges spread over the graph)"
+    )
+    pp.add_argument("--count", type=int, default=4, help="how many edges to draw by default (default 4)")
+    pp.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="as for run")
+
     sub.add_parser("strategies", help="list the registered strategies and their parameters")
     sub.add_parser("beliefs", help="list the registered beliefs and their parameters")
+    sub.add_parser("dynamics", help="list the dynamics sources and their parameters")
     return p
 
 
@@ -92,6 +108,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # output piped into head & co.: stop quietly
+        sys.stdout = open(os.devnull, "w")  # noqa: SIM115 (keeps the interpreter's final flush quiet)
+        return 0
 
 
 def overrides_from(args: Any) -> dict[str, Any]:
@@ -101,6 +120,8 @@ def overrides_from(args: Any) -> dict[str, Any]:
         out["strategy.name"] = args.strategy
     if args.belief is not None:
         out["belief.name"] = args.belief
+    if args.dynamics is not None:
+        out["dynamics.source"] = args.dynamics
     if args.agents is not None:
         out["team.size"] = args.agents
         if args.starts is None:

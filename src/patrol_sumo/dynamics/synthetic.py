@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy.signal import lfilter
 
 
 @dataclass(frozen=True)
@@ -98,13 +99,9 @@ def smooth_walk(steps: int, dt: float, rng: np.random.Generator, p: SmoothWalkPa
     w = max(int(round(p.window / dt)), 1)
     n = steps + w
     z = p.accel_scale * rng.standard_normal(n)
-    x = np.empty(n)
-    v, level = 0.0, 1.0
-    for k in range(n):
-        if k:
-            v = p.momentum * v + z[k]
-            level += v
-        x[k] = level
+    z[0] = 0.0  # v(0) = 0
+    v = lfilter([1.0], [1.0, -p.momentum], z)  # v(t) = β v(t-1) + z(t)
+    x = 1.0 + np.cumsum(v)
     c = np.cumsum(np.insert(x, 0, 0.0))
     avg = (c[w:] - c[:-w]) / w  # avg[i] = mean of x[i .. i+w-1]
     return np.maximum(avg[1 : steps + 1], p.floor)

@@ -32,7 +32,7 @@ def plot_idleness(idleness: pd.DataFrame, path: Path, title: str = "") -> None:
     ax.grid(alpha=0.3)
     ax.legend(loc="upper left")
     fig.tight_layout()
-    fig.savefig(path)
+    fig.savefig(path, format="png")
     plt.close(fig)
 
 
@@ -67,14 +67,14 @@ def plot_weights(weights: pd.DataFrame, path: Path, title: str = "") -> None:
     axes[-1, 0].set_xlabel("simulation time (s)")
     fig.suptitle(title or "true and believed travel times", fontsize=9)
     fig.tight_layout()
-    fig.savefig(path)
+    fig.savefig(path, format="png")
     plt.close(fig)
 
 
 def plot_profile(
     profile: Any, edges: list[tuple[int, int]], path: Path, title: str = "", horizon: float | None = None
 ) -> None:
-    """Speed factor of some edges over time (like the paper's profile figures).
+    """Speed factor of some edges over time, one panel per edge (like the paper's profile figures).
 
     Args:
         profile: A :class:`~patrol_sumo.dynamics.SpeedProfile`.
@@ -86,19 +86,27 @@ def plot_profile(
     import numpy as np
 
     plt = _pyplot()
-    end = horizon if horizon is not None else float(profile.times[-1])
-    t = np.linspace(0.0, end, min(4000, max(int(end) + 1, 2)))
+    end = float(horizon if horizon is not None else profile.times[-1])
+    keep = profile.times <= end
+    t = np.append(profile.times[keep], end)
     index = profile.index
-    fig, ax = plt.subplots(figsize=(9, 3.6), dpi=120)
-    for e in edges:
-        series = np.array([profile.at(x)[index[e]] for x in t])
-        ax.plot(t, series, linewidth=0.9, label=f"{e[0]}→{e[1]}")
-    ax.set_xlabel("simulation time (s)")
-    ax.set_ylabel("speed factor")
-    ax.set_ylim(bottom=0)
-    ax.grid(alpha=0.3)
-    ax.legend(loc="upper right", fontsize=7, ncol=min(len(edges), 5))
-    ax.set_title(title, fontsize=9)
+    top = max(1.05, float(profile.factors.max()) * 1.05)
+    fig, axes = plt.subplots(
+        len(edges), 1, figsize=(9, 1.5 * len(edges) + 0.8), dpi=120, sharex=True, squeeze=False
+    )
+    for k, (ax, e) in enumerate(zip(axes[:, 0], edges, strict=True)):
+        f = profile.factors[index[e], keep]
+        f = np.append(f, f[-1])
+        colour = f"C{k % 10}"
+        if profile.interpolation == "hold":
+            ax.step(t, f, where="post", color=colour, linewidth=0.9)
+        else:
+            ax.plot(t, f, color=colour, linewidth=0.9)
+        ax.set_ylim(0, top)
+        ax.set_ylabel(f"{e[0]}→{e[1]}", rotation=0, ha="right", va="center")
+        ax.grid(alpha=0.3)
+    axes[-1, 0].set_xlabel("simulation time (s)")
+    fig.suptitle(f"{title} · speed factor per edge" if title else "speed factor per edge", fontsize=9)
     fig.tight_layout()
-    fig.savefig(path)
+    fig.savefig(path, format="png")
     plt.close(fig)

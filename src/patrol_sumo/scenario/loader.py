@@ -194,10 +194,17 @@ def load_scenario(folder: Path, catalog: Catalog, overrides: Mapping[str, Any] |
         doc = tomllib.loads(file.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as exc:
         raise InputError([Problem(label, "", f"not valid TOML: {exc}")]) from None
-    # a new strategy/belief name drops the file's params first, so params given with it survive
-    ordered = sorted((overrides or {}).items(), key=lambda kv: kv[0] not in ("strategy.name", "belief.name"))
+    # a new strategy/belief name or dynamics source drops the file's parameters first, so
+    # parameters given with it survive
+    renames = ("strategy.name", "belief.name", "dynamics.source")
+    ordered = sorted((overrides or {}).items(), key=lambda kv: kv[0] not in renames)
     for dotted, value in ordered:
         section, _, key = dotted.partition(".")
+        if dotted == "dynamics.source" and isinstance(doc.get("dynamics"), dict):
+            old_dyn = doc["dynamics"]
+            if old_dyn.get("source", "none") != value and set(old_dyn) - {"source"}:
+                log.info("dynamics changed to %r: dropping the file's dynamics keys", value)
+                doc["dynamics"] = {}
         if key == "name" and section in ("strategy", "belief"):
             old = doc.get(section, {}) if isinstance(doc.get(section), dict) else {}
             if old.get("name") != value and "params" in old:
