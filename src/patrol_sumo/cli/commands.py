@@ -71,6 +71,14 @@ def cmd_run(args: argparse.Namespace) -> int:
         if trip is not None
         else f"  visits {s['visits']}   no completed trips"
     )
+    if s["profile_digest"] is not None:
+        print(
+            f"  dynamics {s['dynamics']}: E[1/s] {s['profile_inverse_mean']:.2f}, "
+            f"blocked {100 * s['profile_blocked_fraction']:.0f}%, {s['speed_edits']} speed edits, "
+            f"profile {s['profile_digest']}"
+        )
+    elif s["dynamics"] != "none":
+        print(f"  dynamics {s['dynamics']}")
     if s["messages_sent"]:
         dropped = []
         if s["messages_lost"]:
