@@ -78,6 +78,24 @@ def _parser() -> argparse.ArgumentParser:
     pp.add_argument("--count", type=int, default=4, help="how many edges to draw by default (default 4)")
     pp.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="as for run")
 
+    sw = sub.add_parser("sweep", help="run a sweep.toml's matched runs in parallel workers (resumable)")
+    sw.add_argument("folder", type=Path, help="folder holding sweep.toml")
+    sw.add_argument("--jobs", "-j", type=int, default=1, help="worker processes (default 1)")
+    sw.add_argument("--executor", choices=("local", "ray"), default="local", help="where runs execute")
+    sw.add_argument("--address", help="Ray cluster address (default: start a local Ray instance)")
+    sw.add_argument("--output", type=Path, help="results root (default: the sweep's output, results)")
+    sw.add_argument(
+        "--timeout", type=float, help="wall-time limit per run in seconds (overrides the sweep's)"
+    )
+    sw.add_argument(
+        "--dry-run", action="store_true", help="list the runs and how many are finished, run nothing"
+    )
+    sw.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+    rp = sub.add_parser("report", help="tables, tests and figures from a sweep's results folder")
+    rp.add_argument("results", type=Path, help="a sweep's results folder (holding runs.parquet)")
+    rp.add_argument("--output", type=Path, help="where the report goes (default: RESULTS/report)")
+
     sub.add_parser("strategies", help="list the registered strategies and their parameters")
     sub.add_parser("beliefs", help="list the registered beliefs and their parameters")
     sub.add_parser("dynamics", help="list the dynamics sources and their parameters")

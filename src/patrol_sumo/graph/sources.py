@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -111,3 +112,9 @@ SOURCES: dict[str, type[GridSource] | type[RingSource] | type[PatrollingSimSourc
     "patrolling_sim": PatrollingSimSource,
     "sumo_net": SumoNetSource,
 }
+
+
+@functools.lru_cache(maxsize=16)
+def load_graph(source: GraphSource, speed: float) -> LoadedGraph:
+    """``source.load(speed)``, memoised: sweeps load the same map for every run (treat it as read-only)."""
+    return source.load(speed)

@@ -21,6 +21,7 @@ from patrol_sumo.agents import Agent, CommsBus
 from patrol_sumo.beliefs import BELIEFS, BeliefContext
 from patrol_sumo.beliefs.prior import noisy_prior
 from patrol_sumo.dynamics import BuildContext, SpeedProfile, source_name
+from patrol_sumo.graph.sources import load_graph
 from patrol_sumo.graph.sumo_net import RoadStyle, build_sumo_net
 from patrol_sumo.monitor import IdlenessMonitor
 from patrol_sumo.run.manifest import environment_manifest
@@ -89,7 +90,7 @@ class RunResult:
 
 def build_layout(scenario: Scenario, cache_dir: Path | None = None) -> Layout:
     """Load the patrol graph and bind it to a SUMO network (building one if needed)."""
-    loaded = scenario.graph.load(scenario.vehicle.max_speed)
+    loaded = load_graph(scenario.graph, scenario.vehicle.max_speed)
     if loaded.road is not None:
         return RoadLayout(loaded.road)
     style = RoadStyle(speed=scenario.vehicle.max_speed, width=LANE_WIDTH.get(scenario.vehicle.kind, 3.2))
@@ -248,6 +249,7 @@ def run_scenario(
         "agents": n,
         "seed": scenario.seed,
         "starts": list(starts),
+        "map": graph.name,
         "vertices": graph.n,
         "edges": len(graph.edges),
         **idle.as_dict(),

@@ -16,7 +16,7 @@ from typing import Any
 
 from patrol_sumo.dynamics.sources import DYNAMICS, DynamicsSource, NoDynamics
 from patrol_sumo.errors import InputError, Problem
-from patrol_sumo.graph.sources import SOURCES, GraphSource, SumoNetSource
+from patrol_sumo.graph.sources import SOURCES, GraphSource, SumoNetSource, load_graph
 from patrol_sumo.params import build_params
 from patrol_sumo.scenario.model import (
     CommsSettings,
@@ -442,7 +442,7 @@ def _check_graph(
     c: _Checker, source: GraphSource, vehicle: VehicleSpec, team: TeamSettings, output: OutputSettings
 ) -> None:
     try:
-        graph = source.load(vehicle.max_speed).graph
+        graph = load_graph(source, vehicle.max_speed).graph
     except InputError as exc:
         c.problems.extend(exc.problems)
         return

@@ -1,0 +1,172 @@
+"""Run a sweep: skip what is finished, stream each result to disk, record failures, build the dataset."""
+
+from __future__ import annotations
+
+import json
+import logging
+import shutil
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from patrol_sumo import __version__
+from patrol_sumo.atomic import atomic_path, write_text_atomic
+from patrol_sumo.run.manifest import environment_manifest
+from patrol_sumo.run.results import write_run
+from patrol_sumo.run.runner import RunResult
+from patrol_sumo.sweep.executors import Executor
+from patrol_sumo.sweep.spec import SweepSpec, column_of
+from patrol_sumo.sweep.work import PreparedRun, prepare, results_folder
+
+log = logging.getLogger("patrol_sumo.sweep")
+
+DATASET = "runs.parquet"
+
+
+@dataclass
+class SweepOutcome:
+    """What a sweep invocation did.
+
+    Attributes:
+        folder: The sweep's results folder.
+        total: Runs in the sweep.
+        skipped: Runs already finished before this invocation.
+        finished: Runs finished now.
+        failed: Runs that failed now (recorded in ``failures/``).
+        wall_time: Seconds this invocation took.
+    """
+
+    folder: Path
+    total: int
+    skipped: int
+    finished: int
+    failed: int
+    wall_time: float
+
+
+def sweep_folder(spec: SweepSpec, output: Path | None = None) -> Path:
+    """``<output>/<sweep name>``."""
+    return (output if output is not None else spec.output) / spec.name
+
+
+def _clean_partial(runs_dir: Path) -> None:
+    """Remove what an interrupted write left (hidden temp folders of :func:`atomic_directory`)."""
+    if not runs_dir.exists():
+        return
+    for d in runs_dir.glob("*/.*.tmp"):
+        shutil.rmtree(d, ignore_errors=True)
+    for d in runs_dir.glob("*/.*.old"):
+        shutil.rmtree(d, ignore_errors=True)
+
+
+def run_sweep(
+    spec: SweepSpec,
+    executor: Executor,
+    *,
+    output: Path | None = None,
+    progress: Callable[[int, int, int], None] | None = None,
+    command: str = "",
+) -> SweepOutcome:
+    """Run every unfinished run of ``spec`` and rebuild the sweep's dataset.
+
+    Args:
+        spec: The sweep.
+        executor: Where runs execute.
+        output: Results root (default: the sweep's ``output``).
+        progress: Called with (done, failed, to do) after each run of this invocation.
+        command: The command line, for the manifest.
+
+    Returns:
+        Counts and wall time of this invocation.
+    """
+    t0 = time.perf_counter()
+    started = datetime.now(UTC)
+    folder = sweep_folder(spec, output)
+    runs_dir, fail_dir = folder / "runs", folder / "failures"
+    runs = prepare(spec)
+    _clean_partial(runs_dir)
+    todo = [r for r in runs if not (results_folder(runs_dir, r) / "summary.json").exists()]
+    skipped = len(runs) - len(todo)
+    log.info("sweep %s: %d runs, %d finished before, %d to do", spec.name, len(runs), skipped, len(todo))
+    counts = {"ok": 0, "failed": 0}
+
+    def on_done(run: PreparedRun, result: RunResult | None, error: str | None) -> None:
+        record = fail_dir / f"{run.name}--{run.run_id}.json"
+        if result is not None:
+            write_run(result, runs_dir)
+            record.unlink(missing_ok=True)
+            counts["ok"] += 1
+        else:
+            doc = {
+                "key": run.key,
+                "factors": run.task.factors,
+                "error": error,
+                "at": datetime.now(UTC).isoformat(),
+            }
+            write_text_atomic(record, json.dumps(doc, indent=2, default=str))
+            counts["failed"] += 1
+        if progress is not None:
+            progress(counts["ok"], counts["failed"], len(todo))
+
+    if todo:
+        executor.run(todo, on_done)
+    write_dataset(runs, runs_dir, fail_dir, folder)
+    wall = time.perf_counter() - t0
+    manifest = environment_manifest() | {
+        "sweep": spec.name,
+        "sweep_folder": str(spec.folder),
+        "command": command,
+        "package_version": __version__,
+        "executor": type(executor).__name__,
+        "jobs": executor.jobs,
+        "runs": len(runs),
+        "skipped": skipped,
+        "finished": counts["ok"],
+        "failed": counts["failed"],
+        "started_at": started.isoformat(),
+        "finished_at": datetime.now(UTC).isoformat(),
+        "wall_time_s": wall,
+    }
+    write_text_atomic(folder / "manifest.json", json.dumps(manifest, indent=2, default=str))
+    return SweepOutcome(folder, len(runs), skipped, counts["ok"], counts["failed"], wall)
+
+
+def _flat(value: Any) -> Any:
+    if isinstance(value, list | tuple):
+        return ",".join(str(v) for v in value)
+    return value
+
+
+def write_dataset(runs: list[PreparedRun], runs_dir: Path, fail_dir: Path, folder: Path) -> pd.DataFrame:
+    """One row per run: part, scenario, every factor, the seed, status, metrics and wall time.
+
+    Written as ``runs.parquet`` with ``runs.csv`` beside it (both atomically).
+    """
+    rows = []
+    for r in runs:
+        row: dict[str, Any] = {"part": r.task.part, "scenario": r.name, "run_id": r.run_id}
+        row |= {column_of(k): _flat(v) for k, v in r.task.factors.items()}
+        summary_file = results_folder(runs_dir, r) / "summary.json"
+        failure = fail_dir / f"{r.name}--{r.run_id}.json"
+        if summary_file.exists():
+            summary = json.loads(summary_file.read_text(encoding="utf-8"))
+            manifest = json.loads((summary_file.parent / "manifest.json").read_text(encoding="utf-8"))
+            row |= {"status": "ok", "error": None}
+            row |= {k: _flat(v) for k, v in summary.items() if k not in row or k in ("strategy", "belief")}
+            row["wall_time_s"] = manifest.get("wall_time_s")
+        elif failure.exists():
+            row |= {"status": "failed", "error": json.loads(failure.read_text(encoding="utf-8"))["error"]}
+        else:
+            row |= {"status": "missing", "error": None}
+        rows.append(row)
+    df = pd.DataFrame(rows)
+    with atomic_path(folder / DATASET) as tmp:
+        df.to_parquet(tmp, index=False)
+    with atomic_path(folder / "runs.csv") as tmp:
+        df.to_csv(tmp, index=False)
+    return df

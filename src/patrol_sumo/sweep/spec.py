@@ -1,0 +1,258 @@
+"""``sweep.toml``: factors as lists, fixed values and filters, expanded into runs with stable ids."""
+
+from __future__ import annotations
+
+import itertools
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from patrol_sumo.errors import InputError, Problem
+from patrol_sumo.run.start_sets import magesim_start_set
+
+SWEEP_FILE = "sweep.toml"
+#: Factor names that are not scenario keys.
+SPECIAL = ("scenario", "start_set")
+#: Dataset column of a factor key (the summary's own name where there is one).
+COLUMN = {
+    "strategy.name": "strategy",
+    "belief.name": "belief",
+    "dynamics.source": "dynamics",
+    "team.size": "agents",
+    "scenario.seed": "seed",
+    "belief.noise": "prior_noise",
+}
+
+
+def column_of(key: str) -> str:
+    """The dataset column of a factor."""
+    return COLUMN.get(key, key.replace(".", "_"))
+
+
+def flatten(factors: dict[str, Any]) -> dict[str, Any]:
+    """Factor values with table values spread into dotted keys.
+
+    A factor whose values are tables sets several keys together, e.g. ``dynamics = [{source =
+    "none"}, {source = "blockages", seed = 1}]`` sets ``dynamics.source`` and ``dynamics.seed``.
+    """
+    out: dict[str, Any] = {}
+    for k, v in factors.items():
+        if isinstance(v, dict):
+            out |= {f"{k}.{sub}": x for sub, x in v.items()}
+        else:
+            out[k] = v
+    return out
+
+
+@dataclass(frozen=True)
+class Part:
+    """One product of factors.
+
+    Attributes:
+        name: Label of the part (e.g. ``"main"``, ``"noise"``).
+        factors: Factor key -> list of values.
+        fixed: Scenario key -> value for every run of the part.
+        exclude: Runs matching every key of one of these are dropped (a list value matches any of it).
+        only: If given, only runs matching one of these are kept.
+    """
+
+    name: str
+    factors: dict[str, list[Any]]
+    fixed: dict[str, Any] = field(default_factory=dict)
+    exclude: list[dict[str, Any]] = field(default_factory=list)
+    only: list[dict[str, Any]] = field(default_factory=list)
+
+
+@dataclass(frozen=True)
+class SweepSpec:
+    """A validated sweep.
+
+    Attributes:
+        folder: The folder holding ``sweep.toml``.
+        name: Sweep name (results go to ``<output>/<name>/``).
+        scenarios: Scenario folders by name (the ``scenario`` factor picks among them).
+        parts: The products to expand.
+        timeout: Wall-time limit per run (s), or ``None``.
+        plugins: Modules imported in every worker before runs (to register plug-in strategies).
+        output: Results root.
+    """
+
+    folder: Path
+    name: str
+    scenarios: dict[str, Path]
+    parts: tuple[Part, ...]
+    timeout: float | None = None
+    plugins: tuple[str, ...] = ()
+    output: Path = Path("results")
+
+
+@dataclass(frozen=True)
+class Task:
+    """One run of a sweep.
+
+    Attributes:
+        part: The part it comes from.
+        scenario: Name of its scenario folder.
+        folder: The scenario folder.
+        factors: Its factor values (dotted key -> value; table-valued factors spread out).
+        overrides: Scenario overrides that make it (dotted keys).
+    """
+
+    part: str
+    scenario: str
+    folder: Path
+    factors: dict[str, Any]
+    overrides: dict[str, Any]
+
+
+def _matches(values: dict[str, Any], rule: dict[str, Any]) -> bool:
+    for k, want in rule.items():
+        have = values.get(k)
+        if isinstance(want, list) and not isinstance(have, list):
+            if have not in want:
+                return False
+        elif have != want:
+            return False
+    return True
+
+
+def load_sweep(folder: Path) -> SweepSpec:
+    """Read and check ``folder/sweep.toml``.
+
+    Raises:
+        InputError: Listing every problem (file, key, what was expected).
+    """
+    folder = Path(folder)
+    file = folder / SWEEP_FILE
+    label = str(file)
+    if not file.is_file():
+        raise InputError([Problem(label, "", "expected a sweep folder holding sweep.toml")])
+    try:
+        doc = tomllib.loads(file.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError([Problem(label, "", f"not valid TOML: {exc}")]) from None
+    problems: list[Problem] = []
+    allowed = {"sweep", "factors", "fixed", "exclude", "only", "part"}
+    problems += [
+        Problem(label, k, f"unknown section (allowed: {', '.join(sorted(allowed))})")
+        for k in doc
+        if k not in allowed
+    ]
+    head = doc.get("sweep", {})
+    for k in head:
+        if k not in {"name", "scenarios", "timeout", "plugins", "output"}:
+            problems.append(
+                Problem(
+                    label, f"sweep.{k}", "unknown key (allowed: name, output, plugins, scenarios, timeout)"
+                )
+            )
+    name = head.get("name", folder.resolve().name)
+    scen_list = head.get("scenarios", ["."])
+    scenarios: dict[str, Path] = {}
+    if not isinstance(scen_list, list) or not all(isinstance(s, str) for s in scen_list):
+        problems.append(Problem(label, "sweep.scenarios", "expected a list of scenario folders"))
+        scen_list = []
+    for i, s in enumerate(scen_list):
+        path = (folder / s).resolve()
+        if not (path / "scenario.toml").is_file():
+            problems.append(Problem(label, f"sweep.scenarios[{i}]", f"no scenario.toml in {s}"))
+        scenarios[path.name if s != "." else path.name] = path
+    timeout = head.get("timeout")
+    if timeout is not None and (not isinstance(timeout, int | float) or timeout <= 0):
+        problems.append(
+            Problem(label, "sweep.timeout", f"expected a positive number of seconds, got {timeout!r}")
+        )
+    plugins = head.get("plugins", [])
+    if not isinstance(plugins, list) or not all(isinstance(p, str) for p in plugins):
+        problems.append(Problem(label, "sweep.plugins", "expected a list of module names"))
+        plugins = []
+
+    raw_parts = doc.get("part")
+    if raw_parts is None:
+        raw_parts = [
+            {k: doc[k] for k in ("factors", "fixed", "exclude", "only") if k in doc} | {"name": "main"}
+        ]
+    elif any(k in doc for k in ("factors", "fixed", "exclude", "only")):
+        problems.append(
+            Problem(label, "factors", "use either top-level [factors] or [[part]] tables, not both")
+        )
+    parts = []
+    for i, rp in enumerate(raw_parts):
+        where = f"part[{i}]" if "part" in doc else ""
+        pre = f"{where}." if where else ""
+        for k in rp:
+            if k not in {"name", "factors", "fixed", "exclude", "only"}:
+                problems.append(
+                    Problem(label, f"{pre}{k}", "unknown key (allowed: name, factors, fixed, exclude, only)")
+                )
+        factors = rp.get("factors", {})
+        if not isinstance(factors, dict) or not factors:
+            problems.append(
+                Problem(label, f"{pre}factors", "expected a table of factors, each a list of values")
+            )
+            factors = {}
+        for k, v in factors.items():
+            if not isinstance(v, list) or not v:
+                problems.append(Problem(label, f"{pre}factors.{k}", f"expected a non-empty list, got {v!r}"))
+        if "scenario" in factors:
+            for s in factors["scenario"]:
+                if s not in scenarios:
+                    problems.append(
+                        Problem(label, f"{pre}factors.scenario", f"{s!r} is not one of {sorted(scenarios)}")
+                    )
+        for rule_kind in ("exclude", "only"):
+            rules = rp.get(rule_kind, [])
+            if not isinstance(rules, list) or not all(isinstance(r, dict) for r in rules):
+                problems.append(
+                    Problem(label, f"{pre}{rule_kind}", "expected [[...]] tables of factor values")
+                )
+        parts.append(
+            Part(
+                name=str(rp.get("name", f"part{i + 1}")),
+                factors={k: v for k, v in factors.items() if isinstance(v, list)},
+                fixed=dict(rp.get("fixed", {})),
+                exclude=list(rp.get("exclude", [])),
+                only=list(rp.get("only", [])),
+            )
+        )
+    if problems:
+        raise InputError(problems)
+    out = head.get("output", "results")
+    return SweepSpec(
+        folder=folder.resolve(),
+        name=str(name),
+        scenarios=scenarios,
+        parts=tuple(parts),
+        timeout=float(timeout) if timeout is not None else None,
+        plugins=tuple(plugins),
+        output=Path(out),
+    )
+
+
+def expand(spec: SweepSpec) -> list[Task]:
+    """Every run of the sweep: the product of each part's factors, filtered, in a stable order."""
+    tasks = []
+    for part in spec.parts:
+        keys = list(part.factors)
+        for combo in itertools.product(*(part.factors[k] for k in keys)):
+            values = flatten(dict(zip(keys, combo, strict=True)))
+            if any(_matches(values, r) for r in part.exclude):
+                continue
+            if part.only and not any(_matches(values, r) for r in part.only):
+                continue
+            scenario = values.get("scenario", next(iter(spec.scenarios)))
+            overrides = dict(part.fixed) | {k: v for k, v in values.items() if k not in SPECIAL}
+            tasks.append(Task(part.name, scenario, spec.scenarios[scenario], values, overrides))
+    return tasks
+
+
+def resolve_start_set(task: Task, map_name: str, n_vertices: int, team_size: int) -> Task:
+    """Turn a ``start_set`` factor into ``team.starts`` for the task's map and team size."""
+    r = task.factors.get("start_set")
+    if r is None:
+        return task
+    if not isinstance(r, int):
+        raise InputError([Problem(SWEEP_FILE, "factors.start_set", f"expected integers 1..5, got {r!r}")])
+    starts = list(magesim_start_set(map_name, n_vertices, team_size, r))
+    return Task(task.part, task.scenario, task.folder, task.factors, task.overrides | {"team.starts": starts})

@@ -1,0 +1,98 @@
+"""What a sweep runs: tasks resolved into scenarios with stable ids, and the code a worker executes."""
+
+from __future__ import annotations
+
+import importlib
+import logging
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from patrol_sumo.errors import InputError, Problem
+from patrol_sumo.graph.sources import load_graph
+from patrol_sumo.run import catalog, run_scenario
+from patrol_sumo.run.runner import RunResult, run_id
+from patrol_sumo.scenario import load_scenario
+from patrol_sumo.sweep.spec import SweepSpec, Task, expand, resolve_start_set
+
+log = logging.getLogger("patrol_sumo.sweep")
+
+
+@dataclass(frozen=True)
+class PreparedRun:
+    """A task checked against its scenario, with the run's stable id.
+
+    Attributes:
+        task: The task.
+        overrides: The final scenario overrides (start sets resolved).
+        name: The scenario's name (its results folder).
+        run_id: The run's stable id (its config hash).
+    """
+
+    task: Task
+    overrides: dict[str, Any]
+    name: str
+    run_id: str
+
+    @property
+    def key(self) -> str:
+        """``<scenario name>/<run id>``: where the run's results go, unique in a sweep."""
+        return f"{self.name}/{self.run_id}"
+
+
+def import_plugins(modules: tuple[str, ...]) -> None:
+    """Import plug-in modules (they register strategies or beliefs as a side effect)."""
+    for m in modules:
+        importlib.import_module(m)
+
+
+def prepare(spec: SweepSpec) -> list[PreparedRun]:
+    """Expand, validate and identify every run; duplicates (same resolved config) are kept once.
+
+    Raises:
+        InputError: Every problem of every run, each prefixed with its factor values.
+    """
+    import_plugins(spec.plugins)
+    cat = catalog()
+    runs: dict[str, PreparedRun] = {}
+    problems: list[Problem] = []
+    for task in expand(spec):
+        try:
+            task = _with_starts(task, cat)
+            sc = load_scenario(task.folder, cat, task.overrides)
+        except InputError as exc:
+            where = ", ".join(f"{k}={v}" for k, v in task.factors.items())
+            problems += [Problem(p.file, p.key, f"{p.message} (in the run {where})") for p in exc.problems]
+            continue
+        pr = PreparedRun(task, task.overrides, sc.name, run_id(sc))
+        if pr.key in runs:
+            log.info(
+                "runs %s and %s are the same configuration; kept once",
+                runs[pr.key].task.factors,
+                task.factors,
+            )
+            continue
+        runs[pr.key] = pr
+    if problems:
+        raise InputError(problems[:50])
+    return list(runs.values())
+
+
+def _with_starts(task: Task, cat: Any) -> Task:
+    if "start_set" not in task.factors:
+        return task
+    sc = load_scenario(task.folder, cat, task.overrides | {"team.starts": None})
+    graph = load_graph(sc.graph, sc.vehicle.max_speed).graph
+    return resolve_start_set(task, graph.name, graph.n, sc.team.size)
+
+
+def execute(run: PreparedRun, plugins: tuple[str, ...] = ()) -> RunResult:
+    """Run one prepared run (in a worker process)."""
+    import_plugins(plugins)
+    sc = load_scenario(run.task.folder, catalog(), run.overrides)
+    return run_scenario(sc)
+
+
+def results_folder(root: Path, run: PreparedRun) -> Path:
+    """Where a finished run's folder is."""
+    return root / run.name / run.run_id
