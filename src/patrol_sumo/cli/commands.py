@@ -291,8 +291,9 @@ def cmd_sweep(args: argparse.Namespace) -> int:
             bar.close()
     per_run = outcome.wall_time / outcome.finished if outcome.finished else 0.0
     print(
-        f"sweep {spec.name}: {outcome.total} runs, {outcome.skipped} already done, {outcome.finished} finished, "
-        f"{outcome.failed} failed, {outcome.wall_time:.1f} s ({per_run:.2f} s per run with {args.jobs} jobs)"
+        f"sweep {spec.name}: {outcome.total} runs, {outcome.skipped} already done, "
+        f"{outcome.finished} finished, {outcome.failed} failed, {outcome.wall_time:.1f} s "
+        f"({per_run:.2f} s per run with {args.jobs} jobs)"
     )
     print(f"results: {outcome.folder / 'runs.parquet'}")
     if outcome.failed:
