@@ -112,7 +112,8 @@ class LocalExecutor(Executor):
                         try:
                             status, payload = w.conn.recv()
                         except (EOFError, OSError):
-                            code = w.process.exitcode if not w.process.is_alive() else "?"
+                            w.process.join(timeout=5)  # its pipe closed: it is exiting
+                            code = w.process.exitcode if w.process.exitcode is not None else "?"
                             self._fail(workers, i, ctx, on_done, f"worker died (exit code {code})")
                             continue
                         run, w.run = w.run, None

@@ -1,0 +1,94 @@
+"""The study report: matched ratios by hand, the Wilcoxon tests, and the tiny study end to end."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from scipy.stats import wilcoxon
+
+from conftest import REPO
+from patrol_sumo.report.study import relative_to_lazy, relative_to_no_dynamics, wilcoxon_tests, write_report
+from patrol_sumo.sweep import LocalExecutor, load_sweep, run_sweep
+
+TINY = REPO / "scenarios" / "synthetic" / "paper-constructed-tiny"
+
+
+def fake_runs() -> pd.DataFrame:
+    rng = np.random.default_rng(0)
+    rows = []
+    for starts in ("1", "2", "3", "4", "5", "6"):
+        lazy_none = 20.0 + rng.random()
+        lazy_block = 2.5 * lazy_none
+        base = {"map": "grid", "strategy": "sebs", "agents": 4, "starts": starts, "duration": 2500.0}
+        rows.append(base | {"belief": "lazy", "dynamics": "none", "mean_idleness": lazy_none})
+        for belief, f in (
+            ("lazy", 1.0),
+            ("simple", 0.9 + 0.01 * rng.random()),
+            ("decay", 0.8),
+            ("omniscient", 0.7),
+        ):
+            rows.append(base | {"belief": belief, "dynamics": "blockages", "mean_idleness": lazy_block * f})
+    df = pd.DataFrame(rows)
+    df["prior_noise"] = 0.0
+    df["profile_digest"] = np.where(df["dynamics"] == "none", "-", "abc")
+    return df
+
+
+def test_ratios_are_formed_per_matched_run() -> None:
+    df = fake_runs()
+    rel = relative_to_lazy(df)
+    block = rel[rel["dynamics"] == "blockages"]
+    assert block.groupby("belief")["ratio"].mean()["decay"] == pytest.approx(0.8)
+    assert block.groupby("belief")["ratio"].mean()["omniscient"] == pytest.approx(0.7)
+    none = relative_to_no_dynamics(df)
+    assert none["ratio"].to_numpy() == pytest.approx(np.full(6, 2.5))
+
+
+def test_wilcoxon_on_matched_ratios() -> None:
+    rel = relative_to_lazy(fake_runs())
+    tests = wilcoxon_tests(rel[rel["dynamics"] != "none"]).set_index("comparison")
+    wide = rel.pivot_table(index="starts", columns="belief", values="ratio")
+    expected = wilcoxon(wide["decay"], wide["simple"])
+    assert tests.loc["decay vs simple", "p_two_sided"] == pytest.approx(expected.pvalue)
+    assert tests.loc["decay vs simple", "pairs"] == 6
+    assert tests.loc["decay vs simple", "rank_biserial"] == pytest.approx(1.0)  # decay lower in every pair
+    assert tests.loc["decay vs simple", "p_one_sided_a_lower"] < tests.loc["decay vs simple", "p_two_sided"]
+    assert tests.loc["omniscient vs lazy", "mean_a"] == pytest.approx(0.7)
+
+
+def test_tiny_study_end_to_end(tmp_path: Path) -> None:
+    spec = load_sweep(TINY)
+    out = run_sweep(spec, LocalExecutor(2, spec.timeout), output=tmp_path)
+    assert out.failed == 0 and out.finished == out.total == 28
+    runs = pd.read_parquet(out.folder / "runs.parquet")
+    assert {"strategy", "belief", "dynamics", "agents", "start_set", "prior_noise", "seed", "starts"} <= set(
+        runs
+    )
+    assert (out.folder / "runs.csv").exists() and (out.folder / "manifest.json").exists()
+    report = write_report(out.folder)
+    text = (report / "report.md").read_text()
+    for heading in (
+        "paper Table 1",
+        "paper Table 2",
+        "paper Table 3",
+        "paper Table 4",
+        "Grand means",
+        "Wilcoxon",
+    ):
+        assert heading in text
+    for f in ("relative_idleness.png", "idleness_over_time.png", "profile_blockages.png"):
+        assert (report / "figures" / f).stat().st_size > 5000
+    grand = pd.read_csv(report / "tables" / "grand_means.csv", index_col=0)["relative_to_lazy"]
+    # by hand: omniscient / lazy per matched run (strategy, start set), then the mean
+    ok = runs[runs["dynamics"] == "blockages"]
+    piv = ok.pivot_table(index=["strategy", "starts"], columns="belief", values="mean_idleness")
+    assert grand["omniscient"] == pytest.approx((piv["omniscient"] / piv["lazy"]).mean())
+    assert "0.846" in text  # the paper's value printed beside ours
+    # the report works on a copy of the results elsewhere (paths are relative to the folder)
+    copy = tmp_path / "copy"
+    shutil.copytree(out.folder, copy)
+    assert (write_report(copy) / "report.md").read_text().count("|") == text.count("|")

@@ -1,0 +1,233 @@
+"""Sweeps: expansion and ids, resume after SIGKILL, crash and timeout isolation, jobs and executors agree."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from conftest import REPO
+from patrol_sumo.errors import InputError
+from patrol_sumo.run.start_sets import magesim_start_set
+from patrol_sumo.sweep import LocalExecutor, expand, load_sweep, prepare, run_sweep
+
+GRID = REPO / "scenarios" / "synthetic" / "grid"
+METRICS = ["run_id", "mean_idleness", "max_idleness", "visits", "trips", "starts"]
+
+
+def make_sweep(folder: Path, body: str) -> Path:
+    folder.mkdir(parents=True, exist_ok=True)
+    shutil.copytree(GRID, folder / "grid", dirs_exist_ok=True)
+    (folder / "sweep.toml").write_text(textwrap.dedent(body), encoding="utf-8")
+    return folder
+
+
+SMALL = """
+    [sweep]
+    name = "small"
+    scenarios = ["grid"]
+    [factors]
+    "strategy.name" = ["sebs", "cr"]
+    "team.size" = [1, 2, 4]
+    "scenario.seed" = [1, 2]
+    [fixed]
+    "scenario.duration" = 300.0
+    [[exclude]]
+    "strategy.name" = "cr"
+    "team.size" = [1, 2]
+"""
+
+
+def test_product_expansion_filters_and_stable_ids(tmp_path: Path) -> None:
+    spec = load_sweep(make_sweep(tmp_path / "a", SMALL))
+    tasks = expand(spec)
+    assert len(tasks) == 2 * 3 * 2 - 2 * 2  # cr with 1 or 2 agents excluded
+    assert all(t.overrides["scenario.duration"] == 300.0 for t in tasks)
+    ids = [r.key for r in prepare(spec)]
+    assert len(set(ids)) == len(ids) == 8
+    # the same sweep elsewhere gives the same ids
+    moved = load_sweep(make_sweep(tmp_path / "elsewhere" / "b", SMALL))
+    assert [r.key for r in prepare(moved)] == ids
+    only = load_sweep(make_sweep(tmp_path / "c", SMALL + '\n[[only]]\n"team.size" = 4\n'))
+    assert len(expand(only)) == 4
+
+
+def test_table_valued_factors_set_keys_together(tmp_path: Path) -> None:
+    body = """
+        [sweep]
+        scenarios = ["grid"]
+        [factors]
+        dynamics = [{ source = "none" }, { source = "blockages", seed = 3 }]
+        start_set = [1, 2]
+    """
+    tasks = expand(load_sweep(make_sweep(tmp_path / "t", body)))
+    assert [t.overrides.get("dynamics.seed") for t in tasks] == [None, None, 3, 3]
+    runs = prepare(load_sweep(tmp_path / "t"))
+    # start set 1 for the grid with 4 agents: MAGESim base [7, 9, 12, 19] shifted by 1 (0-based ids)
+    assert runs[0].overrides["team.starts"] == [7, 9, 12, 19]
+
+
+def test_magesim_start_sets() -> None:
+    # spec §7: grid n = 1 uses 14, 16, 19, 23, 3 (1-based)
+    assert [magesim_start_set("grid", 25, 1, r)[0] + 1 for r in range(1, 6)] == [14, 16, 19, 23, 3]
+    assert magesim_start_set("DIAG_floor1", 60, 2, 2) == (11, 52)
+    assert magesim_start_set("grid", 25, 16, 1) == tuple(range(1, 17))  # fallback 1..16 shifted by 1
+
+
+def test_bad_sweeps_list_every_problem(tmp_path: Path) -> None:
+    body = """
+        [sweep]
+        scenarios = ["grid", "nowhere"]
+        timeout = -1
+        [factors]
+        "strategy.name" = ["sebs", "nope"]
+        "team.size" = 4
+    """
+    with pytest.raises(InputError) as err:
+        prepare(load_sweep(make_sweep(tmp_path / "bad", body)))
+    text = str(err.value)
+    assert "sweep.scenarios[1]: no scenario.toml in nowhere" in text
+    assert "sweep.timeout" in text and "factors.team.size: expected a non-empty list" in text
+    body_ok = body.replace(', "nowhere"', "").replace("timeout = -1", "").replace('"team.size" = 4', "")
+    with pytest.raises(
+        InputError, match=r"strategy.name: unknown strategy 'nope'.*\(in the run strategy.name=nope\)"
+    ):
+        prepare(load_sweep(make_sweep(tmp_path / "bad2", body_ok)))
+
+
+def summaries(folder: Path) -> pd.DataFrame:
+    df = pd.read_parquet(folder / "runs.parquet")
+    return df.sort_values("run_id")[METRICS].reset_index(drop=True)
+
+
+def test_jobs_one_and_two_give_identical_results(tmp_path: Path) -> None:
+    spec = load_sweep(make_sweep(tmp_path / "s", SMALL))
+    one = run_sweep(spec, LocalExecutor(1), output=tmp_path / "r1")
+    two = run_sweep(spec, LocalExecutor(2), output=tmp_path / "r2")
+    assert one.finished == two.finished == 8 and one.failed == two.failed == 0
+    pd.testing.assert_frame_equal(summaries(one.folder), summaries(two.folder))
+    again = run_sweep(spec, LocalExecutor(2), output=tmp_path / "r2")
+    assert again.skipped == 8 and again.finished == 0  # resumed: nothing left to do
+
+
+PLUGIN = """
+import os, time
+from patrol_sumo.strategies import STRATEGIES, Decision, Strategy
+
+@STRATEGIES.register("test-raise")
+class Raise(Strategy):
+    summary = "raises at its third decision"
+    def __init__(self, params, context):
+        super().__init__(params, context)
+        self.k = 0
+    def decide(self, view):
+        self.k += 1
+        if self.k == 3:
+            raise RuntimeError("boom")
+        return Decision(view.neighbours[0])
+
+@STRATEGIES.register("test-die")
+class Die(Strategy):
+    summary = "kills its process"
+    def decide(self, view):
+        os._exit(3)
+
+@STRATEGIES.register("test-hang")
+class Hang(Strategy):
+    summary = "never decides"
+    def decide(self, view):
+        time.sleep(600)
+"""
+
+
+def test_crashes_and_timeouts_are_recorded_and_the_sweep_goes_on(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    (tmp_path / "plugins").mkdir()
+    (tmp_path / "plugins" / "crashy_plugin.py").write_text(PLUGIN)
+    monkeypatch.syspath_prepend(str(tmp_path / "plugins"))
+    monkeypatch.setenv(
+        "PYTHONPATH", str(tmp_path / "plugins") + os.pathsep + os.environ.get("PYTHONPATH", "")
+    )
+    body = """
+        [sweep]
+        scenarios = ["grid"]
+        plugins = ["crashy_plugin"]
+        timeout = 8
+        [factors]
+        "strategy.name" = ["cr", "test-raise", "test-die", "test-hang", "sebs"]
+        [fixed]
+        "scenario.duration" = 200.0
+    """
+    spec = load_sweep(make_sweep(tmp_path / "crash", body))
+    out = run_sweep(spec, LocalExecutor(2, spec.timeout, spec.plugins), output=tmp_path / "r")
+    assert (out.finished, out.failed) == (2, 3)
+    df = pd.read_parquet(out.folder / "runs.parquet").set_index("strategy")
+    assert df.loc["cr", "status"] == df.loc["sebs", "status"] == "ok"
+    assert (
+        df.loc["test-raise", "status"] == "failed" and "RuntimeError: boom" in df.loc["test-raise", "error"]
+    )
+    assert "worker died (exit code 3)" in df.loc["test-die", "error"]
+    assert "timed out after 8 s" in df.loc["test-hang", "error"]
+    assert len(list((out.folder / "failures").glob("*.json"))) == 3
+
+
+KILL_SWEEP = """
+    [sweep]
+    name = "killed"
+    scenarios = ["grid"]
+    [factors]
+    "strategy.name" = ["sebs", "cr", "random"]
+    "scenario.seed" = [1, 2, 3, 4, 5, 6]
+"""
+
+
+def test_resume_after_sigkill_gives_exactly_the_uninterrupted_results(tmp_path: Path) -> None:
+    folder = make_sweep(tmp_path / "k", KILL_SWEEP)
+    cmd = [sys.executable, "-m", "patrol_sumo.cli.main", "sweep", str(folder), "--jobs", "2", "--no-progress"]
+    killed_root = tmp_path / "killed-results"
+    proc = subprocess.Popen(
+        [*cmd, "--output", str(killed_root)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE
+    )
+    runs_dir = killed_root / "killed" / "runs" / "grid"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline:
+        if runs_dir.exists() and len([p for p in runs_dir.iterdir() if not p.name.startswith(".")]) >= 4:
+            break
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    finished_before = len([p for p in runs_dir.iterdir() if not p.name.startswith(".")])
+    assert 4 <= finished_before < 18, "the sweep was killed in the middle"
+    time.sleep(1.0)  # orphaned workers notice the driver is gone and exit
+    resumed = subprocess.run([*cmd, "--output", str(killed_root)], capture_output=True, text=True, check=True)
+    assert "already done" in resumed.stdout
+    clean = subprocess.run(
+        [*cmd, "--output", str(tmp_path / "clean")], capture_output=True, text=True, check=True
+    )
+    assert clean.returncode == 0
+    a, b = summaries(killed_root / "killed"), summaries(tmp_path / "clean" / "killed")
+    assert len(a) == 18 and a["run_id"].is_unique
+    pd.testing.assert_frame_equal(a, b)
+    leftovers = [p for p in runs_dir.iterdir() if p.name.startswith(".")]
+    assert leftovers == [] and all((p / "summary.json").exists() for p in runs_dir.iterdir())
+
+
+def test_ray_executor_gives_the_local_rows(tmp_path: Path) -> None:
+    pytest.importorskip("ray", reason="the ray extra is not installed")
+    from patrol_sumo.sweep import RayExecutor
+
+    body = SMALL.replace('"team.size" = [1, 2, 4]', '"team.size" = [4]')
+    spec = load_sweep(make_sweep(tmp_path / "ray", body))
+    local = run_sweep(spec, LocalExecutor(2), output=tmp_path / "local")
+    ray = run_sweep(spec, RayExecutor(2), output=tmp_path / "ray-results")
+    assert ray.finished == local.finished == 4
+    pd.testing.assert_frame_equal(summaries(local.folder), summaries(ray.folder))
