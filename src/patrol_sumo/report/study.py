@@ -402,7 +402,10 @@ def _figures(dyn: pd.DataFrame, df: pd.DataFrame, results: Path, out: Path, prof
     md += ["![relative idleness per method](figures/relative_idleness.png)", ""]
 
     # idleness over time for one matched scenario, every method
-    pick = dyn.sort_values(["map", "strategy", "agents", "starts"])
+    # a representative matched scenario: SEBS with 4 agents where there is one
+    pick = dyn.assign(_s=(dyn["strategy"] != "sebs").astype(int), _n=(dyn["agents"] - 4).abs()).sort_values(
+        ["_s", "_n", "map", "starts"]
+    )
     if not pick.empty:
         first = pick.iloc[0]
         same = df[
