@@ -309,3 +309,53 @@ def cmd_report(args: argparse.Namespace) -> int:
     out = write_report(args.results, args.output)
     print(f"report: {out / 'report.md'}")
     return 0
+
+
+def cmd_fetch_routes(args: argparse.Namespace) -> int:
+    """``fetch-routes POIS``: a travel-time profile of every patrol edge and slot of a future day."""
+    import datetime as dt
+    import os
+
+    from patrol_sumo.graph.poi_graph import poi_edges
+    from patrol_sumo.graph.sumo_net import default_cache_dir
+    from patrol_sumo.travel.google_routes import URL, FetchSettings, RoutesFetcher, plan
+
+    try:
+        day = dt.date.fromisoformat(args.date)
+    except ValueError:
+        raise InputError([Problem("--date", "", f"expected YYYY-MM-DD, got {args.date!r}")]) from None
+    labels, lat_lon, edges = poi_edges(args.pois, args.edges)
+    settings = FetchSettings(
+        day=day,
+        timezone=args.timezone,
+        slot_minutes=args.slot_minutes,
+        routing_preference=args.routing,
+        traffic_model=args.traffic_model,
+        elements_per_minute=args.epm,
+        url=args.url or URL,
+    )
+    p = plan(edges, len(settings.departures()), settings.routing_preference)
+    print(
+        f"{len(labels)} POIs, {len(edges)} directed patrol edges, {len(settings.departures())} slots: "
+        f"{len(p.requests)} requests, {p.elements} billable elements "
+        f"(at least {p.elements / settings.elements_per_minute:.1f} min "
+        f"at {settings.elements_per_minute:g} per minute)"
+    )
+    if args.dry_run:
+        return 0
+    key = os.environ.get(args.key_env, "")
+    if not key:
+        raise InputError(
+            [Problem(f"${args.key_env}", "", "expected the Routes API key in this environment variable")]
+        )
+    cache = args.cache or default_cache_dir() / "routes"
+    fetcher = RoutesFetcher(key, settings, cache)
+    table = fetcher.fetch(lat_lon, edges)
+    out = args.out or cache / f"profile-{args.pois.stem}-{day.isoformat()}.parquet"
+    table.meta |= {"pois": str(args.pois), "edges": args.edges}
+    table.save(out)
+    errors = int(table.frame["error"].notna().sum())
+    fallbacks = int(table.frame["fallback"].sum())
+    print(f"{fetcher.sent} requests sent; {errors} element errors, {fallbacks} fallback elements")
+    print(f"profile: {out} (Google data: keep it to yourself, do not commit or redistribute it)")
+    return 0

@@ -96,6 +96,33 @@ def _parser() -> argparse.ArgumentParser:
     rp.add_argument("results", type=Path, help="a sweep's results folder (holding runs.parquet)")
     rp.add_argument("--output", type=Path, help="where the report goes (default: RESULTS/report)")
 
+    fr = sub.add_parser("fetch-routes", help="fetch a travel-time profile from the Google Routes API")
+    fr.add_argument("pois", type=Path, help="POI CSV with lat,lon columns")
+    fr.add_argument(
+        "--edges", default="delaunay", help="patrol edges: delaunay (default), complete, or a CSV"
+    )
+    fr.add_argument(
+        "--date", required=True, help="the future day to ask for, YYYY-MM-DD (local to --timezone)"
+    )
+    fr.add_argument("--timezone", default="Europe/London")
+    fr.add_argument("--slot-minutes", type=int, default=10)
+    fr.add_argument(
+        "--routing", default="TRAFFIC_AWARE_OPTIMAL", choices=("TRAFFIC_AWARE_OPTIMAL", "TRAFFIC_AWARE")
+    )
+    fr.add_argument(
+        "--traffic-model", default="BEST_GUESS", choices=("BEST_GUESS", "PESSIMISTIC", "OPTIMISTIC")
+    )
+    fr.add_argument(
+        "--epm", type=float, default=2500.0, help="elements per minute to stay under (default 2500)"
+    )
+    fr.add_argument(
+        "--key-env", default="GOOGLE_MAPS_API_KEY", help="environment variable holding the API key"
+    )
+    fr.add_argument("--out", type=Path, help="profile file (.parquet or .csv; default: in the cache folder)")
+    fr.add_argument("--cache", type=Path, help="response cache (default: the patrol-sumo cache, routes/)")
+    fr.add_argument("--url", default=None, help=argparse.SUPPRESS)  # a local server in tests
+    fr.add_argument("--dry-run", action="store_true", help="print the requests and billable elements only")
+
     sub.add_parser("strategies", help="list the registered strategies and their parameters")
     sub.add_parser("beliefs", help="list the registered beliefs and their parameters")
     sub.add_parser("dynamics", help="list the dynamics sources and their parameters")
