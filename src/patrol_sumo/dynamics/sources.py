@@ -32,6 +32,7 @@ class BuildContext:
         seed: The run seed (a profile's seed defaults to it).
         net_file: The SUMO network.
         cache_dir: Cache root for generated files.
+        vehicle: ``(max speed, accel, decel)`` of the patrol vehicle, to match trip times exactly.
     """
 
     graph: PatrolGraph
@@ -39,6 +40,7 @@ class BuildContext:
     seed: int
     net_file: Path | None = None
     cache_dir: Path | None = None
+    vehicle: tuple[float, float, float] | None = None
 
 
 @dataclass(frozen=True)
@@ -394,6 +396,95 @@ class TrafficSource(DynamicsSource):
         return DynamicsPlan(route_files=(trips,), traffic=True, truth_window=self.truth_window)
 
 
+def table_profile(table: Any, ctx: BuildContext, interpolation: Interpolation, file: str) -> SpeedProfile:
+    """Speed factors that make SUMO's stop-to-stop trips take a travel-time table's durations.
+
+    The factor of an edge in a slot is its nominal cruise time over (duration − the acceleration
+    and braking time at the slowed speed), so a vehicle that drives a whole trip within one slot
+    takes the table's duration. Edges the table lacks keep their nominal speed.
+
+    Raises:
+        InputError: If the table misses a patrol edge or a slot.
+    """
+    table.validate(file, list(ctx.graph.edges))
+    edges, durations = table.matrix("duration_s")
+    times = np.sort(table.frame["time_s"].unique()).astype(float)
+    cruise = np.array([[ctx.graph.nominal_time(u, v)] for u, v in edges])
+    f = cruise / durations
+    if ctx.vehicle is not None:
+        v, a, b = ctx.vehicle
+        for _ in range(3):  # the ramps shrink with the speed: a few fixed-point steps
+            ramp = v * f * (1 / (2 * a) + 1 / (2 * b))
+            f = cruise / np.maximum(durations - ramp, 0.1 * durations)
+    known = dict(zip(edges, f, strict=True))
+    full = np.array([known.get(e, np.ones(len(times))) for e in ctx.graph.edges])
+    return SpeedProfile(
+        ctx.graph.edges, times, full, interpolation, str(table.meta.get("source", "travel-times"))
+    )
+
+
+@dataclass(frozen=True)
+class TravelTimesSource(DynamicsSource):
+    """A travel-time profile table (``patrol-sumo fetch-routes`` output, or your own) replayed in SUMO.
+
+    Speeds are set each slot so that SUMO's trip along each patrol edge takes the table's duration.
+
+    Attributes:
+        file: The table (``.parquet`` or ``.csv``: origin, destination, slot, time_s, duration_s, ...).
+        interpolation: ``"hold"`` (each slot's speed until the next) or ``"linear"``.
+    """
+
+    summary: ClassVar[str] = "replay a travel-time table (e.g. Google Routes, 10-minute slots) as speed edits"
+    file: str = ""
+    interpolation: Interpolation = "hold"
+
+    def resolve(self, folder: Path, file: str) -> tuple[DynamicsSource, list[Problem]]:  # noqa: D102
+        if not self.file:
+            return self, [Problem(file, "dynamics.file", "expected a travel-time table (.parquet or .csv)")]
+        path, problems = _resolve_file(folder, file, "dynamics.file", self.file)
+        return replace(self, file=str(path)), problems
+
+    def build(self, ctx: BuildContext) -> DynamicsPlan:  # noqa: D102
+        from patrol_sumo.travel.table import TravelTimeTable
+
+        table = TravelTimeTable.load(Path(self.file), list(ctx.graph.edges))
+        return DynamicsPlan(table_profile(table, ctx, self.interpolation, self.file))
+
+
+@dataclass(frozen=True)
+class SyntheticCitySource(DynamicsSource):
+    """A SYNTHETIC 24-h city profile (AM/PM peaks, correlated edges) from the graph's free-flow times.
+
+    Calibrated to public Bristol figures (all-day mean multiplier ≈ 1.29, inter-edge correlation
+    ≈ 0.74); never Google data.
+
+    Attributes:
+        seed: The profile instance.
+        interpolation: ``"hold"`` or ``"linear"`` between the 10-minute slots.
+    """
+
+    summary: ClassVar[str] = (
+        "SYNTHETIC 24-h city travel times with AM/PM peaks (calibrated to Bristol figures)"
+    )
+    seed: int = 1
+    interpolation: Interpolation = "hold"
+
+    def table(self, graph: PatrolGraph) -> Any:
+        """The synthetic travel-time table for ``graph`` (free flow = nominal times)."""
+        from patrol_sumo.travel.synthetic import synthetic_profile
+
+        edges = list(graph.edges)
+        return synthetic_profile(
+            edges,
+            {e: graph.nominal_time(*e) for e in edges},
+            {e: graph.length(*e) for e in edges},
+            self.seed,
+        )
+
+    def build(self, ctx: BuildContext) -> DynamicsPlan:  # noqa: D102
+        return DynamicsPlan(table_profile(self.table(ctx.graph), ctx, self.interpolation, "synthetic"))
+
+
 #: Dynamics sources by the name a scenario's ``[dynamics] source`` uses.
 DYNAMICS: dict[str, type[DynamicsSource]] = {
     "none": NoDynamics,
@@ -404,6 +495,8 @@ DYNAMICS: dict[str, type[DynamicsSource]] = {
     "replay": ReplaySource,
     "file": ProfileFileSource,
     "traffic": TrafficSource,
+    "travel-times": TravelTimesSource,
+    "synthetic-city": SyntheticCitySource,
 }
 
 

@@ -9,6 +9,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from patrol_sumo.errors import InputError, Problem
+from patrol_sumo.graph.patrol_graph import PatrolGraph
 from patrol_sumo.graph.road_net import _delaunay_pairs, _read_edge_list, read_poi_csv
 
 EARTH_RADIUS = 6_371_008.8  # m (mean)
@@ -46,3 +47,23 @@ def poi_edges(pois: Path, rule: str) -> tuple[list[str], list[tuple[float, float
         pairs = _read_edge_list(Path(rule), labels)
     lat_lon = [(lat, lon) for lon, lat in coords]
     return labels, lat_lon, sorted(pairs)
+
+
+def poi_patrol_graph(pois: Path, rule: str, detour: float, speed: float, name: str) -> PatrolGraph:
+    """An abstract patrol graph over POIs: straight directed roads between Delaunay (or chosen) neighbours.
+
+    Vertex positions are the POIs in a local metric projection; each road is the straight-line
+    distance times ``detour`` long (streets are not straight), both directions alike.
+    """
+    labels, lat_lon, edges = poi_edges(pois, rule)
+    xy = project([(lon, lat) for lat, lon in lat_lon])
+    undirected = {(min(u, v), max(u, v)) for u, v in edges}
+    lengths = {e: detour * float(np.hypot(*(xy[e[1]] - xy[e[0]]))) for e in undirected}
+    return PatrolGraph.from_undirected(
+        [tuple(p) for p in xy.tolist()],
+        sorted(undirected),
+        speed=speed,
+        lengths=lengths,
+        name=name,
+        labels=labels,
+    )

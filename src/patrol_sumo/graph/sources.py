@@ -5,6 +5,7 @@ from __future__ import annotations
 import functools
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from patrol_sumo.graph.generators import (
     PATROLLING_SIM_GRID_ORIGIN,
@@ -105,12 +106,34 @@ class SumoNetSource:
         return LoadedGraph(road.graph, road)
 
 
-GraphSource = GridSource | RingSource | PatrollingSimSource | SumoNetSource
-SOURCES: dict[str, type[GridSource] | type[RingSource] | type[PatrollingSimSource] | type[SumoNetSource]] = {
+@dataclass(frozen=True)
+class PoiGraphSource:
+    """An abstract road graph over POIs given by latitude and longitude (no road network).
+
+    Attributes:
+        pois: POI CSV with ``lat,lon`` columns.
+        edges: ``"delaunay"`` (Delaunay neighbours, both directions), ``"complete"`` or an edge-list CSV.
+        detour: Road length / straight-line distance.
+    """
+
+    pois: Path
+    edges: str | Path = "delaunay"
+    detour: float = 1.3
+
+    def load(self, speed: float) -> LoadedGraph:
+        """Build the graph with nominal times at ``speed``."""
+        from patrol_sumo.graph.poi_graph import poi_patrol_graph
+
+        return LoadedGraph(poi_patrol_graph(self.pois, str(self.edges), self.detour, speed, self.pois.stem))
+
+
+GraphSource = GridSource | RingSource | PatrollingSimSource | SumoNetSource | PoiGraphSource
+SOURCES: dict[str, Any] = {
     "grid": GridSource,
     "ring": RingSource,
     "patrolling_sim": PatrollingSimSource,
     "sumo_net": SumoNetSource,
+    "pois": PoiGraphSource,
 }
 
 

@@ -88,3 +88,28 @@ NOISE: dict[float, tuple[float, float, float]] = {
 #: Grand means relative to lazy, and the Wilcoxon p of decay vs simple.
 GRAND_MEANS = {"simple": 0.934, "decay": 0.920, "omniscient": 0.846}
 WILCOXON_DECAY_VS_SIMPLE_P = 0.038
+
+#: Table 5 (real-world): lazy relative to no dynamics; n -> (SEBS, ER, MNS).
+REAL_RELATIVE_TO_NO_DYNAMICS: dict[int, tuple[float, float, float]] = {
+    1: (1.33, 1.33, 1.35),
+    2: (1.24, 1.27, 1.30),
+    4: (1.27, 1.31, 1.29),
+    8: (1.29, 1.28, 1.31),
+}
+
+#: Table 6 (real-world): relative to lazy by team size; [method][n] -> (SEBS, ER, MNS).
+REAL_BY_TEAM_SIZE: dict[str, dict[int, tuple[float, float, float]]] = {
+    "simple": {1: (1.00, 1.00, 1.05), 2: (1.20, 1.18, 1.05), 4: (1.18, 1.13, 1.05), 8: (1.06, 1.14, 1.01)},
+    "decay": {1: (0.94, 0.94, 1.01), 2: (1.04, 1.01, 1.00), 4: (1.07, 1.00, 1.01), 8: (0.97, 1.04, 1.00)},
+    "omniscient": {
+        1: (0.94, 0.94, 1.01),
+        2: (1.01, 0.99, 1.01),
+        4: (0.99, 0.96, 1.00),
+        8: (0.98, 0.96, 0.99),
+    },
+}
+
+#: The paper's mean inter-edge correlation of its real-world profile.
+REAL_CORRELATION = 0.736
+#: Kinds of dynamics that are city travel-time profiles (the real-world tables apply).
+CITY_PROFILES = ("synthetic-city", "travel-times")

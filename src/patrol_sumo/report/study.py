@@ -171,11 +171,15 @@ def write_report(results: Path, output: Path | None = None) -> Path:
             for p in profiles:
                 for s in strategies:
                     k = _paper_index(s)
-                    theirs = paper.RELATIVE_TO_NO_DYNAMICS.get(p, {}).get(int(n))
+                    theirs = (
+                        paper.REAL_RELATIVE_TO_NO_DYNAMICS.get(int(n))
+                        if p in paper.CITY_PROFILES
+                        else paper.RELATIVE_TO_NO_DYNAMICS.get(p, {}).get(int(n))
+                    )
                     row.append(_cell(_get(t1, n, (p, s)), theirs[k] if theirs and k is not None else None))
             rows.append(row)
         md += [
-            "## Lazy baseline: idleness relative to no dynamics (paper Table 1)",
+            "## Lazy baseline: idleness relative to no dynamics (paper Table 1; Table 5 for city profiles)",
             "",
             "Mean over maps and start sets of (mean idleness under the profile) / (same run, no dynamics).",
             "",
@@ -205,6 +209,7 @@ def write_report(results: Path, output: Path | None = None) -> Path:
             _markdown_table(["profile", *[f"{m} {s.upper()}" for m in METHODS for s in strategies]], rows),
             "",
         ]
+        city = set(profiles) <= set(paper.CITY_PROFILES)
         t3 = _pivot(dyn, "agents", ["belief", "strategy"])
         _save_csv(t3, out / "tables" / "relative_to_lazy_by_team_size.csv")
         rows = []
@@ -213,11 +218,14 @@ def write_report(results: Path, output: Path | None = None) -> Path:
             for m in METHODS:
                 for s in strategies:
                     k = _paper_index(s)
-                    theirs = paper.BY_TEAM_SIZE.get(m, {}).get(int(n))
+                    table = paper.REAL_BY_TEAM_SIZE if city else paper.BY_TEAM_SIZE
+                    theirs = table.get(m, {}).get(int(n))
                     row.append(_cell(_get(t3, n, (m, s)), theirs[k] if theirs and k is not None else None))
             rows.append(row)
         md += [
-            "## Idleness relative to lazy by team size (paper Table 3)",
+            "## Idleness relative to lazy by team size (paper Table 6)"
+            if city
+            else "## Idleness relative to lazy by team size (paper Table 3)",
             "",
             "Mean over maps, profiles and start sets.",
             "",
@@ -320,6 +328,7 @@ def write_report(results: Path, output: Path | None = None) -> Path:
             "",
         ]
     if not dyn.empty:
+        md += _profile_statistics(df, results, profiles)
         md += _figures(dyn, df, results, out, profiles)
     write_text_atomic(out / "report.md", "\n".join(md) + "\n")
     return out
@@ -374,6 +383,38 @@ def _header(df: pd.DataFrame, manifest: dict[str, Any]) -> list[str]:
         "",
     ]
     return lines
+
+
+def _profile_statistics(df: pd.DataFrame, results: Path, profiles: list[str]) -> list[str]:
+    """E[1/s] and the mean inter-edge correlation of each profile instance the study used."""
+    from patrol_sumo.dynamics import SpeedProfile
+    from patrol_sumo.travel.table import mean_pairwise_correlation
+
+    rows = []
+    for (m, p), g in df[df["dynamics"].isin(profiles)].groupby(["map", "dynamics"]):
+        row = g.iloc[0]
+        f = results / "runs" / str(row["scenario"]) / str(row["run_id"]) / "profile.parquet"
+        if not f.exists():
+            continue
+        prof = SpeedProfile.load(f)
+        corr = mean_pairwise_correlation(1.0 / prof.factors)  # travel time ∝ 1 / factor
+        rows.append([str(m), str(p), f"{prof.inverse_mean():.3f}", f"{corr:.3f}", prof.digest()])
+    if not rows:
+        return []
+    note = (
+        f" The paper's real-world profile: {paper.REAL_CORRELATION}."
+        if set(profiles) & set(paper.CITY_PROFILES)
+        else ""
+    )
+    return [
+        "## Profiles used",
+        "",
+        "Mean slow-down E[1/s] over edges and time, and the mean Pearson correlation between the edges' "
+        f"travel-time series.{note}",
+        "",
+        _markdown_table(["map", "profile", "E[1/s]", "mean inter-edge correlation", "digest"], rows),
+        "",
+    ]
 
 
 def _figures(dyn: pd.DataFrame, df: pd.DataFrame, results: Path, out: Path, profiles: list[str]) -> list[str]:

@@ -128,7 +128,14 @@ def run_scenario(
     n = len(starts)
 
     plan = scenario.dynamics.build(
-        BuildContext(graph, scenario.duration, scenario.seed, layout.net_file, cache_dir)
+        BuildContext(
+            graph,
+            scenario.duration,
+            scenario.seed,
+            layout.net_file,
+            cache_dir,
+            (scenario.vehicle.max_speed, scenario.vehicle.accel, scenario.vehicle.decel),
+        )
     )
     profile = plan.profile
 

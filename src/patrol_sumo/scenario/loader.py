@@ -16,7 +16,16 @@ from typing import Any
 
 from patrol_sumo.dynamics.sources import DYNAMICS, DynamicsSource, NoDynamics
 from patrol_sumo.errors import InputError, Problem
-from patrol_sumo.graph.sources import SOURCES, GraphSource, SumoNetSource, load_graph
+from patrol_sumo.graph.sources import (
+    SOURCES,
+    GraphSource,
+    GridSource,
+    PatrollingSimSource,
+    PoiGraphSource,
+    RingSource,
+    SumoNetSource,
+    load_graph,
+)
 from patrol_sumo.params import build_params
 from patrol_sumo.scenario.model import (
     CommsSettings,
@@ -226,7 +235,9 @@ def load_scenario(folder: Path, catalog: Catalog, overrides: Mapping[str, Any] |
 
     graph = _graph(c, c.table(doc, "graph"))
     vehicle = _vehicle(
-        c, c.table(doc, "vehicle"), default_kind="car" if isinstance(graph, SumoNetSource) else "robot"
+        c,
+        c.table(doc, "vehicle"),
+        default_kind="car" if isinstance(graph, SumoNetSource | PoiGraphSource) else "robot",
     )
     sumo = _sumo(c, c.table(doc, "sumo"))
     team = _team(c, c.table(doc, "team"))
@@ -334,7 +345,7 @@ def _graph(c: _Checker, g: dict[str, Any]) -> GraphSource | None:
             "[x, y] in metres",
             lambda v: len(v) == 2 and all(isinstance(x, int | float) for x in v),
         )
-        return SOURCES["grid"](  # type: ignore[call-arg]
+        return GridSource(
             rows=c.get(g, p, "rows", int, 5, "an integer >= 1", lambda v: v >= 1),
             cols=c.get(g, p, "cols", int, 5, "an integer >= 1", lambda v: v >= 1),
             spacing=c.number(g, p, "spacing", 5.7),
@@ -342,7 +353,7 @@ def _graph(c: _Checker, g: dict[str, Any]) -> GraphSource | None:
         )
     if source == "ring":
         c.unknown(g, p, {"source", "vertices", "edge_length"})
-        return SOURCES["ring"](  # type: ignore[call-arg]
+        return RingSource(
             vertices=c.get(g, p, "vertices", int, 6, "an integer >= 3", lambda v: v >= 3),
             edge_length=c.number(g, p, "edge_length", 20.0),
         )
@@ -352,7 +363,16 @@ def _graph(c: _Checker, g: dict[str, Any]) -> GraphSource | None:
             g, p, "weights", str, "euclidean", "'euclidean' or 'cost'", lambda v: v in ("euclidean", "cost")
         )
         file = c.path(g, p, "file")
-        return None if file is None else SOURCES["patrolling_sim"](file=file, weights=weights)  # type: ignore[call-arg]
+        return None if file is None else PatrollingSimSource(file=file, weights=weights)
+    if source == "pois":
+        c.unknown(g, p, {"source", "pois", "edges", "detour"})
+        poi_file = c.path(g, p, "pois")
+        rule = g.get("edges", "delaunay")
+        edge_rule: str | Path | None = rule if rule in ("delaunay", "complete") else c.path(g, p, "edges")
+        detour = c.number(g, p, "detour", 1.3)
+        if poi_file is None or edge_rule is None:
+            return None
+        return PoiGraphSource(pois=poi_file, edges=edge_rule, detour=detour)
     c.unknown(g, p, {"source", "net", "pois", "edges"})
     net, pois = c.path(g, p, "net"), c.path(g, p, "pois")
     edges_raw = g.get("edges", "delaunay")

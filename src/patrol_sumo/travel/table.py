@@ -47,6 +47,11 @@ class TravelTimeTable:
     frame: pd.DataFrame
     meta: dict[str, Any] = field(default_factory=dict)
 
+    def __post_init__(self) -> None:
+        keys = [c for c in ("slot", "origin", "destination") if c in self.frame.columns]
+        if keys:
+            self.frame = self.frame.sort_values(keys, kind="stable").reset_index(drop=True)
+
     @property
     def edges(self) -> list[tuple[int, int]]:
         """The directed edges, sorted."""
@@ -128,7 +133,6 @@ class TravelTimeTable:
             raise InputError([Problem(str(path), "", f"cannot read a travel-time profile: {exc}")]) from None
         table = cls(df, meta)
         table.validate(str(path), edges)
-        table.frame = df.sort_values(["slot", "origin", "destination"]).reset_index(drop=True)
         return table
 
 
