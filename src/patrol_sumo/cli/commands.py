@@ -359,3 +359,61 @@ def cmd_fetch_routes(args: argparse.Namespace) -> int:
     print(f"{fetcher.sent} requests sent; {errors} element errors, {fallbacks} fallback elements")
     print(f"profile: {out} (Google data: keep it to yourself, do not commit or redistribute it)")
     return 0
+
+
+def cmd_plot_graph(args: argparse.Namespace) -> int:
+    """``plot-graph DIR``: the patrol graph over its vertices."""
+    from patrol_sumo.atomic import atomic_path
+    from patrol_sumo.report.plots import plot_patrol_graph
+
+    sc = _load(args.scenario)
+    graph = sc.graph.load(sc.vehicle.max_speed).graph
+    out: Path = args.output or Path("graph.png")
+    with atomic_path(out) as tmp:
+        plot_patrol_graph(
+            graph, tmp, title=f"{sc.name}: {graph.n} vertices, {len(graph.edges)} directed edges"
+        )
+    print(f"plot: {out}")
+    return 0
+
+
+def cmd_plot_travel_times(args: argparse.Namespace) -> int:
+    """``plot-travel-times``: edges' travel times over the day."""
+    from patrol_sumo.atomic import atomic_path
+    from patrol_sumo.dynamics.sources import SyntheticCitySource, TravelTimesSource
+    from patrol_sumo.report.plots import plot_travel_times
+    from patrol_sumo.travel.table import TravelTimeTable, mean_pairwise_correlation
+
+    src: Path = args.source
+    if src.is_dir():
+        sc = _load(src)
+        graph = sc.graph.load(sc.vehicle.max_speed).graph
+        if isinstance(sc.dynamics, SyntheticCitySource):
+            table = sc.dynamics.table(graph)
+        elif isinstance(sc.dynamics, TravelTimesSource):
+            table = TravelTimeTable.load(Path(sc.dynamics.file), list(graph.edges))
+        else:
+            problem = Problem(
+                str(src / "scenario.toml"), "dynamics.source", "expected synthetic-city or travel-times"
+            )
+            raise InputError([problem])
+        label = sc.name
+    else:
+        table, label = TravelTimeTable.load(src), src.name
+    all_edges = table.edges
+    if args.edges:
+        edges = [(int(a), int(b)) for a, b in (part.split("-") for part in args.edges.split(","))]
+    else:
+        edges = [all_edges[i] for i in np.linspace(0, len(all_edges) - 1, 4).round().astype(int)]
+    out: Path = args.output or Path("travel-times.png")
+    with atomic_path(out) as tmp:
+        plot_travel_times(table, edges, tmp, title=label)
+    _, d = table.matrix("duration_s")
+    m = table.frame["duration_s"] / table.frame["static_duration_s"]
+    print(
+        f"{label}: {len(all_edges)} edges x {table.slots} slots; mean x free flow {m.mean():.3f}; "
+        f"mean inter-edge correlation {mean_pairwise_correlation(d):.3f}; "
+        f"source {table.meta.get('source', '?')}"
+    )
+    print(f"plot: {out}")
+    return 0

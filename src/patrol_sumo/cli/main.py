@@ -123,6 +123,19 @@ def _parser() -> argparse.ArgumentParser:
     fr.add_argument("--url", default=None, help=argparse.SUPPRESS)  # a local server in tests
     fr.add_argument("--dry-run", action="store_true", help="print the requests and billable elements only")
 
+    pg = sub.add_parser("plot-graph", help="draw a scenario's patrol graph over its vertices")
+    pg.add_argument("scenario", type=Path)
+    pg.add_argument("-o", "--output", type=Path, help="PNG (default: graph.png here)")
+
+    pt = sub.add_parser(
+        "plot-travel-times", help="draw edges' travel times over the day from a profile table"
+    )
+    pt.add_argument(
+        "source", type=Path, help="a travel-time table, or a scenario using synthetic-city/travel-times"
+    )
+    pt.add_argument("--edges", help="edges to draw, e.g. 0-1,5-6 (default: 4 spread out)")
+    pt.add_argument("-o", "--output", type=Path, help="PNG (default: travel-times.png here)")
+
     sub.add_parser("strategies", help="list the registered strategies and their parameters")
     sub.add_parser("beliefs", help="list the registered beliefs and their parameters")
     sub.add_parser("dynamics", help="list the dynamics sources and their parameters")

@@ -110,3 +110,64 @@ def plot_profile(
     fig.tight_layout()
     fig.savefig(path, format="png")
     plt.close(fig)
+
+
+def plot_patrol_graph(graph: Any, path: Path, title: str = "") -> None:
+    """The patrol graph over its vertices: labelled points and the edges between them.
+
+    Args:
+        graph: A :class:`~patrol_sumo.graph.PatrolGraph`.
+        path: PNG to write.
+        title: Figure title.
+    """
+    import numpy as np
+
+    plt = _pyplot()
+    pos = np.asarray(graph.positions)
+    fig, ax = plt.subplots(figsize=(7.5, 6.5), dpi=120)
+    for u, v in graph.undirected_edges():
+        ax.plot(*pos[[u, v]].T, color="0.55", linewidth=1.0, zorder=1)
+    ax.scatter(pos[:, 0], pos[:, 1], s=40, color="tab:red", zorder=2)
+    for v in graph.vertices:
+        ax.annotate(f"{v} {graph.label(v)}", pos[v], fontsize=7, xytext=(4, 3), textcoords="offset points")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.grid(alpha=0.3)
+    ax.set_title(title or graph.name, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, format="png")
+    plt.close(fig)
+
+
+def plot_travel_times(table: Any, edges: list[tuple[int, int]], path: Path, title: str = "") -> None:
+    """Travel time of some edges over the day, relative to free flow, from a travel-time table.
+
+    Args:
+        table: A :class:`~patrol_sumo.travel.TravelTimeTable`.
+        edges: The edges to draw.
+        path: PNG to write.
+        title: Figure title.
+    """
+    plt = _pyplot()
+    df = table.frame
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 6), dpi=120, sharex=True)
+    for u, v in edges:
+        g = df[(df["origin"] == u) & (df["destination"] == v)].sort_values("time_s")
+        hours = g["time_s"] / 3600
+        ax1.step(hours, g["duration_s"], where="post", linewidth=0.9, label=f"{u}→{v}")
+        ax2.step(hours, g["duration_s"] / g["static_duration_s"], where="post", linewidth=0.9)
+    mean = (df["duration_s"] / df["static_duration_s"]).groupby(df["time_s"]).mean()
+    ax2.plot(mean.index / 3600, mean.to_numpy(), color="black", linewidth=2, label="mean over edges")
+    ax1.set_ylabel("travel time (s)")
+    ax2.set_ylabel("× free flow")
+    ax2.set_xlabel("time of day (h)")
+    ax1.legend(fontsize=7, ncol=4)
+    ax2.legend(fontsize=7)
+    for ax in (ax1, ax2):
+        ax.grid(alpha=0.3)
+    label = " (SYNTHETIC)" if table.meta.get("synthetic") else ""
+    fig.suptitle((title or "travel times over the day") + label, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, format="png")
+    plt.close(fig)
