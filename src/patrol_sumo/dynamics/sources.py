@@ -33,6 +33,7 @@ class BuildContext:
         net_file: The SUMO network.
         cache_dir: Cache root for generated files.
         vehicle: ``(max speed, accel, decel)`` of the patrol vehicle, to match trip times exactly.
+        road: The road-network binding (routes and stops) when patrol edges are routed over roads.
     """
 
     graph: PatrolGraph
@@ -41,6 +42,7 @@ class BuildContext:
     net_file: Path | None = None
     cache_dir: Path | None = None
     vehicle: tuple[float, float, float] | None = None
+    road: Any = None
 
 
 @dataclass(frozen=True)
@@ -53,12 +55,15 @@ class DynamicsPlan:
         traffic: Whether congestion comes from SUMO traffic (the omniscient belief then reads SUMO's
             current edge travel times).
         truth_window: Averaging time constant for those readings (s).
+        road_fit: Per-road speed factors to apply instead of ``profile`` (whose per-patrol-edge
+            factors then only describe the truth), on a real road network.
     """
 
     profile: SpeedProfile | None = None
     route_files: tuple[Path, ...] = ()
     traffic: bool = False
     truth_window: float = 60.0
+    road_fit: Any = None
 
 
 @dataclass(frozen=True)
@@ -432,11 +437,14 @@ class TravelTimesSource(DynamicsSource):
     Attributes:
         file: The table (``.parquet`` or ``.csv``: origin, destination, slot, time_s, duration_s, ...).
         interpolation: ``"hold"`` (each slot's speed until the next) or ``"linear"``.
+        fit: ``"patrol-edges"``: one road per patrol edge (the abstract network); ``"roads"``: fit
+            per-road factors by NNLS over the routes of a real road network; ``"auto"`` picks by graph.
     """
 
     summary: ClassVar[str] = "replay a travel-time table (e.g. Google Routes, 10-minute slots) as speed edits"
     file: str = ""
     interpolation: Interpolation = "hold"
+    fit: Literal["auto", "patrol-edges", "roads"] = "auto"
 
     def resolve(self, folder: Path, file: str) -> tuple[DynamicsSource, list[Problem]]:  # noqa: D102
         if not self.file:
@@ -448,7 +456,7 @@ class TravelTimesSource(DynamicsSource):
         from patrol_sumo.travel.table import TravelTimeTable
 
         table = TravelTimeTable.load(Path(self.file), list(ctx.graph.edges))
-        return DynamicsPlan(table_profile(table, ctx, self.interpolation, self.file))
+        return _table_plan(table, ctx, self.interpolation, self.file, self.fit)
 
 
 @dataclass(frozen=True)
@@ -461,6 +469,7 @@ class SyntheticCitySource(DynamicsSource):
     Attributes:
         seed: The profile instance.
         interpolation: ``"hold"`` or ``"linear"`` between the 10-minute slots.
+        fit: As for ``travel-times``.
     """
 
     summary: ClassVar[str] = (
@@ -468,6 +477,7 @@ class SyntheticCitySource(DynamicsSource):
     )
     seed: int = 1
     interpolation: Interpolation = "hold"
+    fit: Literal["auto", "patrol-edges", "roads"] = "auto"
 
     def table(self, graph: PatrolGraph) -> Any:
         """The synthetic travel-time table for ``graph`` (free flow = nominal times)."""
@@ -482,7 +492,30 @@ class SyntheticCitySource(DynamicsSource):
         )
 
     def build(self, ctx: BuildContext) -> DynamicsPlan:  # noqa: D102
-        return DynamicsPlan(table_profile(self.table(ctx.graph), ctx, self.interpolation, "synthetic"))
+        return _table_plan(self.table(ctx.graph), ctx, self.interpolation, "synthetic", self.fit)
+
+
+def _table_plan(
+    table: Any, ctx: BuildContext, interpolation: Interpolation, file: str, fit: str
+) -> DynamicsPlan:
+    profile = table_profile(table, ctx, interpolation, file)
+    if fit == "patrol-edges" or (fit == "auto" and ctx.road is None):
+        return DynamicsPlan(profile)
+    if ctx.road is None:
+        raise InputError(
+            [Problem(file, "dynamics.fit", "'roads' needs a road-network graph (sumo_net or geojson)")]
+        )
+    from patrol_sumo.dynamics.road_fit import fit_road_factors, route_usage
+
+    roads, usage = route_usage(ctx.road, ctx.vehicle[0] if ctx.vehicle is not None else float("inf"))
+    edges, durations = table.matrix("duration_s")
+    index = {e: i for i, e in enumerate(edges)}
+    rows = np.array([durations[index[e]] for e in ctx.road.graph.edges])
+    if ctx.vehicle is not None:
+        v, a, b = ctx.vehicle
+        rows = rows - v * (1 / (2 * a) + 1 / (2 * b))  # the stop-to-stop ramps
+    fitted = fit_road_factors(usage, np.maximum(rows, 1.0), roads, profile.times)
+    return DynamicsPlan(profile, road_fit=fitted)
 
 
 #: Dynamics sources by the name a scenario's ``[dynamics] source`` uses.

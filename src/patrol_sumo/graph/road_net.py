@@ -98,7 +98,13 @@ def _delaunay_pairs(coords: list[tuple[float, float]]) -> set[tuple[int, int]]:
 
 
 def load_road_network(
-    net_file: Path, pois: Path, edges: str | Path, *, vclass: str = "passenger", max_speed: float = 13.89
+    net_file: Path,
+    pois: Path,
+    edges: str | Path,
+    *,
+    vclass: str = "passenger",
+    max_speed: float = 13.89,
+    snap_radius: float | None = None,
 ) -> RoadNetwork:
     """Snap POIs onto ``net_file`` and route the patrol edges.
 
@@ -108,12 +114,14 @@ def load_road_network(
         edges: An edge-list CSV path, or a rule name from :data:`EDGE_RULES`.
         vclass: SUMO vehicle class that must be allowed on stop edges.
         max_speed: Vehicle max speed, capping lane speeds for nominal times.
+        snap_radius: How far a POI may be from its road (m; default :data:`SNAP_RADIUS`).
 
     Raises:
         InputError: If a POI cannot be snapped, two POIs share a road, or an edge has no route.
     """
     import sumolib
 
+    radius = SNAP_RADIUS if snap_radius is None else snap_radius
     net = sumolib.net.readNet(str(net_file))
     labels, coords, geo = read_poi_csv(pois)
     if geo:
@@ -125,10 +133,10 @@ def load_road_network(
         with warnings.catch_warnings():
             # without the optional rtree module sumolib searches edges by brute force: fine for POI lists
             warnings.filterwarnings("ignore", message="Module 'rtree' not available")
-            nearby = net.getNeighboringEdges(x, y, SNAP_RADIUS)
+            nearby = net.getNeighboringEdges(x, y, radius)
         candidates = [(dist, e) for e, dist in nearby if e.allows(vclass) and e.getLength() > 10]
         if not candidates:
-            problems.append(Problem(str(pois), labels[i], f"no road for {vclass} within {SNAP_RADIUS:.0f} m"))
+            problems.append(Problem(str(pois), labels[i], f"no road for {vclass} within {radius:.0f} m"))
             stops.append(RoadStop("", 0.0))
             continue
         candidates.sort(key=lambda c: (c[0], c[1].getID()))

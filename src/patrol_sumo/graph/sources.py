@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -94,15 +95,19 @@ class SumoNetSource:
         net: The ``.net.xml``.
         pois: POI CSV (``x,y`` in network metres, or ``lat,lon``).
         edges: Patrol edges: an edge-list CSV, ``"delaunay"`` or ``"complete"``.
+        snap_radius: How far a POI may be from its road (m).
     """
 
     net: Path
     pois: Path
     edges: str | Path = "delaunay"
+    snap_radius: float = 200.0
 
     def load(self, speed: float) -> LoadedGraph:
         """Snap the POIs and route the patrol edges, capping lane speeds at ``speed``."""
-        road = load_road_network(self.net, self.pois, self.edges, max_speed=speed)
+        road = load_road_network(
+            self.net, self.pois, self.edges, max_speed=speed, snap_radius=self.snap_radius
+        )
         return LoadedGraph(road.graph, road)
 
 
@@ -127,13 +132,49 @@ class PoiGraphSource:
         return LoadedGraph(poi_patrol_graph(self.pois, str(self.edges), self.detour, speed, self.pois.stem))
 
 
-GraphSource = GridSource | RingSource | PatrollingSimSource | SumoNetSource | PoiGraphSource
+@dataclass(frozen=True)
+class GeoJsonRoadsSource:
+    """POIs on a road network built from OSM-derived GeoJSON linestrings (e.g. an arterial extract).
+
+    Attributes:
+        geojson: The linestrings (``properties.highway`` = ``"road"``, ``maxspeed`` like ``"30 mph"``).
+        pois: POI CSV with ``lat,lon``.
+        edges: Patrol edges: ``"delaunay"``, ``"complete"`` or an edge-list CSV.
+        snap_radius: How far a POI may be from its road (m).
+        margin: Roads this far around the POIs' bounding box are kept (m).
+    """
+
+    geojson: Path
+    pois: Path
+    edges: str | Path = "delaunay"
+    snap_radius: float = 800.0
+    margin: float = 1500.0
+
+    def load(self, speed: float) -> LoadedGraph:
+        """Build (or reuse) the network, snap the POIs and route the patrol edges."""
+        from patrol_sumo.graph.geojson_net import build_geojson_net
+        from patrol_sumo.graph.road_net import read_poi_csv
+
+        _, lon_lat, _ = read_poi_csv(self.pois)
+        lons, lats = [p[0] for p in lon_lat], [p[1] for p in lon_lat]
+        dlat = self.margin / 111_320.0
+        dlon = dlat / max(math.cos(math.radians(sum(lats) / len(lats))), 0.1)
+        bbox = (min(lons) - dlon, min(lats) - dlat, max(lons) + dlon, max(lats) + dlat)
+        net = build_geojson_net(self.geojson, bbox)
+        road = load_road_network(net, self.pois, self.edges, max_speed=speed, snap_radius=self.snap_radius)
+        return LoadedGraph(road.graph, road)
+
+
+GraphSource = (
+    GridSource | RingSource | PatrollingSimSource | SumoNetSource | PoiGraphSource | GeoJsonRoadsSource
+)
 SOURCES: dict[str, Any] = {
     "grid": GridSource,
     "ring": RingSource,
     "patrolling_sim": PatrollingSimSource,
     "sumo_net": SumoNetSource,
     "pois": PoiGraphSource,
+    "geojson": GeoJsonRoadsSource,
 }
 
 

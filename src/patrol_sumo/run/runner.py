@@ -135,9 +135,11 @@ def run_scenario(
             layout.net_file,
             cache_dir,
             (scenario.vehicle.max_speed, scenario.vehicle.accel, scenario.vehicle.decel),
+            layout.road if isinstance(layout, RoadLayout) else None,
         )
     )
     profile = plan.profile
+    road_fit = plan.road_fit
 
     extra: list[str] = []
     if scenario.sumo.additional:
@@ -153,7 +155,11 @@ def run_scenario(
         time_to_teleport=scenario.sumo.time_to_teleport,
         extra_args=(*extra, *scenario.sumo.extra_args),
         log_file=sumo_log,
-        speed_headroom=max(1.0, float(profile.factors.max())) if profile is not None else 1.0,
+        speed_headroom=max(
+            1.0,
+            float(road_fit.factors.max()) if road_fit is not None else 1.0,
+            float(profile.factors.max()) if profile is not None else 1.0,
+        ),
     )
     world = SumoWorld(layout, scenario.vehicle, options)
 
@@ -213,7 +219,10 @@ def run_scenario(
         while world.time < T:
             if profile is not None and world.time >= next_edit - 1e-9:
                 # factors of second t hold for the step from t to t + 1
-                world.apply_speed_factors(profile.at(world.time))
+                if road_fit is not None:
+                    world.apply_road_factors(road_fit.roads, road_fit.factors[:, profile.slot(world.time)])
+                else:
+                    world.apply_speed_factors(profile.at(world.time))
                 next_edit = profile.next_change(world.time, step)
             arrivals = world.advance(until=min(T, next_edit))
             for a in arrivals:
@@ -266,6 +275,8 @@ def run_scenario(
         "profile_digest": profile.digest() if profile is not None else None,
         "profile_inverse_mean": profile.inverse_mean(T) if profile is not None else None,
         "profile_blocked_fraction": profile.blocked_fraction(T) if profile is not None else None,
+        "road_fit_rms_residual": float(road_fit.residuals.mean()) if road_fit is not None else None,
+        "road_fit_max_residual": road_fit.max_residual if road_fit is not None else None,
         "prior": scenario.prior.kind,
         "prior_noise": scenario.prior.noise,
         "prior_noise_clipped_fraction": noise_clipped,

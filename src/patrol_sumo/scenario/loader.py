@@ -18,6 +18,7 @@ from patrol_sumo.dynamics.sources import DYNAMICS, DynamicsSource, NoDynamics
 from patrol_sumo.errors import InputError, Problem
 from patrol_sumo.graph.sources import (
     SOURCES,
+    GeoJsonRoadsSource,
     GraphSource,
     GridSource,
     PatrollingSimSource,
@@ -237,7 +238,9 @@ def load_scenario(folder: Path, catalog: Catalog, overrides: Mapping[str, Any] |
     vehicle = _vehicle(
         c,
         c.table(doc, "vehicle"),
-        default_kind="car" if isinstance(graph, SumoNetSource | PoiGraphSource) else "robot",
+        default_kind="car"
+        if isinstance(graph, SumoNetSource | PoiGraphSource | GeoJsonRoadsSource)
+        else "robot",
     )
     sumo = _sumo(c, c.table(doc, "sumo"))
     team = _team(c, c.table(doc, "team"))
@@ -364,6 +367,17 @@ def _graph(c: _Checker, g: dict[str, Any]) -> GraphSource | None:
         )
         file = c.path(g, p, "file")
         return None if file is None else PatrollingSimSource(file=file, weights=weights)
+    if source == "geojson":
+        c.unknown(g, p, {"source", "geojson", "pois", "edges", "snap_radius", "margin"})
+        gj, poi_file = c.path(g, p, "geojson"), c.path(g, p, "pois")
+        rule = g.get("edges", "delaunay")
+        rule_path: str | Path | None = rule if rule in ("delaunay", "complete") else c.path(g, p, "edges")
+        snap_r, margin = c.number(g, p, "snap_radius", 800.0), c.number(g, p, "margin", 1500.0)
+        if gj is None or poi_file is None or rule_path is None:
+            return None
+        return GeoJsonRoadsSource(
+            geojson=gj, pois=poi_file, edges=rule_path, snap_radius=snap_r, margin=margin
+        )
     if source == "pois":
         c.unknown(g, p, {"source", "pois", "edges", "detour"})
         poi_file = c.path(g, p, "pois")
@@ -373,15 +387,16 @@ def _graph(c: _Checker, g: dict[str, Any]) -> GraphSource | None:
         if poi_file is None or edge_rule is None:
             return None
         return PoiGraphSource(pois=poi_file, edges=edge_rule, detour=detour)
-    c.unknown(g, p, {"source", "net", "pois", "edges"})
+    c.unknown(g, p, {"source", "net", "pois", "edges", "snap_radius"})
     net, pois = c.path(g, p, "net"), c.path(g, p, "pois")
+    snap = c.number(g, p, "snap_radius", 200.0)
     edges_raw = g.get("edges", "delaunay")
     edges: str | Path | None = edges_raw
     if edges_raw not in ("delaunay", "complete"):
         edges = c.path(g, p, "edges")
     if net is None or pois is None or edges is None:
         return None
-    return SumoNetSource(net=net, pois=pois, edges=edges)
+    return SumoNetSource(net=net, pois=pois, edges=edges, snap_radius=snap)
 
 
 def _vehicle(c: _Checker, v: dict[str, Any], default_kind: str) -> VehicleSpec | None:

@@ -89,6 +89,10 @@ class World(ABC):
         """
 
     @abstractmethod
+    def apply_road_factors(self, roads: tuple[str, ...], factors: NDArray[np.float64]) -> None:
+        """Set simulator roads' speeds to nominal × factor (roads of a real network, by id)."""
+
+    @abstractmethod
     def current_edge_times(self) -> NDArray[np.float64]:
         """The simulator's current travel-time estimate of every patrol edge (graph edge order, s).
 

@@ -366,6 +366,18 @@ class SumoWorld(World):
         m.applied[changed] = speeds[changed]
         self._stats.speed_edits += len(changed)
 
+    def apply_road_factors(self, roads: tuple[str, ...], factors: NDArray[np.float64]) -> None:  # noqa: D102
+        m = self._edge_map()
+        index = {r: i for i, r in enumerate(m.roads)}
+        idx = np.array([index[r] for r in roads])
+        speeds = m.base_speed[idx] * np.asarray(factors)
+        changed = np.flatnonzero(np.abs(speeds - m.applied[idx]) > 1e-9)
+        set_speed = self._api.edge.setMaxSpeed
+        for k in changed.tolist():
+            set_speed(roads[k], float(speeds[k]))
+        m.applied[idx[changed]] = speeds[changed]
+        self._stats.speed_edits += len(changed)
+
     def current_edge_times(self) -> NDArray[np.float64]:  # noqa: D102
         if self._edge_times is not None and self._edge_times[0] == self._time:
             return self._edge_times[1]
