@@ -1,9 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14 21:13:29.147818 by Eclipse SUMO randomTrips.py v1.28.0
+<!-- generated on 2026-12-14 21:47:51.253826 by Eclipse SUMO randomTrips.py v1.28.0
 <configuration>
-    <net-file value="/tmp/pytest-of-root/pytest-30/city0/city.net.xml"/>
-    <output-trip-file value="/tmp/pytest-of-root/pytest-30/net-cache0/traffic/.trips.fv22x04h/background.trips.xml"/>
+    <net-file value="/tmp/pytest-of-root/pytest-41/city0/city.net.xml"/>
+    <output-trip-file value="/tmp/pytest-of-root/pytest-41/net-cache0/traffic/.trips.djv2hu3b/background.trips.xml"/>
     <prefix value="bg"/>
     <trip-attributes value="departLane=&quot;best&quot; departSpeed=&quot;max&quot;"/>
     <vehicle-class value="passenger"/>
@@ -14,12 +14,12 @@
 </configuration>
 -->
 
-<!-- generated on 2026-12-14T21:13:29.070360+00:00 by Eclipse SUMO duarouter 1.28.0
+<!-- generated on 2026-12-14T21:47:51.093191+00:00 by Eclipse SUMO duarouter 1.28.0
 <duarouterConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/duarouterConfiguration.xsd">
 
     <input>
-        <net-file value="/tmp/pytest-of-root/pytest-30/city0/city.net.xml"/>
-        <route-files value="/tmp/pytest-of-root/pytest-30/net-cache0/traffic/.trips.fv22x04h/background.trips.xml"/>
+        <net-file value="/tmp/pytest-of-root/pytest-41/city0/city.net.xml"/>
+        <route-files value="/tmp/pytest-of-root/pytest-41/net-cache0/traffic/.trips.djv2hu3b/background.trips.xml"/>
     </input>
 
     <output>

@@ -53,3 +53,33 @@ def test_bristol_arterial_network_routes_every_patrol_edge() -> None:
     assert fit is not None and fit.factors.shape[1] == 144
     # roads are shared by several routes, so per-edge profiles cannot all be met exactly: ~9 % RMS
     assert fit.residuals.mean() < 0.15
+
+
+def test_replay_on_the_road_network_matches_the_profile_within_tolerance() -> None:
+    if not (SHARED / "data" / "bristol" / "spdatalarge_bristol_ways.geojson").exists():
+        pytest.skip(
+            f"Bristol OSM extract not found under {SHARED} (the shared data sits beside the repo in CI)"
+        )
+    from patrol_sumo.dynamics.sources import SyntheticCitySource
+    from patrol_sumo.run import run_scenario
+
+    sc = load_scenario(ROADS, catalog(), {"team.size": 1, "team.starts": [0], "scenario.duration": 36000.0})
+    r = run_scenario(sc)
+    s = r.summary
+    assert s["road_fit_rms_residual"] is not None and s["road_fit_rms_residual"] < 0.15
+    g = sc.graph.load(sc.vehicle.max_speed).graph
+    d = SyntheticCitySource(seed=1).table(g).frame.set_index(["origin", "destination", "slot"])["duration_s"]
+    v = r.visits[r.visits["trip_time"] > 0].iloc[1:]
+    dep = v["time"] - v["trip_time"]
+    inside = ((dep // 600) == ((v["time"] - 1e-6) // 600)).to_numpy()
+    expected = np.array(
+        [
+            d[(int(a), int(b), int(t // 600))]
+            for a, b, t in zip(v["from_vertex"], v["vertex"], dep, strict=True)
+        ]
+    )
+    rel = np.abs(v["trip_time"].to_numpy() - expected)[inside] / expected[inside]
+    print("road replay: fit RMS residual", s["road_fit_rms_residual"], "median |error|", np.median(rel))
+    # real roads add junction and turn delays that vary with the speeds, and shared roads cannot
+    # meet every route's profile: stated tolerance, median relative error <= 25 %
+    assert inside.sum() > 100 and np.median(rel) <= 0.25

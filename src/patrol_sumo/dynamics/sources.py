@@ -34,6 +34,7 @@ class BuildContext:
         cache_dir: Cache root for generated files.
         vehicle: ``(max speed, accel, decel)`` of the patrol vehicle, to match trip times exactly.
         road: The road-network binding (routes and stops) when patrol edges are routed over roads.
+        free_flow_trips: Measured free-flow stop-to-stop trip time per patrol edge on that network.
     """
 
     graph: PatrolGraph
@@ -43,6 +44,7 @@ class BuildContext:
     cache_dir: Path | None = None
     vehicle: tuple[float, float, float] | None = None
     road: Any = None
+    free_flow_trips: dict[tuple[int, int], float] | None = None
 
 
 @dataclass(frozen=True)
@@ -511,7 +513,12 @@ def _table_plan(
     edges, durations = table.matrix("duration_s")
     index = {e: i for i, e in enumerate(edges)}
     rows = np.array([durations[index[e]] for e in ctx.road.graph.edges])
-    if ctx.vehicle is not None:
+    cruise = usage.sum(axis=1)
+    if ctx.free_flow_trips is not None:
+        # what a trip costs beyond its roads' length / speed, measured (junctions, turns, ramps)
+        overhead = np.array([ctx.free_flow_trips[e] for e in ctx.road.graph.edges]) - cruise
+        rows = rows - np.maximum(overhead, 0.0)[:, None]
+    elif ctx.vehicle is not None:
         v, a, b = ctx.vehicle
         rows = rows - v * (1 / (2 * a) + 1 / (2 * b))  # the stop-to-stop ramps
     fitted = fit_road_factors(usage, np.maximum(rows, 1.0), roads, profile.times)

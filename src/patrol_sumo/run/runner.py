@@ -127,6 +127,11 @@ def run_scenario(
     starts = scenario.team.starts or draw_starts(seeds.starts(), graph.n, scenario.team.size)
     n = len(starts)
 
+    free_flow_trips = None
+    if isinstance(layout, RoadLayout) and getattr(scenario.dynamics, "fit", None) in ("auto", "roads"):
+        from patrol_sumo.run.calibration import measure_free_flow
+
+        free_flow_trips = measure_free_flow(layout, scenario.vehicle, scenario.sumo.step_length, cache_dir)
     plan = scenario.dynamics.build(
         BuildContext(
             graph,
@@ -136,6 +141,7 @@ def run_scenario(
             cache_dir,
             (scenario.vehicle.max_speed, scenario.vehicle.accel, scenario.vehicle.decel),
             layout.road if isinstance(layout, RoadLayout) else None,
+            free_flow_trips,
         )
     )
     profile = plan.profile
