@@ -233,17 +233,22 @@ def write_report(results: Path, output: Path | None = None) -> Path:
             "",
         ]
         grand = dyn.groupby("belief")["ratio"].mean()
+        if city:  # the paper gives no grand means for its real-world scenario: average its Table 6
+            paper_grand = {m: float(np.mean(list(paper.REAL_BY_TEAM_SIZE[m].values()))) for m in METHODS}
+        else:
+            paper_grand = dict(paper.GRAND_MEANS)
         by_map = dyn.pivot_table(index="map", columns="belief", values="ratio", aggfunc="mean")
         _save_csv(grand.to_frame("relative_to_lazy"), out / "tables" / "grand_means.csv")
         md += [
             "## Grand means relative to lazy",
             "",
-            "Over every profile, strategy, team size, map and start set.",
+            "Over every profile, strategy, team size, map and start set"
+            + (" (paper: the mean of its Table 6)." if city else "."),
             "",
             _markdown_table(
                 ["method", "ours", "paper", *[f"ours, {m}" for m in by_map.index]],
                 [
-                    [m, f"{grand.get(m, np.nan):.3f}", f"{paper.GRAND_MEANS[m]:.3f}"]
+                    [m, f"{grand.get(m, np.nan):.3f}", f"{paper_grand[m]:.3f}"]
                     + [f"{by_map.loc[x, m]:.3f}" if m in by_map else "–" for x in by_map.index]
                     for m in METHODS
                     if m in grand
@@ -260,7 +265,11 @@ def write_report(results: Path, output: Path | None = None) -> Path:
                 "Pairs: relative idleness (method / lazy) of the same matched run, all profiles; against "
                 "lazy the ratio is tested against 1. One-sided: the first method lower. Effect: "
                 "matched-pairs rank-biserial correlation (positive = first lower). "
-                f"Paper: decay vs simple p = {paper.WILCOXON_DECAY_VS_SIMPLE_P}.",
+                + (
+                    "The paper reports no test for its real-world scenario."
+                    if city
+                    else f"Paper: decay vs simple p = {paper.WILCOXON_DECAY_VS_SIMPLE_P}."
+                ),
                 "",
                 _markdown_table(
                     [
