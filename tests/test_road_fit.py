@@ -83,3 +83,31 @@ def test_replay_on_the_road_network_matches_the_profile_within_tolerance() -> No
     # real roads add junction and turn delays that vary with the speeds, and shared roads cannot
     # meet every route's profile: stated tolerance, median relative error <= 25 %
     assert inside.sum() > 100 and np.median(rel) <= 0.25
+
+
+OSM = """<?xml version="1.0" encoding="UTF-8"?>
+<osm version="0.6">
+  <node id="1" lat="51.4500" lon="-2.6000"/>
+  <node id="2" lat="51.4500" lon="-2.5950"/>
+  <node id="3" lat="51.4530" lon="-2.5950"/>
+  <node id="4" lat="51.4530" lon="-2.6000"/>
+  <way id="10"><nd ref="1"/><nd ref="2"/><nd ref="3"/>
+    <tag k="highway" v="residential"/><tag k="maxspeed" v="20 mph"/></way>
+  <way id="11"><nd ref="3"/><nd ref="4"/><nd ref="1"/><tag k="highway" v="residential"/></way>
+</osm>
+"""
+
+
+def test_import_osm_builds_a_geo_referenced_network(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    import sumolib
+
+    from patrol_sumo.cli.main import main
+
+    (tmp_path / "tiny.osm").write_text(OSM)
+    out = tmp_path / "tiny.net.xml"
+    assert main(["import-osm", str(tmp_path / "tiny.osm"), str(out)]) == 0
+    net = sumolib.net.readNet(str(out))
+    assert len(net.getEdges()) >= 4 and net.hasGeoProj()
+    x, y = net.convertLonLat2XY(-2.5975, 51.4500)
+    assert net.getNeighboringEdges(x, y, 20)  # the southern street is where the OSM data puts it
+    assert main(["import-osm", str(tmp_path / "tiny.osm"), str(out)]) == 2  # no silent overwrite

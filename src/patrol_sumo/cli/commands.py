@@ -417,3 +417,36 @@ def cmd_plot_travel_times(args: argparse.Namespace) -> int:
     )
     print(f"plot: {out}")
     return 0
+
+
+#: netconvert options for city patrol on OSM data: cars' roads only, geo-referenced, U-turns allowed.
+OSM_NETCONVERT = (
+    "--geometry.remove", "true", "--roundabouts.guess", "true", "--ramps.guess", "true",
+    "--junctions.join", "true", "--tls.guess-signals", "true", "--tls.discard-simple", "true",
+    "--keep-edges.by-vclass", "passenger", "--remove-edges.isolated", "true",
+    "--keep-edges.components", "1", "--no-turnarounds.geometry", "false", "--proj.utm", "true",
+)  # fmt: skip
+
+
+def cmd_import_osm(args: argparse.Namespace) -> int:
+    """``import-osm FILE OUT``: a SUMO road network for the ``sumo_net`` graph source."""
+    import subprocess
+
+    from patrol_sumo.atomic import atomic_path
+    from patrol_sumo.sumo_env import sumo_binary
+
+    src: Path = args.osm
+    if not src.is_file():
+        raise InputError([Problem(str(src), "", "no such OSM file")])
+    if args.out.exists() and not args.force:
+        raise InputError([Problem(str(args.out), "", "exists (use --force to replace it)")])
+    with atomic_path(args.out) as tmp:
+        cmd = [str(sumo_binary("netconvert")), "--osm-files", str(src), *OSM_NETCONVERT, "-o", str(tmp)]
+        proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
+        if proc.returncode != 0:
+            lines = (proc.stderr or proc.stdout).strip().splitlines()
+            raise InputError(
+                [Problem(str(src), "", f"netconvert failed: {lines[-1] if lines else proc.returncode}")]
+            )
+    print(f'network: {args.out} (use it with [graph] source = "sumo_net", net = ..., pois = ...)')
+    return 0

@@ -136,6 +136,13 @@ def _parser() -> argparse.ArgumentParser:
     pt.add_argument("--edges", help="edges to draw, e.g. 0-1,5-6 (default: 4 spread out)")
     pt.add_argument("-o", "--output", type=Path, help="PNG (default: travel-times.png here)")
 
+    io = sub.add_parser(
+        "import-osm", help="build a SUMO road network from an OSM extract (.osm, .osm.xml, .osm.pbf)"
+    )
+    io.add_argument("osm", type=Path, help="the OSM extract")
+    io.add_argument("out", type=Path, metavar="OUT.net.xml")
+    io.add_argument("--force", action="store_true", help="replace OUT if it exists")
+
     sub.add_parser("strategies", help="list the registered strategies and their parameters")
     sub.add_parser("beliefs", help="list the registered beliefs and their parameters")
     sub.add_parser("dynamics", help="list the dynamics sources and their parameters")
