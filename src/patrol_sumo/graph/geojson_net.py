@@ -8,21 +8,15 @@ default, and netconvert projects lon/lat to UTM. For a full OSM extract use netc
 
 from __future__ import annotations
 
-import hashlib
 import json
 import logging
-import os
 import re
-import shutil
-import subprocess
-import tempfile
 from collections import Counter
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from patrol_sumo.errors import InputError, Problem, SimulationError
-from patrol_sumo.graph.sumo_net import default_cache_dir
-from patrol_sumo.sumo_env import sumo_binary, sumo_version
+from patrol_sumo.errors import InputError, Problem
+from patrol_sumo.graph.sumo_net import netconvert_cached
 
 log = logging.getLogger("patrol_sumo.graph.geojson")
 
@@ -109,34 +103,4 @@ def build_geojson_net(
         SimulationError: If netconvert fails.
     """
     nod, edg = geojson_plain_xml(path, bbox)
-    key = hashlib.sha256("\0".join([nod, edg, *NETCONVERT, sumo_version()]).encode()).hexdigest()[:20]
-    final = (cache_dir or default_cache_dir()) / "nets" / key / "roads.net.xml"
-    if final.exists():
-        return final
-    final.parent.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=".roads.", dir=final.parent.parent))
-    try:
-        (tmp / "r.nod.xml").write_text(nod, encoding="utf-8")
-        (tmp / "r.edg.xml").write_text(edg, encoding="utf-8")
-        cmd = [
-            str(sumo_binary("netconvert")),
-            "-n",
-            str(tmp / "r.nod.xml"),
-            "-e",
-            str(tmp / "r.edg.xml"),
-            *NETCONVERT,
-        ]
-        proc = subprocess.run(
-            [*cmd, "-o", str(tmp / "roads.net.xml")], capture_output=True, text=True, check=False
-        )
-        if proc.returncode != 0:
-            lines = (proc.stderr or proc.stdout).strip().splitlines()
-            raise SimulationError(
-                f"netconvert failed on {path.name}: {lines[-1] if lines else proc.returncode}"
-            )
-        final.parent.mkdir(parents=True, exist_ok=True)
-        os.replace(tmp / "roads.net.xml", final)
-        log.info("built road network from %s: %s", path.name, final)
-        return final
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
+    return netconvert_cached(nod, edg, NETCONVERT, "roads.net.xml", f"roads of {path.name}", cache_dir)

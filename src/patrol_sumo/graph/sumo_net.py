@@ -85,6 +85,59 @@ def default_cache_dir() -> Path:
     return Path(base) / "patrol-sumo"
 
 
+def netconvert_cached(
+    nodes: str, edges: str, options: tuple[str, ...], name: str, label: str, cache_dir: Path | None = None
+) -> Path:
+    """Run netconvert on plain-XML nodes and edges once; later calls with the same input reuse it.
+
+    The network is built in a temporary folder beside the cache entry and renamed into place, so
+    concurrent builders (sweep workers) never see a half-written file.
+
+    Args:
+        nodes: ``.nod.xml`` text.
+        edges: ``.edg.xml`` text.
+        options: netconvert options.
+        name: File name of the network (``patrol.net.xml``).
+        label: What is being built, for messages.
+        cache_dir: Cache root (:func:`default_cache_dir` if omitted).
+
+    Raises:
+        SimulationError: If netconvert fails.
+    """
+    key = hashlib.sha256("\0".join([nodes, edges, *options, sumo_version()]).encode()).hexdigest()[:20]
+    root = (cache_dir or default_cache_dir()) / "nets"
+    final = root / key
+    net = final / name
+    if net.exists():
+        return net
+    root.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{key}.", dir=root))
+    try:
+        (tmp / "in.nod.xml").write_text(nodes, encoding="utf-8")
+        (tmp / "in.edg.xml").write_text(edges, encoding="utf-8")
+        cmd = [str(sumo_binary("netconvert")), "-n", str(tmp / "in.nod.xml"), "-e", str(tmp / "in.edg.xml")]
+        log.info("building SUMO network for %s", label)
+        proc = subprocess.run(
+            [*cmd, *options, "-o", str(tmp / name)], capture_output=True, text=True, check=False
+        )
+        if proc.returncode != 0:
+            detail = (proc.stderr or proc.stdout).strip().splitlines()
+            raise SimulationError(
+                f"netconvert failed for {label}: {detail[-1] if detail else proc.returncode}"
+            )
+        (tmp / "in.nod.xml").unlink()
+        (tmp / "in.edg.xml").unlink()
+        try:
+            os.replace(tmp, final)
+        except OSError:  # another process built the same network first
+            if not net.exists():
+                raise
+        return net
+    finally:
+        if tmp.exists():
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
 def build_sumo_net(graph: PatrolGraph, style: RoadStyle, cache_dir: Path | None = None) -> Path:
     """Return a SUMO ``.net.xml`` for ``graph``, building it with netconvert if not cached.
 
@@ -100,40 +153,6 @@ def build_sumo_net(graph: PatrolGraph, style: RoadStyle, cache_dir: Path | None 
         SimulationError: If netconvert fails.
     """
     nod, edg = plain_xml(graph, style)
-    key = hashlib.sha256("\0".join([nod, edg, *NETCONVERT_OPTIONS, sumo_version()]).encode()).hexdigest()[:20]
-    root = (cache_dir or default_cache_dir()) / "nets"
-    final = root / key
-    net = final / "patrol.net.xml"
-    if net.exists():
-        return net
-    root.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{key}.", dir=root))
-    try:
-        (tmp / "patrol.nod.xml").write_text(nod, encoding="utf-8")
-        (tmp / "patrol.edg.xml").write_text(edg, encoding="utf-8")
-        cmd = [
-            str(sumo_binary("netconvert")),
-            "-n",
-            str(tmp / "patrol.nod.xml"),
-            "-e",
-            str(tmp / "patrol.edg.xml"),
-            *NETCONVERT_OPTIONS,
-            "-o",
-            str(tmp / "patrol.net.xml"),
-        ]
-        log.info("building SUMO network for %s (%d vertices)", graph.name, graph.n)
-        proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
-        if proc.returncode != 0:
-            detail = (proc.stderr or proc.stdout).strip().splitlines()
-            raise SimulationError(
-                f"netconvert failed for {graph.name}: {detail[-1] if detail else proc.returncode}"
-            )
-        try:
-            os.replace(tmp, final)
-        except OSError:  # another process built the same network first
-            if not net.exists():
-                raise
-        return net
-    finally:
-        if tmp.exists():
-            shutil.rmtree(tmp, ignore_errors=True)
+    return netconvert_cached(
+        nod, edg, NETCONVERT_OPTIONS, "patrol.net.xml", f"{graph.name} ({graph.n} vertices)", cache_dir
+    )
