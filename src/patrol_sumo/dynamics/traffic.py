@@ -81,7 +81,8 @@ def random_trips(
         cmd = [sys.executable, str(tool), "-n", str(net), "-o", str(tmp / "background.trips.xml"), *args]
         log.info("generating background traffic (period %.3g s) on %s", period, net.name)
         env = os.environ | {"SUMO_HOME": str(sumo_home())}
-        proc = subprocess.run(cmd, capture_output=True, text=True, check=False, env=env)
+        # randomTrips also writes routes.rou.xml into its working directory: keep it in the temp folder
+        proc = subprocess.run(cmd, capture_output=True, text=True, check=False, env=env, cwd=tmp)
         if proc.returncode != 0:
             detail = (proc.stderr or proc.stdout).strip().splitlines()
             raise SimulationError(f"randomTrips failed: {detail[-1] if detail else proc.returncode}")
