@@ -51,7 +51,7 @@ def test_bristol_arterial_network_routes_every_patrol_edge() -> None:
     )
     fit = plan.road_fit
     assert fit is not None and fit.factors.shape[1] == 144
-    # roads are shared by several routes, so per-edge profiles cannot all be met exactly: ~9 % RMS
+    # roads are shared by several routes, so per-edge profiles cannot all be met exactly: ~13 % RMS
     assert fit.residuals.mean() < 0.15
 
 
