@@ -12,7 +12,11 @@ from conftest import REPO
 PACKAGE = REPO / "src" / "patrol_sumo"
 SUMO = ("libsumo", "traci", "sumolib", "sumo")
 
+WORLD_AND_UP = ("patrol_sumo.world", "patrol_sumo.strategies", "patrol_sumo.beliefs", "patrol_sumo.run")
 FORBIDDEN = {
+    # dynamics may read networks with sumolib, but never drives SUMO
+    "dynamics": ("libsumo", "traci", *WORLD_AND_UP),
+    "travel": (*SUMO, *WORLD_AND_UP),
     "strategies": (
         *SUMO,
         "patrol_sumo.world",
