@@ -1,4 +1,4 @@
-"""Shared fixtures: real SUMO runs on small scenarios, and the ../shared data when it is there."""
+"""Fixtures: real SUMO runs on small scenarios, and the data files shipped in the repository."""
 
 from __future__ import annotations
 
@@ -12,23 +12,15 @@ import pytest
 from patrol_sumo.sumo_env import sumo_binary
 
 REPO = Path(__file__).resolve().parent.parent
-SHARED = Path(os.environ.get("PATROL_SUMO_SHARED", REPO.parent / "shared"))
+# patrolling_sim maps as shipped (tools/data/build_data.py makes them; DATA.md says where from)
+GRID_MAP = REPO / "tests" / "data" / "maps" / "grid.graph"
+DIAG_MAP = REPO / "scenarios" / "synthetic" / "paper-constructed" / "diag" / "DIAG_floor1.graph"
 
 
 @pytest.fixture(scope="session", autouse=True)
 def _net_cache(tmp_path_factory: pytest.TempPathFactory) -> None:
     # Built SUMO networks go to a per-session cache, never the user's ~/.cache.
     os.environ["PATROL_SUMO_CACHE"] = str(tmp_path_factory.mktemp("net-cache"))
-
-
-@pytest.fixture(scope="session")
-def shared_maps() -> Path:
-    maps = SHARED / "maps"
-    if not (maps / "grid.graph").exists():
-        pytest.skip(
-            f"patrolling_sim maps not found at {maps} (the shared data folder sits beside the repo in CI)"
-        )
-    return maps
 
 
 def write_scenario(folder: Path, body: str) -> Path:

@@ -9,7 +9,7 @@ import pytest
 
 from conftest import REPO
 
-PACKAGE = REPO / "src" / "patrol_sumo"
+PACKAGE = REPO / "patrol_sumo"
 SUMO = ("libsumo", "traci", "sumolib", "sumo")
 
 WORLD_AND_UP = ("patrol_sumo.world", "patrol_sumo.strategies", "patrol_sumo.beliefs", "patrol_sumo.run")
@@ -61,3 +61,24 @@ def test_imports_point_one_way(package: str) -> None:
         for name in imports_of(f):
             bad = [x for x in FORBIDDEN[package] if name == x or name.startswith(x + ".")]
             assert not bad, f"{f.relative_to(REPO)} imports {name}"
+
+
+TOP_LEVEL = {"pyproject.toml", "patrol_sumo", "scenarios", "tools", "tests", "results"}
+TOP_LEVEL_DOCS = {"README.md", "DEVELOPERS.md", "DATA.md"}
+BUILD_LEFTOVERS = ("build", "__pycache__")  # git ignores them; a local build may leave them
+
+
+def test_top_level_is_the_design_cards() -> None:
+    entries = {p.name for p in REPO.iterdir() if not p.name.startswith(".")}
+    entries -= {e for e in entries if e.endswith(".egg-info") or e in BUILD_LEFTOVERS}
+    assert entries == TOP_LEVEL | TOP_LEVEL_DOCS
+    assert {p.name for p in (REPO / "scenarios").iterdir()} == {"synthetic", "bristol"}
+
+
+def test_nothing_outside_tools_reads_the_shared_folder() -> None:
+    # shipped data lives in the repository (DATA.md); only tools/ converts it from the shared folder
+    places = [*PACKAGE.rglob("*.py"), *(REPO / "tests").rglob("*.py"), *(REPO / "scenarios").rglob("*.toml")]
+    needles = ("../" + "shared", "PATROL_SUMO_" + "SHARED")  # split so this file does not match itself
+    for f in places:
+        text = f.read_text(encoding="utf-8")
+        assert not any(n in text for n in needles), f.relative_to(REPO)

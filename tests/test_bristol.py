@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import REPO, SHARED
+from conftest import REPO
 from patrol_sumo.dynamics.sources import BuildContext, SyntheticCitySource, TravelTimesSource
 from patrol_sumo.errors import InputError
 from patrol_sumo.run import catalog, run_scenario
@@ -17,7 +17,7 @@ from patrol_sumo.travel.synthetic import CityProfileParams, city_multiplier
 from patrol_sumo.travel.table import TravelTimeTable, mean_pairwise_correlation
 
 BRISTOL = REPO / "scenarios" / "bristol"
-BCC = SHARED / "data" / "bristol"
+COUNCIL = BRISTOL / "data"  # Bristol City Council journey times (OGL v3.0; see DATA.md)
 
 
 def bristol_graph():  # type: ignore[no-untyped-def]
@@ -55,16 +55,12 @@ def test_synthetic_profile_is_labelled_complete_and_never_below_free_flow(tmp_pa
 
 
 def test_synthetic_profile_matches_public_figures_and_council_data() -> None:
-    if not (BCC / "bcc_weekday_multiplier_144.csv").exists():
-        pytest.skip(
-            f"Bristol council data not found at {BCC} (the shared data folder sits beside the repo in CI)"
-        )
     t = synthetic_table()
     _, d = t.matrix("duration_s")
     _, s = t.matrix("static_duration_s")
     m = d / s
     city = m.mean(axis=0)
-    bcc = pd.read_csv(BCC / "bcc_weekday_multiplier_144.csv")["ratio_median"].to_numpy()
+    bcc = pd.read_csv(COUNCIL / "council_weekday_multiplier.csv")["ratio_median"].to_numpy()
     # whole-trip all-day mean about 1.29 (TomTom 29-32 %, the paper's lazy 1.24-1.35): within 1.22-1.36
     assert 1.22 <= m.mean() <= 1.36
     # peaks where the council's link data has them: AM 08:40 and PM 17:20, each within 40 minutes
@@ -75,10 +71,8 @@ def test_synthetic_profile_matches_public_figures_and_council_data() -> None:
     assert np.corrcoef(city, bcc)[0, 1] > 0.9
     assert 0.5 <= (city.mean() - 1) / (bcc.mean() - 1) <= 0.8
     # inter-edge correlation: the paper's 0.736; the council's 29 sections give 0.707
-    prof = pd.read_csv(BCC / "bcc_journey_time_profiles_144.csv")
-    sections = prof[prof["daytype"] == "weekday"].pivot(
-        index="section_key", columns="slot", values="tt_median_s"
-    )
+    prof = pd.read_csv(COUNCIL / "council_weekday_section_times.csv")
+    sections = prof.pivot(index="section_key", columns="slot", values="tt_median_s")
     council = mean_pairwise_correlation(sections.to_numpy())
     ours = mean_pairwise_correlation(d)
     assert abs(ours - 0.736) <= 0.08 and abs(ours - council) <= 0.1

@@ -5,6 +5,7 @@ from pathlib import Path
 
 import pytest
 
+from conftest import DIAG_MAP, GRID_MAP
 from patrol_sumo.cli.main import main
 from patrol_sumo.errors import InputError
 from patrol_sumo.graph import grid_graph, read_patrolling_sim_graph, ring_graph
@@ -28,18 +29,18 @@ def test_generated_grid_has_patrolling_sim_shape() -> None:
     assert g.neighbours(0) == (1, 5)
 
 
-def test_imported_grid_equals_generated(shared_maps: Path) -> None:
-    imported = read_patrolling_sim_graph(shared_maps / "grid.graph")
+def test_imported_grid_equals_generated() -> None:
+    imported = read_patrolling_sim_graph(GRID_MAP)
     assert imported.same_as(grid_graph(), tol=1e-9)
 
 
-def test_diag_floor1_import(shared_maps: Path) -> None:
-    g = read_patrolling_sim_graph(shared_maps / "DIAG_floor1.graph")
+def test_diag_floor1_import() -> None:
+    g = read_patrolling_sim_graph(DIAG_MAP)
     assert g.n == 60
     assert len(g.undirected_edges()) == 63 and g.is_symmetric
     assert g.is_strongly_connected()
     assert degrees(g) == {1: 27, 2: 6, 3: 21, 4: 6}
-    by_cost = read_patrolling_sim_graph(shared_maps / "DIAG_floor1.graph", weights="cost")
+    by_cost = read_patrolling_sim_graph(DIAG_MAP, weights="cost")
     lengths = [by_cost.length(u, v) for u, v in by_cost.undirected_edges()]
     assert min(lengths) == pytest.approx(0.9) and max(lengths) == pytest.approx(18.25)
     assert sum(lengths) == pytest.approx(243.35)
@@ -58,14 +59,14 @@ def test_malformed_graph_file_names_the_problem(tmp_path: Path) -> None:
         read_patrolling_sim_graph(short)
 
 
-def test_import_map_cli_writes_a_valid_scenario(shared_maps: Path, tmp_path: Path, capsys) -> None:
+def test_import_map_cli_writes_a_valid_scenario(tmp_path: Path, capsys) -> None:
     out = tmp_path / "diag"
-    assert main(["import-map", str(shared_maps / "DIAG_floor1.graph"), str(out)]) == 0
-    assert (out / "DIAG_floor1.graph").read_bytes() == (shared_maps / "DIAG_floor1.graph").read_bytes()
+    assert main(["import-map", str(DIAG_MAP), str(out)]) == 0
+    assert (out / "DIAG_floor1.graph").read_bytes() == DIAG_MAP.read_bytes()
     assert main(["validate", str(out)]) == 0
     assert "ok:" in capsys.readouterr().out
     # a second import refuses to overwrite without --force
-    assert main(["import-map", str(shared_maps / "DIAG_floor1.graph"), str(out)]) == 2
+    assert main(["import-map", str(DIAG_MAP), str(out)]) == 2
     assert "use --force" in capsys.readouterr().err
 
 

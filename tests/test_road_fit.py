@@ -2,15 +2,17 @@
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
-from conftest import REPO, SHARED
+from conftest import REPO
 from patrol_sumo.dynamics.road_fit import fit_road_factors
 from patrol_sumo.run import catalog
 from patrol_sumo.scenario import load_scenario
 
-ROADS = REPO / "scenarios" / "bristol-roads"
+ROADS = REPO / "scenarios" / "bristol" / "roads"
 
 
 def test_nnls_recovers_road_multipliers_when_the_system_is_exact() -> None:
@@ -34,10 +36,6 @@ def test_nnls_keeps_multipliers_above_the_floor() -> None:
 
 
 def test_bristol_arterial_network_routes_every_patrol_edge() -> None:
-    if not (SHARED / "data" / "bristol" / "spdatalarge_bristol_ways.geojson").exists():
-        pytest.skip(
-            f"Bristol OSM extract not found under {SHARED} (the shared data sits beside the repo in CI)"
-        )
     sc = load_scenario(ROADS, catalog())
     loaded = sc.graph.load(sc.vehicle.max_speed)
     assert loaded.road is not None and loaded.graph.n == 16
@@ -56,10 +54,6 @@ def test_bristol_arterial_network_routes_every_patrol_edge() -> None:
 
 
 def test_replay_on_the_road_network_matches_the_profile_within_tolerance() -> None:
-    if not (SHARED / "data" / "bristol" / "spdatalarge_bristol_ways.geojson").exists():
-        pytest.skip(
-            f"Bristol OSM extract not found under {SHARED} (the shared data sits beside the repo in CI)"
-        )
     from patrol_sumo.dynamics.sources import SyntheticCitySource
     from patrol_sumo.run import run_scenario
 
@@ -111,3 +105,50 @@ def test_import_osm_builds_a_geo_referenced_network(tmp_path) -> None:  # type: 
     x, y = net.convertLonLat2XY(-2.5975, 51.4500)
     assert net.getNeighboringEdges(x, y, 20)  # the southern street is where the OSM data puts it
     assert main(["import-osm", str(tmp_path / "tiny.osm"), str(out)]) == 2  # no silent overwrite
+
+
+def square_roads_geojson() -> str:
+    # a 2x2 block of roads ~700 m a side around (-2.600, 51.450), the middle east-west one at 20 mph
+    lon = [-2.605, -2.600, -2.595]
+    lat = [51.447, 51.450, 51.453]
+    lines = [([[x, y] for x in lon], "20 mph" if i == 1 else "30 mph") for i, y in enumerate(lat)]
+    lines += [([[x, y] for y in lat], "30 mph") for x in lon]
+    features = [
+        {
+            "type": "Feature",
+            "properties": {"highway": "road", "maxspeed": speed},
+            "geometry": {"type": "LineString", "coordinates": coords},
+        }
+        for coords, speed in lines
+    ]
+    return json.dumps({"type": "FeatureCollection", "features": features})
+
+
+def test_geojson_roads_source_builds_a_network_and_snaps_pois(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    from conftest import write_scenario
+
+    (tmp_path / "roads.geojson").write_text(square_roads_geojson())
+    (tmp_path / "pois.csv").write_text(
+        "id,name,lat,lon\n0,SW,51.4471,-2.6025\n1,NE,51.4529,-2.5975\n2,C,51.4501,-2.5990\n"
+    )
+    folder = write_scenario(
+        tmp_path,
+        """
+        [graph]
+        source = "geojson"
+        geojson = "roads.geojson"
+        pois = "pois.csv"
+        edges = "complete"
+        snap_radius = 100.0
+        [vehicle]
+        type = "car"
+        [team]
+        size = 1
+        """,
+    )
+    sc = load_scenario(folder, catalog())
+    loaded = sc.graph.load(sc.vehicle.max_speed)
+    assert loaded.road is not None and loaded.graph.n == 3
+    assert set(loaded.road.routes) == set(loaded.graph.edges) and len(loaded.graph.edges) == 6
+    # SW corner to NE corner is at least the Manhattan distance on the block (~350 m + ~650 m)
+    assert loaded.graph.length(0, 1) >= 900.0

@@ -8,7 +8,7 @@ from typing import Any
 import pandas as pd
 import pytest
 
-from conftest import write_scenario
+from conftest import DIAG_MAP, write_scenario
 from patrol_sumo.run import catalog, run_scenario
 from patrol_sumo.run.runner import RunResult
 from patrol_sumo.scenario import load_scenario
@@ -24,12 +24,11 @@ def run(folder: Path, **overrides: Any) -> RunResult:
 
 
 @pytest.fixture(scope="module")
-def diag(tmp_path_factory: pytest.TempPathFactory, shared_maps: Path) -> Path:
-    maps = shared_maps
+def diag(tmp_path_factory: pytest.TempPathFactory) -> Path:
     body = (GRID / "scenario.toml").read_text()
     body = body.replace(
         'source = "grid"\nrows = 5\ncols = 5\nspacing = 5.7',
-        f'source = "patrolling_sim"\nfile = "{maps / "DIAG_floor1.graph"}"',
+        f'source = "patrolling_sim"\nfile = "{DIAG_MAP}"',
     ).replace('name = "grid"', 'name = "diag"')
     return write_scenario(tmp_path_factory.mktemp("diag"), body)
 

@@ -5,7 +5,7 @@ random idleness tables at random vertices, with one belief matrix for the whole 
 the lazy belief) or a new matrix every decision (``--changing-beliefs``, the worst case for caches).
 The ratio is the strategy's median time per decision over random's.
 
-    .venv/bin/python bench/decision_cost.py [--size 5 10] [--decisions 2000] [--changing-beliefs]
+    .venv/bin/python tools/bench/decision_cost.py [--size 5 10] [--decisions 2000] [--changing-beliefs]
 """
 
 from __future__ import annotations

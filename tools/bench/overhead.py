@@ -4,7 +4,7 @@ For each team size the patrol run (libsumo, the grid scenario) is timed first; i
 turned into fixed routes with the same stops, and bare SUMO (libsumo step loop, no controller) drives
 them for the same duration. The ratio is patrol wall time / bare wall time, medians of the repeats.
 
-    .venv/bin/python bench/overhead.py [--agents 1 4 16] [--repeats 3] [--duration 2500] [--strategy cr]
+    .venv/bin/python tools/bench/overhead.py [--agents 1 4 16] [--repeats 3] [--duration 2500] [--strategy cr]
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ from patrol_sumo.scenario import load_scenario
 from patrol_sumo.world.layout import JunctionLayout
 from patrol_sumo.world.sumo_world import VTYPE
 
-GRID = Path(__file__).resolve().parent.parent / "scenarios" / "synthetic" / "grid"
+GRID = Path(__file__).resolve().parents[2] / "scenarios" / "synthetic" / "grid"
 
 
 def fixed_routes(result, layout: JunctionLayout, path: Path) -> int:

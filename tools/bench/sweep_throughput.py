@@ -4,7 +4,7 @@ Both sides run the same runs of the grid scenario (--duration s each) with --job
 baseline starts a new `patrol-sumo run` process for every run (interpreter, imports, SUMO start),
 which is what long-lived workers avoid. The ratio is baseline wall time / sweep wall time.
 
-    .venv/bin/python bench/sweep_throughput.py [--runs 24] [--jobs 2] [--duration 300]
+    .venv/bin/python tools/bench/sweep_throughput.py [--runs 24] [--jobs 2] [--duration 300]
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ from pathlib import Path
 
 from patrol_sumo.sweep import LocalExecutor, load_sweep, run_sweep
 
-GRID = Path(__file__).resolve().parent.parent / "scenarios" / "synthetic" / "grid"
+GRID = Path(__file__).resolve().parents[2] / "scenarios" / "synthetic" / "grid"
 
 
 def main() -> None:

@@ -191,7 +191,8 @@ def load_road_network(
     if problems:
         raise InputError(problems)
     log.info("road network %s: %d POIs, %d patrol edges", net_file.name, len(coords), len(routes))
-    return RoadNetwork(PatrolGraph(g, name=net_file.stem), net_file, tuple(stops), routes)
+    name = Path(net_file.name.removesuffix(".gz")).stem  # city.net.xml(.gz) -> city.net
+    return RoadNetwork(PatrolGraph(g, name=name), net_file, tuple(stops), routes)
 
 
 def _read_edge_list(path: Path, labels: list[str]) -> set[tuple[int, int]]:

@@ -3,7 +3,7 @@
 fast-walk and smooth-walk edit nearly every road every second (the worst case); blockages edits a
 few roads rarely. The ratio is wall time with dynamics / without, medians of the repeats.
 
-    .venv/bin/python bench/dynamics_overhead.py [--agents 4] [--repeats 3] [--belief lazy]
+    .venv/bin/python tools/bench/dynamics_overhead.py [--agents 4] [--repeats 3] [--belief lazy]
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from pathlib import Path
 from patrol_sumo.run import catalog, run_scenario
 from patrol_sumo.scenario import load_scenario
 
-GRID = Path(__file__).resolve().parent.parent / "scenarios" / "synthetic" / "grid"
+GRID = Path(__file__).resolve().parents[2] / "scenarios" / "synthetic" / "grid"
 
 
 def timed(overrides: dict[str, object], repeats: int) -> tuple[float, dict[str, object]]:

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Set up patrol-sumo in ./.venv: Python venv, the CPU build of torch first, then the package.
-#   scripts/setup.sh          runtime only
-#   scripts/setup.sh --dev    plus the test and lint tools
+#   tools/setup.sh          runtime only
+#   tools/setup.sh --dev    plus the test and lint tools
 # Environment:
 #   PYTHON                    interpreter to build the venv from (default: python3)
 #   VENV                      venv folder (default: .venv in the repository)
@@ -34,6 +34,9 @@ if ! "$VENV/bin/python" -c "import torch, sys; sys.exit(torch.__version__.split(
   fi
 fi
 echo "setup: installing patrol-sumo${extras}" >&2
-pip_install -e ".${extras}"
+# The package folder is the import path (flat layout), so setuptools' warning about same-named folders
+# is expected; the egg-info it leaves at the top is a build by-product the installed copy does not use.
+PYTHONWARNINGS="ignore::UserWarning" pip_install -e ".${extras}"
+rm -rf patrol_sumo.egg-info
 "$VENV/bin/patrol-sumo" doctor >/dev/null || { echo "setup: patrol-sumo doctor failed" >&2; exit 1; }
 echo "setup: ready ($VENV/bin/patrol-sumo)" >&2
