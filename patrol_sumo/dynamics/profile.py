@@ -172,3 +172,39 @@ def from_long_frame(
         raise InputError([Problem(file, "time", f"expected the first time to be 0, got {times[0]:g}")])
     edges = tuple((int(u), int(v)) for u, v in wide.index)
     return SpeedProfile(edges, times, values, interpolation, kind)
+
+
+def with_changes(
+    base: SpeedProfile | None,
+    edges: tuple[tuple[int, int], ...],
+    changes: list[tuple[float, int, float]],
+) -> SpeedProfile | None:
+    """``base`` with manual changes laid over it: ``(time, edge row, factor)`` holds from ``time`` on.
+
+    A later change of the same edge replaces an earlier one; a change overrides ``base`` for that
+    edge from its time to the end. Without changes, ``base`` itself is returned.
+
+    Args:
+        base: The profile the run applies (``None``: every edge at factor 1).
+        edges: The patrol edges, in the graph's order (``base.edges`` when there is a base).
+        changes: The manual changes, in time order.
+    """
+    if not changes:
+        return base
+    change_times = {t for t, _, _ in changes}
+    times = set(change_times) | {0.0}
+    if base is not None:
+        times |= {float(t) for t in base.times}
+        if base.interpolation == "linear":
+            # keep the base's ramp up to a change, then jump: a point just before each change
+            times |= {t - 1e-6 for t in change_times if t > 1e-6}
+    grid = np.array(sorted(times))
+    factors = np.ones((len(edges), len(grid)))
+    if base is not None:
+        for k, t in enumerate(grid):
+            factors[:, k] = base.at(float(t))
+    for t, row, factor in changes:
+        factors[row, grid >= t - 1e-9] = factor
+    interpolation: Interpolation = base.interpolation if base is not None else "hold"
+    kind = f"{base.kind}+manual" if base is not None else "manual"
+    return SpeedProfile(edges, grid, factors, interpolation, kind)

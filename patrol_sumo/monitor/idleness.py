@@ -101,6 +101,10 @@ class IdlenessMonitor:
         self.visits.append(Visit(t, vertex, agent, vertex if from_vertex is None else from_vertex, trip_time))
         self._times[vertex].append(t)
 
+    def last_visit(self, v: int) -> float:
+        """When ``v`` was last visited (``t0`` if never)."""
+        return self._times[v][-1] if self._times[v] else self.t0
+
     def _gaps(self, v: int, horizon: float) -> list[float]:
         """Lengths of the idle stretches of ``v`` over ``[t0, horizon]``."""
         points = [self.t0, *[t for t in self._times[v] if t <= horizon], horizon]

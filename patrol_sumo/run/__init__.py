@@ -1,6 +1,8 @@
 """One run wired together: scenario → SUMO world → agents → monitor → results."""
 
-from patrol_sumo.run.results import write_run
-from patrol_sumo.run.runner import RunResult, catalog, run_scenario
+from patrol_sumo.run.results import RunResult, write_run
+from patrol_sumo.run.runner import run_scenario
+from patrol_sumo.run.setup import build_plan, catalog
+from patrol_sumo.run.simulation import AgentView, Simulation
 
-__all__ = ["RunResult", "catalog", "run_scenario", "write_run"]
+__all__ = ["AgentView", "RunResult", "Simulation", "build_plan", "catalog", "run_scenario", "write_run"]

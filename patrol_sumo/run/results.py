@@ -1,13 +1,168 @@
-"""Write a run's results folder atomically: ``<root>/<scenario>/<run-id>/``."""
+"""What a run produced: the :class:`RunResult`, its summary and manifest, and its results folder.
+
+The run loop (:class:`~patrol_sumo.run.simulation.Simulation`) hands over what it measured; this
+module turns it into tidy tables and metrics, and writes ``<root>/<scenario>/<run-id>/`` atomically.
+"""
 
 from __future__ import annotations
 
 import json
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+import pandas as pd
+
+from patrol_sumo import __version__
+from patrol_sumo.agents import CommsBus
 from patrol_sumo.atomic import atomic_directory
-from patrol_sumo.run.runner import RunResult
+from patrol_sumo.dynamics import SpeedProfile, source_name
+from patrol_sumo.graph.patrol_graph import PatrolGraph
+from patrol_sumo.monitor import IdlenessMonitor
+from patrol_sumo.run.manifest import environment_manifest
+from patrol_sumo.scenario import Scenario
+from patrol_sumo.world.base import WorldStats
+
+
+@dataclass
+class RunResult:
+    """What one run produced.
+
+    Attributes:
+        scenario: The resolved scenario.
+        run_id: Stable id of the run.
+        starts: Start vertex per agent.
+        summary: Metrics (deterministic for a given scenario and seed).
+        visits: One row per visit: time, agent, vertex, from_vertex, trip_time.
+        idleness: Idleness time series, long format: time, vertex, idleness.
+        manifest: Versions, seed, git commit, start/end time and wall time.
+        profile: The speed-factor profile the run applied, if any (manual changes included).
+        weights: True and believed weights of the recorded edges at each decision (long format:
+            time, agent, from_vertex, to_vertex, believed, true); empty if none were recorded.
+    """
+
+    scenario: Scenario
+    run_id: str
+    starts: tuple[int, ...]
+    summary: dict[str, Any]
+    visits: pd.DataFrame
+    idleness: pd.DataFrame
+    manifest: dict[str, Any] = field(default_factory=dict)
+    profile: SpeedProfile | None = None
+    weights: pd.DataFrame = field(default_factory=pd.DataFrame)
+
+
+def visits_frame(monitor: IdlenessMonitor) -> pd.DataFrame:
+    """One row per visit: ``time, agent, vertex, from_vertex, trip_time``."""
+    return pd.DataFrame(
+        [(v.time, v.agent, v.vertex, v.from_vertex, v.trip_time) for v in monitor.visits],
+        columns=["time", "agent", "vertex", "from_vertex", "trip_time"],
+    ).astype(
+        {
+            "time": "float64",
+            "agent": "int32",
+            "vertex": "int32",
+            "from_vertex": "int32",
+            "trip_time": "float64",
+        }
+    )
+
+
+def idleness_frame(monitor: IdlenessMonitor, horizon: float, interval: float) -> pd.DataFrame:
+    """Idleness of every vertex every ``interval`` s up to ``horizon``: ``time, vertex, idleness``."""
+    times, values = monitor.series(horizon, interval)
+    return pd.DataFrame(
+        {
+            "time": np.repeat(times, monitor.n),
+            "vertex": np.tile(np.arange(monitor.n, dtype=np.int32), len(times)),
+            "idleness": values.reshape(-1),
+        }
+    )
+
+
+@dataclass(frozen=True)
+class RunRecord:
+    """What the run loop measured, handed to :func:`summarise`.
+
+    Attributes:
+        scenario: The scenario.
+        run_id: Its id.
+        graph: The patrol graph.
+        starts: Start vertex per agent.
+        horizon: The end of the measured time (s): the duration for a finished run.
+        monitor: The ground-truth visits.
+        bus: The comms bus (message counts).
+        stats: The world's counts.
+        profile: The profile applied (manual changes included), if any.
+        road_fit: The per-road fit applied, if any.
+        noise_clipped: Fraction of noisy prior multipliers raised to the floor, if noise was on.
+    """
+
+    scenario: Scenario
+    run_id: str
+    graph: PatrolGraph
+    starts: tuple[int, ...]
+    horizon: float
+    monitor: IdlenessMonitor
+    bus: CommsBus
+    stats: WorldStats
+    profile: SpeedProfile | None
+    road_fit: Any
+    noise_clipped: float | None
+
+
+def summarise(rec: RunRecord, visits: pd.DataFrame) -> dict[str, Any]:
+    """The run's metrics (``summary.json``): deterministic for a scenario and seed."""
+    sc, graph, profile, road_fit, T = rec.scenario, rec.graph, rec.profile, rec.road_fit, rec.horizon
+    idle = rec.monitor.summary(T)
+    trips = visits[visits["trip_time"] > 0]["trip_time"]
+    stats, bus = rec.stats, rec.bus
+    return {
+        "scenario": sc.name,
+        "run_id": rec.run_id,
+        "strategy": sc.strategy.name,
+        "belief": sc.belief.name,
+        "agents": len(rec.starts),
+        "seed": sc.seed,
+        "starts": list(rec.starts),
+        "map": graph.name,
+        "vertices": graph.n,
+        "edges": len(graph.edges),
+        **idle.as_dict(),
+        "trips": int(len(trips)),
+        "mean_trip_time": float(trips.mean()) if len(trips) else None,
+        "dynamics": source_name(sc.dynamics),
+        "profile_digest": profile.digest() if profile is not None else None,
+        "profile_inverse_mean": profile.inverse_mean(T) if profile is not None else None,
+        "profile_blocked_fraction": profile.blocked_fraction(T) if profile is not None else None,
+        "road_fit_rms_residual": float(road_fit.residuals.mean()) if road_fit is not None else None,
+        "road_fit_max_residual": road_fit.max_residual if road_fit is not None else None,
+        "prior": sc.prior.kind,
+        "prior_noise": sc.prior.noise,
+        "prior_noise_clipped_fraction": rec.noise_clipped,
+        "messages_sent": bus.sent,
+        "messages_lost": bus.lost,
+        "messages_out_of_range": bus.out_of_range,
+        "messages_delivered": bus.delivered,
+        "teleports": stats.teleports,
+        "patrol_teleports": stats.patrol_teleports,
+        "collisions": stats.collisions,
+        "patrol_reinserted": stats.patrol_reinserted,
+        "speed_edits": stats.speed_edits,
+    }
+
+
+def run_manifest(
+    scenario: Scenario, stats: WorldStats, run_info: dict[str, Any], wall_time: float
+) -> dict[str, Any]:
+    """Versions, seeds, the SUMO command, start and end times, wall time (``manifest.json``)."""
+    return (
+        environment_manifest()
+        | {"seed": scenario.seed}
+        | run_info
+        | {"wall_time_s": wall_time, "sim_steps": stats.steps, "package_version": __version__}
+    )
 
 
 def _json(data: Any) -> str:

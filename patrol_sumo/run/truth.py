@@ -55,6 +55,11 @@ class TrueWeights:
         self.window = window
         self._smoothed: tuple[float, NDArray[np.float64]] | None = None
 
+    def set_profile(self, profile: SpeedProfile | None) -> None:
+        """Replace the profile (a manual speed change); the next reading reflects it."""
+        self.profile = profile
+        self._cache = None
+
     def at(self, t: float) -> NDArray[np.float64]:
         """The true travel times at time ``t``."""
         if self.world is not None:

@@ -1,0 +1,418 @@
+"""The run loop as an object a user can step: :class:`Simulation`.
+
+Building a simulation has no side effects; entering it (``with Simulation(scenario) as sim:``)
+builds the network and the dynamics, starts the world and places the agents at t = 0. Each
+:meth:`Simulation.step` then advances to the next arrivals (or by ``dt``); every arrival is
+recorded by the ground-truth monitor and handed to its agent, whose next target goes to the world.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from datetime import UTC, datetime
+from pathlib import Path
+from types import TracebackType
+from typing import Any, Self
+
+import numpy as np
+from numpy.typing import NDArray
+
+from patrol_sumo.agents import Agent, CommsBus
+from patrol_sumo.beliefs import BELIEFS, BeliefContext
+from patrol_sumo.beliefs.prior import noisy_prior
+from patrol_sumo.dynamics import DynamicsPlan
+from patrol_sumo.dynamics.profile import with_changes
+from patrol_sumo.errors import SimulationError
+from patrol_sumo.graph.patrol_graph import PatrolGraph
+from patrol_sumo.monitor import IdlenessMonitor
+from patrol_sumo.run.recorder import WeightRecorder
+from patrol_sumo.run.results import (
+    RunRecord,
+    RunResult,
+    idleness_frame,
+    run_manifest,
+    summarise,
+    visits_frame,
+)
+from patrol_sumo.run.seeds import RunSeeds, draw_starts
+from patrol_sumo.run.setup import build_layout, build_plan, run_id
+from patrol_sumo.run.truth import TrueWeights, edge_matrix
+from patrol_sumo.scenario import Scenario
+from patrol_sumo.strategies import STRATEGIES, StrategyContext
+from patrol_sumo.world.base import Arrival, World
+from patrol_sumo.world.layout import Layout
+from patrol_sumo.world.sumo_world import SumoOptions, SumoWorld
+
+log = logging.getLogger("patrol_sumo.run")
+
+#: Builds the world of a run from its layout, vehicle and SUMO options (tests pass a fake).
+WorldFactory = Callable[[Layout, Any, SumoOptions], World]
+
+
+@dataclass(frozen=True)
+class AgentView:
+    """What one agent is doing and believes, read-only.
+
+    Attributes:
+        index: Agent index.
+        vertex: The vertex it last reached (or started at).
+        target: Where it is heading.
+        idleness: Its own estimate of every vertex's idleness now (s).
+        weights: Its believed edge travel times, ``n × n`` (read-only; 0 where there is no edge).
+    """
+
+    index: int
+    vertex: int
+    target: int
+    idleness: NDArray[np.float64]
+    weights: NDArray[np.float64]
+
+
+class Simulation:
+    """One run of a scenario, stepped from Python; a context manager.
+
+    Example::
+
+        with Simulation(scenario) as sim:
+            sim.run_until(300.0)
+            sim.set_edge_factor(6, 7, 0.1)
+            result = sim.run()
+
+    Args:
+        scenario: The validated scenario.
+        backend: ``"libsumo"`` or ``"traci"`` (``gui`` forces traci).
+        gui: Show sumo-gui.
+        progress: Called with the simulation time after every step.
+        cache_dir: Where built networks are cached.
+        sumo_log: File for SUMO's own messages.
+        world_factory: Builds the world instead of :class:`SumoWorld` (for tests of the loop).
+    """
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        *,
+        backend: str = "libsumo",
+        gui: bool = False,
+        progress: Callable[[float], None] | None = None,
+        cache_dir: Path | None = None,
+        sumo_log: Path | None = None,
+        world_factory: WorldFactory | None = None,
+    ) -> None:
+        self.scenario = scenario
+        self._backend, self._gui, self._progress = backend, gui, progress
+        self._cache_dir, self._sumo_log = cache_dir, sumo_log
+        self._world_factory: WorldFactory = world_factory or SumoWorld
+        self._world: World | None = None
+        self._closed = False
+
+    # --- lifecycle ----------------------------------------------------------------------------
+    def __enter__(self) -> Self:
+        self.open()
+        return self
+
+    def __exit__(
+        self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
+    ) -> None:
+        self.close()
+
+    def open(self) -> None:
+        """Build the network and dynamics, start the world and place the agents (t = 0).
+
+        Raises:
+            SimulationError: If it is already open or closed, or SUMO fails to start.
+        """
+        if self._world is not None or self._closed:
+            raise SimulationError("a Simulation is opened once")
+        sc = self.scenario
+        self._started = datetime.now(UTC)
+        self._wall0 = time.perf_counter()
+        layout = build_layout(sc, self._cache_dir)
+        graph = layout.graph
+        seeds = RunSeeds(sc.seed)
+        self.starts = tuple(sc.team.starts or draw_starts(seeds.starts(), graph.n, sc.team.size))
+        n = len(self.starts)
+        plan = build_plan(sc, layout, self._cache_dir)
+        self._base_profile, self._road_fit = plan.profile, plan.road_fit
+        self._options = self._sumo_options(plan, seeds)
+        world = self._world_factory(layout, sc.vehicle, self._options)
+        self._world = world
+        try:
+            self._layout, self.graph = layout, graph
+            step = sc.sumo.step_length
+            free_flow = edge_matrix(graph, layout.free_flow_times(sc.vehicle, step))
+            prior, self._noise_clipped = self._prior(free_flow, graph, seeds)
+            self._truth = TrueWeights(
+                layout,
+                sc.vehicle,
+                step,
+                free_flow,
+                plan.profile,
+                world if plan.traffic else None,
+                plan.truth_window,
+            )
+            self._bus = CommsBus(
+                n,
+                latency=sc.comms.latency,
+                range_m=sc.comms.range,
+                loss=sc.comms.loss,
+                rng=seeds.comms(),
+                positions=world.agent_positions,
+            )
+            self._agents = self._make_agents(graph, prior, seeds, n)
+            self._recorder = WeightRecorder(sc.output.record_edges, self._truth.at)
+            self._monitor = IdlenessMonitor(graph.n)
+            self._changes: list[tuple[float, int, float]] = []
+            self._edge_row = {e: i for i, e in enumerate(graph.edges)}
+            self._profile = plan.profile
+            log.info(
+                "run %s: %s/%s, %d agents on %s (%d vertices), %.0f s",
+                sc.name,
+                sc.strategy.name,
+                sc.belief.name,
+                n,
+                graph.name,
+                graph.n,
+                sc.duration,
+            )
+            self._next_edit = 0.0 if self._profile is not None else math.inf
+            world.start(self.starts)
+            self._targets = list(self.starts)
+            for agent, v in zip(self._agents, self.starts, strict=True):
+                self._monitor.visit(v, 0.0, agent.index)
+                self._dispatch(agent.index, agent.begin(v, 0.0))
+                self._recorder.record(agent, 0.0)
+        except BaseException:
+            self.close()
+            raise
+
+    def close(self) -> None:
+        """End the simulation (SUMO closes); safe to call twice."""
+        if self._world is not None and not self._closed:
+            self._stats = self._world.stats
+            self._end_time = self._world.time
+            self._command: list[str] = getattr(self._world, "command", lambda: [])()
+            self._finished = datetime.now(UTC)
+            self._wall = time.perf_counter() - self._wall0
+            self._world.close()
+        self._closed = True
+
+    # --- stepping -----------------------------------------------------------------------------
+    @property
+    def time(self) -> float:
+        """The simulation time (s)."""
+        return self._open_world().time
+
+    @property
+    def done(self) -> bool:
+        """Whether the scenario's duration is reached."""
+        return self.time >= self.scenario.duration
+
+    def step(self, dt: float | None = None) -> list[Arrival]:
+        """Advance to the next arrivals (or a speed change), or by ``dt`` simulated seconds.
+
+        Never past the scenario's duration. Each arrival is recorded and its agent decides and
+        is dispatched before this returns.
+
+        Returns:
+            The arrivals handled, in time order.
+        """
+        world = self._open_world()
+        end = self.scenario.duration if dt is None else min(self.scenario.duration, world.time + dt)
+        handled: list[Arrival] = []
+        while world.time < end:
+            handled += self._advance(end)
+            if dt is None and handled:
+                break
+        return handled
+
+    def run_until(self, t: float) -> None:
+        """Advance to simulated time ``t`` (or the duration, if sooner)."""
+        self._open_world()
+        while self.time < min(t, self.scenario.duration):
+            self._advance(min(t, self.scenario.duration))
+
+    def run(self) -> RunResult:
+        """Run to the scenario's duration, close the world and return the result."""
+        self.run_until(self.scenario.duration)
+        self.close()
+        return self.result()
+
+    def _advance(self, until: float) -> list[Arrival]:
+        world, profile = self._open_world(), self._profile
+        step = self.scenario.sumo.step_length
+        if profile is not None and world.time >= self._next_edit - 1e-9:
+            # factors of second t hold for the step from t to t + 1
+            if self._road_fit is not None:
+                world.apply_road_factors(
+                    self._road_fit.roads, self._road_fit.factors[:, profile.slot(world.time)]
+                )
+            else:
+                world.apply_speed_factors(profile.at(world.time))
+            self._next_edit = profile.next_change(world.time, step)
+        arrivals = world.advance(until=min(until, self._next_edit))
+        for a in arrivals:
+            agent = self._agents[a.agent]
+            self._monitor.visit(a.vertex, a.time, a.agent, a.from_vertex, a.trip_time)
+            self._dispatch(a.agent, agent.arrive(a.vertex, a.from_vertex, a.time, a.trip_time))
+            self._recorder.record(agent, a.time)
+        if self._progress is not None:
+            self._progress(world.time)
+        return arrivals
+
+    def _dispatch(self, agent: int, target: int) -> None:
+        self._targets[agent] = target
+        self._open_world().dispatch(agent, target)
+
+    # --- looking and intervening ---------------------------------------------------------
+    @property
+    def agents(self) -> tuple[AgentView, ...]:
+        """Every agent's vertex, target, idleness estimate and believed weights now."""
+        t = self.time
+        views = []
+        for a in self._agents:
+            idle = a.idleness.at(t).copy()
+            idle.setflags(write=False)
+            views.append(AgentView(a.index, a.vertex, self._targets[a.index], idle, a.belief.weights(t)))
+        return tuple(views)
+
+    def idleness(self) -> NDArray[np.float64]:
+        """Ground-truth idleness of every vertex now (s since its last visit, or since t = 0)."""
+        t = self.time
+        return np.array([t - self._monitor.last_visit(v) for v in range(self.graph.n)])
+
+    def true_weights(self) -> NDArray[np.float64]:
+        """The true travel time of every patrol edge now, ``n × n`` (what ``omniscient`` knows)."""
+        return self._truth.at(self.time)
+
+    def set_edge_factor(self, u: int, v: int, factor: float) -> None:
+        """Set patrol edge ``(u, v)``'s speed to nominal × ``factor`` from now to the end of the run.
+
+        The change is a SUMO speed edit from the next step on; the truth (``omniscient``, the
+        recorded true weights) sees it, and the run's ``profile.parquet`` records it. It overrides
+        the scenario's profile on that edge; only ``(u, v)`` changes (call again for ``(v, u)``).
+
+        Raises:
+            ValueError: If ``(u, v)`` is not a patrol edge, ``factor`` is not in (0, 1], or the run
+                fits speeds per road (``fit = "roads"``), where one patrol edge is many roads.
+        """
+        self._open_world()
+        if (u, v) not in self._edge_row:
+            raise ValueError(f"({u}, {v}) is not a patrol edge")
+        if not (0 < factor <= self._options.speed_headroom) or not math.isfinite(factor):
+            raise ValueError(f"factor must be in (0, {self._options.speed_headroom:g}], got {factor!r}")
+        if self._road_fit is not None:
+            raise ValueError("set_edge_factor is not available when speeds are fitted per road")
+        self._changes.append((self.time, self._edge_row[(u, v)], float(factor)))
+        self._profile = with_changes(self._base_profile, self.graph.edges, self._changes)
+        self._truth.set_profile(self._profile)
+        self._next_edit = self.time  # applied before the next step
+
+    # --- results ------------------------------------------------------------------------------
+    def result(self) -> RunResult:
+        """The results so far (the whole run once it is done); closes nothing."""
+        sc = self.scenario
+        world = self._open_world(allow_closed=True)
+        horizon = min(sc.duration, self._end_time if self._closed else world.time)
+        stats = self._stats if self._closed else world.stats
+        rid = run_id(sc)
+        visits = visits_frame(self._monitor)
+        record = RunRecord(
+            sc,
+            rid,
+            graph=self.graph,
+            starts=self.starts,
+            horizon=horizon,
+            monitor=self._monitor,
+            bus=self._bus,
+            stats=stats,
+            profile=self._profile,
+            road_fit=self._road_fit,
+            noise_clipped=self._noise_clipped,
+        )
+        summary = summarise(record, visits)
+        info = {
+            "sumo_seed": self._options.seed,
+            "backend": self._options.backend,
+            "sumo_command": self._command if self._closed else getattr(world, "command", lambda: [])(),
+            "started_at": self._started.isoformat(),
+            "finished_at": (self._finished if self._closed else datetime.now(UTC)).isoformat(),
+        }
+        wall = self._wall if self._closed else time.perf_counter() - self._wall0
+        manifest = run_manifest(sc, stats, info, wall)
+        log.info(
+            "run %s done: mean idleness %.2f s, %d trips, %.1f s wall",
+            rid,
+            summary["mean_idleness"],
+            summary["trips"],
+            wall,
+        )
+        idleness = idleness_frame(self._monitor, horizon, sc.output.idleness_interval)
+        frame = self._recorder.frame()
+        return RunResult(sc, rid, self.starts, summary, visits, idleness, manifest, self._profile, frame)
+
+    # --- wiring -------------------------------------------------------------------------------
+    def _open_world(self, allow_closed: bool = False) -> World:
+        if self._world is None:
+            raise SimulationError("the Simulation is not open: use it in a with block or call open()")
+        if self._closed and not allow_closed:
+            raise SimulationError("the Simulation is closed")
+        return self._world
+
+    def _sumo_options(self, plan: DynamicsPlan, seeds: RunSeeds) -> SumoOptions:
+        sc = self.scenario
+        extra: list[str] = []
+        if sc.sumo.additional:
+            extra += ["-a", ",".join(str(p) for p in sc.sumo.additional)]
+        route_files = [*sc.sumo.route_files, *plan.route_files]
+        if route_files:
+            extra += ["-r", ",".join(str(p) for p in route_files)]
+        fit, profile = plan.road_fit, plan.profile
+        return SumoOptions(
+            step_length=sc.sumo.step_length,
+            seed=seeds.sumo(),
+            backend="traci" if self._gui else self._backend,
+            gui=self._gui,
+            time_to_teleport=sc.sumo.time_to_teleport,
+            extra_args=(*extra, *sc.sumo.extra_args),
+            log_file=self._sumo_log,
+            speed_headroom=max(
+                1.0,
+                float(fit.factors.max()) if fit is not None else 1.0,
+                float(profile.factors.max()) if profile is not None else 1.0,
+            ),
+        )
+
+    def _prior(
+        self, free_flow: NDArray[np.float64], graph: PatrolGraph, seeds: RunSeeds
+    ) -> tuple[NDArray[np.float64], float | None]:
+        p = self.scenario.prior
+        prior = free_flow if p.kind == "free-flow" else graph.nominal_matrix()
+        clipped = None
+        if p.noise > 0:
+            noisy = noisy_prior(prior, p.noise, seeds.prior(), p.noise_floor, p.noise_redraw)
+            prior, clipped = noisy.weights, noisy.clipped_fraction
+            log.info("noisy prior: sigma %.3g, %.1f%% of edges raised to the floor", p.noise, 100 * clipped)
+        prior.setflags(write=False)
+        return prior, clipped
+
+    def _make_agents(
+        self, graph: PatrolGraph, prior: NDArray[np.float64], seeds: RunSeeds, n: int
+    ) -> list[Agent]:
+        sc = self.scenario
+        neighbours = tuple(graph.neighbours(v) for v in graph.vertices)
+        strategy_cls, belief_cls = STRATEGIES.get(sc.strategy.name), BELIEFS.get(sc.belief.name)
+        agents = []
+        for i, (rng, belief_rng) in enumerate(zip(seeds.agents(n), seeds.beliefs(n), strict=True)):
+            ctx = StrategyContext(
+                agent=i, team_size=n, neighbours=neighbours, positions=graph.positions, rng=rng
+            )
+            belief = belief_cls(
+                sc.belief.params, BeliefContext(i, prior, graph.is_symmetric, belief_rng, self._truth.at)
+            )
+            agents.append(Agent(ctx, strategy_cls(sc.strategy.params, ctx), belief, self._bus))
+        return agents
