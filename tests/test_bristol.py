@@ -9,7 +9,8 @@ import pandas as pd
 import pytest
 
 from conftest import REPO
-from patrol_sumo.dynamics.sources import BuildContext, SyntheticCitySource, TravelTimesSource
+from patrol_sumo.dynamics import BuildContext
+from patrol_sumo.dynamics.tables import SyntheticCitySource, TravelTimesSource
 from patrol_sumo.errors import InputError
 from patrol_sumo.run import catalog, run_scenario
 from patrol_sumo.scenario import load_scenario

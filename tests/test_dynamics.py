@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from patrol_sumo.dynamics import DYNAMICS, BuildContext, SpeedProfile
-from patrol_sumo.dynamics.sources import ClosuresSource, ReplaySource
+from patrol_sumo.dynamics.generated import ClosuresSource
+from patrol_sumo.dynamics.replay import ReplaySource
 from patrol_sumo.errors import InputError
 from patrol_sumo.graph.generators import grid_graph, ring_graph
 
@@ -18,7 +19,7 @@ BIG = grid_graph(10, 10)  # 180 undirected edges
 def profiles(kind: str, seeds: range = range(1, 6)) -> list[SpeedProfile]:
     out = []
     for s in seeds:
-        p = DYNAMICS[kind](seed=s).build(BuildContext(BIG, 2500.0, 0)).profile  # type: ignore[call-arg]
+        p = DYNAMICS.get(kind)(seed=s).build(BuildContext(BIG, 2500.0, 0)).profile  # type: ignore[call-arg]
         assert p is not None
         out.append(p)
     return out
@@ -58,7 +59,7 @@ def test_profile_instances_are_seeded_and_saved_exactly(tmp_path: Path) -> None:
     c = profiles("blockages", range(4, 5))[0]
     assert a.digest() == b.digest() != c.digest()
     # an edge's series does not depend on the rest of the graph
-    small = DYNAMICS["blockages"](seed=3).build(BuildContext(grid_graph(3, 3), 2500.0, 0)).profile  # type: ignore[call-arg]
+    small = DYNAMICS.get("blockages")(seed=3).build(BuildContext(grid_graph(3, 3), 2500.0, 0)).profile  # type: ignore[call-arg]
     assert small is not None and np.array_equal(
         small.factors[small.index[(0, 1)]], a.factors[a.index[(0, 1)]]
     )

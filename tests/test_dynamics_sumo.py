@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import write_scenario
+from conftest import REPO, write_scenario
 from patrol_sumo.errors import InputError
 from patrol_sumo.run import catalog, run_scenario, write_run
 from patrol_sumo.run.runner import RunResult
@@ -202,5 +202,26 @@ def test_dynamics_settings_are_validated(tmp_path: Path) -> None:
     body = (GRID / "scenario.toml").read_text() + '\n[dynamics]\nsource = "replay"\nfile = "nope.csv"\n'
     with pytest.raises(InputError, match="dynamics.file: no such file: nope.csv"):
         load_scenario(write_scenario(tmp_path / "b", body), catalog())
-    with pytest.raises(InputError, match="dynamics.source: expected one of none, blockages"):
+    with pytest.raises(InputError, match="dynamics.source: expected one of blockages, closures, fast-walk"):
         load_scenario(GRID, catalog(), {"dynamics.source": "rain"})
+
+
+@pytest.mark.parametrize(
+    ("folder", "settings"),
+    [
+        ("bristol", []),
+        ("synthetic/grid", ["dynamics.source=blockages", "dynamics.seed=2", "scenario.duration=600"]),
+    ],
+)
+def test_plot_profile_shows_the_profile_the_run_applies(
+    folder: str, settings: list[str], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from patrol_sumo.cli.main import main, parse_setting
+
+    scenario_dir = REPO / "scenarios" / folder
+    sets = [x for s in settings for x in ("--set", s)]
+    assert main(["plot-profile", str(scenario_dir), "-o", str(tmp_path / "p.png"), *sets]) == 0
+    printed = capsys.readouterr().out
+    overrides = dict(parse_setting(s) for s in settings) | {"scenario.duration": 600.0}
+    run = run_scenario(load_scenario(scenario_dir, catalog(), overrides))
+    assert f"digest {run.summary['profile_digest']}" in printed

@@ -41,7 +41,7 @@ def test_bristol_arterial_network_routes_every_patrol_edge() -> None:
     assert loaded.road is not None and loaded.graph.n == 16
     assert len({s.edge for s in loaded.road.stops}) == 16  # each residence on its own road
     assert set(loaded.road.routes) == set(loaded.graph.edges)
-    from patrol_sumo.dynamics.sources import BuildContext
+    from patrol_sumo.dynamics import BuildContext
 
     v = sc.vehicle
     plan = sc.dynamics.build(
@@ -54,7 +54,7 @@ def test_bristol_arterial_network_routes_every_patrol_edge() -> None:
 
 
 def test_replay_on_the_road_network_matches_the_profile_within_tolerance() -> None:
-    from patrol_sumo.dynamics.sources import SyntheticCitySource
+    from patrol_sumo.dynamics.tables import SyntheticCitySource
     from patrol_sumo.run import run_scenario
 
     sc = load_scenario(ROADS, catalog(), {"team.size": 1, "team.starts": [0], "scenario.duration": 36000.0})

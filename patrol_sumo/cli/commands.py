@@ -199,21 +199,21 @@ def cmd_dynamics(args: argparse.Namespace) -> int:
     """``dynamics``: the catalogue of dynamics sources."""
     from patrol_sumo.dynamics import DYNAMICS
 
-    return _catalogue(DYNAMICS.items(), params_of=lambda cls: cls)
+    return _catalogue(DYNAMICS, params_of=lambda cls: cls)
 
 
 def cmd_plot_profile(args: argparse.Namespace) -> int:
     """``plot-profile``: draw a speed-factor profile and print its statistics."""
     from patrol_sumo.atomic import atomic_path
     from patrol_sumo.cli.main import parse_setting
-    from patrol_sumo.dynamics import BuildContext, SpeedProfile
+    from patrol_sumo.dynamics import SpeedProfile
     from patrol_sumo.report.plots import plot_profile
+    from patrol_sumo.run import build_plan
 
     src: Path = args.source
     if src.is_dir():
         sc = _load(src, dict(parse_setting(item) for item in args.set))
-        graph = sc.graph.load(sc.vehicle.max_speed).graph
-        plan = sc.dynamics.build(BuildContext(graph, sc.duration, sc.seed))
+        plan = build_plan(sc)  # the dynamics exactly as a run builds them (same digest)
         if plan.profile is None:
             what = "background traffic (congestion comes from SUMO)" if plan.traffic else "no speed profile"
             raise InputError(
@@ -380,19 +380,15 @@ def cmd_plot_graph(args: argparse.Namespace) -> int:
 def cmd_plot_travel_times(args: argparse.Namespace) -> int:
     """``plot-travel-times``: edges' travel times over the day."""
     from patrol_sumo.atomic import atomic_path
-    from patrol_sumo.dynamics.sources import SyntheticCitySource, TravelTimesSource
     from patrol_sumo.report.plots import plot_travel_times
+    from patrol_sumo.run import build_plan
     from patrol_sumo.travel.table import TravelTimeTable, mean_pairwise_correlation
 
     src: Path = args.source
     if src.is_dir():
         sc = _load(src)
-        graph = sc.graph.load(sc.vehicle.max_speed).graph
-        if isinstance(sc.dynamics, SyntheticCitySource):
-            table = sc.dynamics.table(graph)
-        elif isinstance(sc.dynamics, TravelTimesSource):
-            table = TravelTimeTable.load(Path(sc.dynamics.file), list(graph.edges))
-        else:
+        table = build_plan(sc).table  # the table exactly as a run replays it
+        if table is None:
             problem = Problem(
                 str(src / "scenario.toml"), "dynamics.source", "expected synthetic-city or travel-times"
             )

@@ -14,7 +14,8 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
-from patrol_sumo.dynamics.sources import DYNAMICS, DynamicsSource, NoDynamics
+from patrol_sumo.dynamics import DYNAMICS, DynamicsSource
+from patrol_sumo.dynamics.generated import NoDynamics
 from patrol_sumo.errors import InputError, Problem
 from patrol_sumo.graph.sources import (
     SOURCES,
@@ -318,10 +319,10 @@ def load_scenario(folder: Path, catalog: Catalog, overrides: Mapping[str, Any] |
 def _dynamics(c: _Checker, t: dict[str, Any], folder: Path) -> DynamicsSource | None:
     source = t.get("source", "none")
     if source not in DYNAMICS:
-        c.add("dynamics.source", f"expected one of {', '.join(DYNAMICS)}, got {source!r}")
+        c.add("dynamics.source", f"expected one of {', '.join(DYNAMICS.names())}, got {source!r}")
         return None
     params, problems = build_params(
-        DYNAMICS[source], {k: v for k, v in t.items() if k != "source"}, c.file, "dynamics"
+        DYNAMICS.get(source), {k: v for k, v in t.items() if k != "source"}, c.file, "dynamics"
     )
     c.problems.extend(problems)
     if params is None:

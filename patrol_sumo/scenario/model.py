@@ -7,7 +7,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from patrol_sumo.dynamics.sources import DynamicsSource, NoDynamics, source_name
+from patrol_sumo.dynamics import DynamicsSource, source_name
+from patrol_sumo.dynamics.generated import NoDynamics
 from patrol_sumo.graph.sources import SOURCES, GraphSource
 from patrol_sumo.world.vehicles import VehicleSpec
 

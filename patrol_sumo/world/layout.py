@@ -12,6 +12,7 @@ from numpy.typing import NDArray
 from patrol_sumo.graph.patrol_graph import PatrolGraph
 from patrol_sumo.graph.road_net import RoadNetwork
 from patrol_sumo.graph.sumo_net import edge_id
+from patrol_sumo.kinematics import ramp_time, rest_to_rest
 from patrol_sumo.world.vehicles import VehicleSpec
 
 STOP_BEFORE_END = 0.1  # metres: stops sit just before the end of an edge, at its junction
@@ -135,7 +136,7 @@ class RoadLayout(Layout):
         cruise = np.array([self.graph.nominal_time(u, v) for u, v in self.graph.edges])
         f = np.ones_like(cruise) if factors is None else np.asarray(factors)
         v = vehicle.max_speed * f
-        return whole_steps(cruise / f + v / (2 * vehicle.accel) + v / (2 * vehicle.decel), step)
+        return whole_steps(cruise / f + ramp_time(v, vehicle.accel, vehicle.decel), step)
 
     def _route(self, at: int, target: int) -> tuple[str, ...]:
         path = self.vertex_path(at, target)
@@ -151,16 +152,6 @@ class RoadLayout(Layout):
     def trip(self, current_edge: str, at: int, target: int) -> Trip:  # noqa: D102
         stop = self.road.stops[target]
         return Trip(self._route(at, target), stop.edge, stop.pos)
-
-
-def rest_to_rest(
-    distance: NDArray[np.float64], speed: NDArray[np.float64], accel: float, decel: float
-) -> NDArray[np.float64]:
-    """Kinematic time to cover ``distance`` from rest to rest at cruise ``speed`` (trapezoid or triangle)."""
-    ramp = speed * speed / (2 * accel) + speed * speed / (2 * decel)
-    trapezoid = distance / speed + speed / (2 * accel) + speed / (2 * decel)
-    peak = np.sqrt(2 * distance * accel * decel / (accel + decel))
-    return np.asarray(np.where(distance >= ramp, trapezoid, peak / accel + peak / decel))
 
 
 def whole_steps(seconds: NDArray[np.float64], step: float) -> NDArray[np.float64]:

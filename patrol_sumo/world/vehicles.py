@@ -5,6 +5,10 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from typing import Any
 
+import numpy as np
+
+from patrol_sumo.kinematics import rest_to_rest
+
 # sigma = 0 and speed deviation = 0 make trips deterministic (sumo-notes §2).
 _PRESETS: dict[str, dict[str, float]] = {
     "robot": {"max_speed": 1.0, "accel": 1.0, "decel": 1.0, "length": 0.5, "min_gap": 0.2, "width": 0.5},
@@ -57,10 +61,5 @@ class VehicleSpec:
 
     def rest_to_rest_time(self, distance: float) -> float:
         """Kinematic time to cover ``distance`` from rest to rest (trapezoidal speed profile)."""
-        v, a, b = self.max_speed, self.accel, self.decel
-        ramp = v * v / (2 * a) + v * v / (2 * b)
-        if distance >= ramp:
-            return float(distance / v + v / (2 * a) + v / (2 * b))
-        # triangular profile: never reaches max speed
-        peak = (2 * distance * a * b / (a + b)) ** 0.5
-        return float(peak / a + peak / b)
+        d, v = np.array([distance], dtype=float), np.array([self.max_speed])
+        return float(rest_to_rest(d, v, self.accel, self.decel)[0])

@@ -1,0 +1,105 @@
+"""The contract of a dynamics source, and the registry that finds sources by name.
+
+A source is a frozen dataclass of its parameters (validated like strategy parameters, documented
+in its ``Attributes:``) with a ``build`` method that turns it into a :class:`DynamicsPlan` for one
+run. Built-in sources register with ``@DYNAMICS.register(name)``; plug-ins through the entry-point
+group ``patrol_sumo.dynamics``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, ClassVar
+
+from patrol_sumo.dynamics.profile import SpeedProfile
+from patrol_sumo.errors import Problem
+from patrol_sumo.graph.patrol_graph import PatrolGraph
+from patrol_sumo.registry import Registry
+
+
+@dataclass(frozen=True)
+class BuildContext:
+    """What a source needs to build a run's dynamics.
+
+    Attributes:
+        graph: The patrol graph.
+        duration: The run's horizon (s).
+        seed: The run seed (a profile's seed defaults to it).
+        net_file: The SUMO network.
+        cache_dir: Cache root for generated files.
+        vehicle: ``(max speed, accel, decel)`` of the patrol vehicle, to match trip times exactly.
+        road: The road-network binding (routes and stops) when patrol edges are routed over roads.
+        free_flow_trips: Measured free-flow stop-to-stop trip time per patrol edge on that network.
+    """
+
+    graph: PatrolGraph
+    duration: float
+    seed: int
+    net_file: Path | None = None
+    cache_dir: Path | None = None
+    vehicle: tuple[float, float, float] | None = None
+    road: Any = None
+    free_flow_trips: dict[tuple[int, int], float] | None = None
+
+
+@dataclass(frozen=True)
+class DynamicsPlan:
+    """A run's dynamics.
+
+    Attributes:
+        profile: Speed factors to apply as SUMO speed edits, or ``None``.
+        route_files: Background traffic for SUMO (``-r``).
+        traffic: Whether congestion comes from SUMO traffic (the omniscient belief then reads SUMO's
+            current edge travel times).
+        truth_window: Averaging time constant for those readings (s).
+        road_fit: Per-road speed factors to apply instead of ``profile`` (whose per-patrol-edge
+            factors then only describe the truth), on a real road network.
+        table: The travel-time table the profile was made from, for table sources.
+    """
+
+    profile: SpeedProfile | None = None
+    route_files: tuple[Path, ...] = ()
+    traffic: bool = False
+    truth_window: float = 60.0
+    road_fit: Any = None
+    table: Any = None
+
+
+@dataclass(frozen=True)
+class DynamicsSource:
+    """Base of the sources; ``summary`` is the catalogue line."""
+
+    summary: ClassVar[str] = ""
+
+    def resolve(self, folder: Path, file: str) -> tuple[DynamicsSource, list[Problem]]:
+        """Resolve relative paths against the scenario folder and check that they exist."""
+        return self, []
+
+    def build(self, ctx: BuildContext) -> DynamicsPlan:
+        """The dynamics of one run."""
+        raise NotImplementedError
+
+
+#: Dynamics sources by the name a scenario's ``[dynamics] source`` uses.
+DYNAMICS: Registry[DynamicsSource] = Registry(
+    "dynamics source", "patrol_sumo.dynamics", "patrol_sumo.dynamics.builtin"
+)
+
+
+def source_name(source: DynamicsSource) -> str:
+    """The registry name of ``source``."""
+    return next(name for name, cls in DYNAMICS if type(source) is cls)
+
+
+def resolve_file(folder: Path, file: str, key: str, value: str) -> tuple[Path, list[Problem]]:
+    """``value`` relative to ``folder`` (unless absolute), and a problem if it is not a file."""
+    path = Path(value) if Path(value).is_absolute() else folder / value
+    if not path.is_file():
+        return path, [Problem(file, key, f"no such file: {value}")]
+    return path.resolve(), []
+
+
+def undirected_edges(graph: PatrolGraph) -> list[tuple[int, int]]:
+    """Each edge once, as ``(min, max)``, sorted (synthetic profiles draw one stream per pair)."""
+    return sorted({(min(u, v), max(u, v)) for u, v in graph.edges})
