@@ -8,10 +8,49 @@ ground-truth idleness into a :class:`~patrol_sumo.run.RunResult`.
 """
 
 from importlib.metadata import PackageNotFoundError, version
+from typing import TYPE_CHECKING, Any
 
 try:
     __version__ = version("patrol-sumo")
 except PackageNotFoundError:  # running from a source tree that was never installed
     __version__ = "0.0.0+unknown"
 
-__all__ = ["__version__"]
+
+# The public names load on first use, so that `import patrol_sumo` (and the CLI's --help) stays light.
+_PUBLIC = {
+    "AgentView": "patrol_sumo.run.simulation",
+    "InputError": "patrol_sumo.errors",
+    "RunResult": "patrol_sumo.run.results",
+    "Scenario": "patrol_sumo.scenario.model",
+    "Simulation": "patrol_sumo.run.simulation",
+    "load_scenario": "patrol_sumo.scenario.loader",
+    "run_scenario": "patrol_sumo.run.runner",
+}
+
+if TYPE_CHECKING:
+    from patrol_sumo.errors import InputError
+    from patrol_sumo.run.results import RunResult
+    from patrol_sumo.run.runner import run_scenario
+    from patrol_sumo.run.simulation import AgentView, Simulation
+    from patrol_sumo.scenario.loader import load_scenario
+    from patrol_sumo.scenario.model import Scenario
+
+
+def __getattr__(name: str) -> Any:
+    if name in _PUBLIC:
+        import importlib
+
+        return getattr(importlib.import_module(_PUBLIC[name]), name)
+    raise AttributeError(f"module 'patrol_sumo' has no attribute {name!r}")
+
+
+__all__ = [
+    "AgentView",
+    "InputError",
+    "RunResult",
+    "Scenario",
+    "Simulation",
+    "__version__",
+    "load_scenario",
+    "run_scenario",
+]

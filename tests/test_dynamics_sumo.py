@@ -200,7 +200,7 @@ def test_dynamics_settings_are_validated(tmp_path: Path) -> None:
         load_scenario(write_scenario(tmp_path / "a", body), catalog())
     assert "dynamics.open_man: unknown parameter" in str(err.value)
     body = (GRID / "scenario.toml").read_text() + '\n[dynamics]\nsource = "replay"\nfile = "nope.csv"\n'
-    with pytest.raises(InputError, match="dynamics.file: no such file: nope.csv"):
+    with pytest.raises(InputError, match="dynamics.file: file not found: nope.csv"):
         load_scenario(write_scenario(tmp_path / "b", body), catalog())
     with pytest.raises(InputError, match="dynamics.source: expected one of blockages, closures, fast-walk"):
         load_scenario(GRID, catalog(), {"dynamics.source": "rain"})

@@ -126,6 +126,7 @@ def cmd_import_map(args: argparse.Namespace) -> int:
     """``import-map FILE.graph OUTDIR``: a scenario folder around a patrolling_sim map."""
     from patrol_sumo.atomic import atomic_directory
     from patrol_sumo.graph.patrolling_sim import read_patrolling_sim_graph
+    from patrol_sumo.scenario.template import scenario_template
 
     graph = read_patrolling_sim_graph(args.graph_file, weights=args.weights)
     if not graph.is_strongly_connected():
@@ -137,33 +138,15 @@ def cmd_import_map(args: argparse.Namespace) -> int:
     n_edges = len(graph.undirected_edges())
     with atomic_directory(out) as tmp:
         shutil.copyfile(args.graph_file, tmp / args.graph_file.name)
-        (tmp / "scenario.toml").write_text(
-            f'''# Imported from {args.graph_file.name} by patrol-sumo import-map.
-[scenario]
-name = "{name}"
-description = "patrolling_sim map {args.graph_file.name}: {graph.n} vertices, {n_edges} edges"
-duration = 2500.0
-seed = 1
-
-[graph]
-source = "patrolling_sim"
-file = "{args.graph_file.name}"
-weights = "{args.weights}"
-
-[vehicle]
-type = "robot"
-
-[team]
-size = 4
-
-[strategy]
-name = "cr"
-
-[belief]
-name = "lazy"
-''',
-            encoding="utf-8",
-        )
+        what = f"patrolling_sim map {args.graph_file.name}: {graph.n} vertices, {n_edges} edges"
+        sections = {
+            "scenario": {"name": name, "description": what},
+            "graph": {"source": "patrolling_sim", "file": args.graph_file.name, "weights": args.weights},
+            "vehicle": {"type": "robot"},
+            "team": {"size": args.agents},
+        }
+        comment = f"Imported from {args.graph_file.name} by patrol-sumo import-map."
+        (tmp / "scenario.toml").write_text(scenario_template(sections, comment), encoding="utf-8")
     print(
         f"imported {args.graph_file} ({graph.n} vertices, {len(graph.undirected_edges())} edges) into {out}"
     )

@@ -66,6 +66,7 @@ def _parser() -> argparse.ArgumentParser:
         help="edge lengths: Euclidean (MAGESim, default) or COST x resolution (patrolling_sim)",
     )
     m.add_argument("--force", action="store_true", help="replace OUTDIR if it exists")
+    m.add_argument("--agents", type=int, default=4, help="team size written to the scenario (default 4)")
 
     pp = sub.add_parser(
         "plot-profile", help="plot a scenario's speed-factor profile (or a saved profile.parquet) over time"

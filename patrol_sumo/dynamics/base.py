@@ -8,12 +8,12 @@ group ``patrol_sumo.dynamics``.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, ClassVar
 
 from patrol_sumo.dynamics.profile import SpeedProfile
-from patrol_sumo.errors import Problem
 from patrol_sumo.graph.patrol_graph import PatrolGraph
 from patrol_sumo.registry import Registry
 
@@ -72,9 +72,14 @@ class DynamicsSource:
 
     summary: ClassVar[str] = ""
 
-    def resolve(self, folder: Path, file: str) -> tuple[DynamicsSource, list[Problem]]:
-        """Resolve relative paths against the scenario folder and check that they exist."""
-        return self, []
+    def __post_init__(self) -> None:
+        # a source built in code may be handed strings where paths are declared
+        for f in dataclasses.fields(self):
+            value = getattr(self, f.name)
+            if f.type in ("Path", Path) and isinstance(value, str):
+                object.__setattr__(self, f.name, Path(value))
+            elif f.type in ("tuple[Path, ...]",) and any(isinstance(v, str) for v in value):
+                object.__setattr__(self, f.name, tuple(Path(v) for v in value))
 
     def build(self, ctx: BuildContext) -> DynamicsPlan:
         """The dynamics of one run."""
@@ -90,14 +95,6 @@ DYNAMICS: Registry[DynamicsSource] = Registry(
 def source_name(source: DynamicsSource) -> str:
     """The registry name of ``source``."""
     return next(name for name, cls in DYNAMICS if type(source) is cls)
-
-
-def resolve_file(folder: Path, file: str, key: str, value: str) -> tuple[Path, list[Problem]]:
-    """``value`` relative to ``folder`` (unless absolute), and a problem if it is not a file."""
-    path = Path(value) if Path(value).is_absolute() else folder / value
-    if not path.is_file():
-        return path, [Problem(file, key, f"no such file: {value}")]
-    return path.resolve(), []
 
 
 def undirected_edges(graph: PatrolGraph) -> list[tuple[int, int]]:

@@ -3,14 +3,14 @@
 from __future__ import annotations
 
 import csv
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 from typing import ClassVar, Literal
 
 import numpy as np
 import pandas as pd
 
-from patrol_sumo.dynamics.base import DYNAMICS, BuildContext, DynamicsPlan, DynamicsSource, resolve_file
+from patrol_sumo.dynamics.base import DYNAMICS, BuildContext, DynamicsPlan, DynamicsSource
 from patrol_sumo.dynamics.profile import Interpolation, SpeedProfile, from_long_frame
 from patrol_sumo.errors import InputError, Problem
 
@@ -33,17 +33,11 @@ class ReplaySource(DynamicsSource):
     """
 
     summary: ClassVar[str] = "replay measured travel times per directed edge (e.g. 10-minute slots)"
-    file: str = ""
+    file: Path
     interpolation: Interpolation = "hold"
     reference: Literal["min", "nominal"] = "min"
     time_offset: float = 0.0
     update_interval: float = 10.0
-
-    def resolve(self, folder: Path, file: str) -> tuple[DynamicsSource, list[Problem]]:  # noqa: D102
-        if not self.file:
-            return self, [Problem(file, "dynamics.file", "expected the travel-time CSV")]
-        path, problems = resolve_file(folder, file, "dynamics.file", self.file)
-        return replace(self, file=str(path)), problems
 
     def read(self) -> pd.DataFrame:
         """The table, checked.
@@ -51,27 +45,35 @@ class ReplaySource(DynamicsSource):
         Raises:
             InputError: If a column is missing or a value is not a number.
         """
+        name = str(self.file)
         try:
             with open(self.file, newline="", encoding="utf-8") as fh:
                 header = next(csv.reader(fh), [])
             df = pd.read_csv(self.file)
         except (OSError, ValueError) as exc:
-            raise InputError([Problem(self.file, "", f"cannot read: {exc}")]) from None
+            raise InputError([Problem(name, "", f"cannot read: {exc}")]) from None
         need = ["from", "to", "time", "travel_time"]
         missing = [c for c in need if c not in header]
         if missing:
-            raise InputError([Problem(self.file, missing[0], f"missing column (expected {', '.join(need)})")])
+            raise InputError([Problem(name, missing[0], f"missing column (expected {', '.join(need)})")])
         for col in need:
             values = pd.to_numeric(df[col], errors="coerce")
             if values.isna().any():
                 row = int(values.isna().to_numpy().nonzero()[0][0]) + 2
                 raise InputError(
-                    [Problem(self.file, col, f"row {row}: expected a number, got {df[col].iloc[row - 2]!r}")]
+                    [
+                        Problem(
+                            str(self.file),
+                            col,
+                            f"row {row}: expected a number, got {df[col].iloc[row - 2]!r}",
+                        )
+                    ]
                 )
             df[col] = values
         return df
 
     def build(self, ctx: BuildContext) -> DynamicsPlan:  # noqa: D102
+        name = str(self.file)
         df = self.read()
         df = df.assign(time=df["time"] - self.time_offset)
         df = df[df["time"] >= 0]
@@ -79,9 +81,9 @@ class ReplaySource(DynamicsSource):
             {(int(u), int(v)) for u, v in zip(df["from"], df["to"], strict=True)} - set(ctx.graph.edges)
         )
         if unknown:
-            raise InputError([Problem(self.file, "from,to", f"not patrol edges of the graph: {unknown[:5]}")])
+            raise InputError([Problem(name, "from,to", f"not patrol edges of the graph: {unknown[:5]}")])
         frame = df.rename(columns={"from": "from_vertex", "to": "to_vertex"})
-        times = from_long_frame(frame, "travel_time", self.file, self.interpolation, "replay")
+        times = from_long_frame(frame, "travel_time", name, self.interpolation, "replay")
         if self.reference == "min":
             ref = times.factors.min(axis=1, keepdims=True)
         else:
@@ -105,19 +107,13 @@ class ProfileFileSource(DynamicsSource):
     """
 
     summary: ClassVar[str] = "a saved profile.parquet (reuse one instance across runs)"
-    file: str = ""
-
-    def resolve(self, folder: Path, file: str) -> tuple[DynamicsSource, list[Problem]]:  # noqa: D102
-        if not self.file:
-            return self, [Problem(file, "dynamics.file", "expected a profile.parquet")]
-        path, problems = resolve_file(folder, file, "dynamics.file", self.file)
-        return replace(self, file=str(path)), problems
+    file: Path
 
     def build(self, ctx: BuildContext) -> DynamicsPlan:  # noqa: D102
-        profile = SpeedProfile.load(Path(self.file))
+        profile = SpeedProfile.load(self.file)
         unknown = sorted(set(profile.edges) - set(ctx.graph.edges))
         if unknown:
-            raise InputError([Problem(self.file, "", f"profile edges not in the graph: {unknown[:5]}")])
+            raise InputError([Problem(str(self.file), "", f"profile edges not in the graph: {unknown[:5]}")])
         known = dict(zip(profile.edges, profile.factors, strict=True))
         full = np.array([known.get(e, np.ones(len(profile.times))) for e in ctx.graph.edges])
         return DynamicsPlan(

@@ -6,13 +6,13 @@ duration; on a real road network, per-road factors are fitted over the routes in
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, ClassVar, Literal
 
 import numpy as np
 
-from patrol_sumo.dynamics.base import DYNAMICS, BuildContext, DynamicsPlan, DynamicsSource, resolve_file
+from patrol_sumo.dynamics.base import DYNAMICS, BuildContext, DynamicsPlan, DynamicsSource
 from patrol_sumo.dynamics.profile import Interpolation, SpeedProfile
 from patrol_sumo.errors import InputError, Problem
 from patrol_sumo.graph.patrol_graph import PatrolGraph
@@ -61,21 +61,15 @@ class TravelTimesSource(DynamicsSource):
     """
 
     summary: ClassVar[str] = "replay a travel-time table (e.g. Google Routes, 10-minute slots) as speed edits"
-    file: str = ""
+    file: Path
     interpolation: Interpolation = "hold"
     fit: Literal["auto", "patrol-edges", "roads"] = "auto"
-
-    def resolve(self, folder: Path, file: str) -> tuple[DynamicsSource, list[Problem]]:  # noqa: D102
-        if not self.file:
-            return self, [Problem(file, "dynamics.file", "expected a travel-time table (.parquet or .csv)")]
-        path, problems = resolve_file(folder, file, "dynamics.file", self.file)
-        return replace(self, file=str(path)), problems
 
     def build(self, ctx: BuildContext) -> DynamicsPlan:  # noqa: D102
         from patrol_sumo.travel.table import TravelTimeTable
 
-        table = TravelTimeTable.load(Path(self.file), list(ctx.graph.edges))
-        return _table_plan(table, ctx, self.interpolation, self.file, self.fit)
+        table = TravelTimeTable.load(self.file, list(ctx.graph.edges))
+        return _table_plan(table, ctx, self.interpolation, str(self.file), self.fit)
 
 
 @DYNAMICS.register("synthetic-city")

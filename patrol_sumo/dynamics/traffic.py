@@ -9,13 +9,14 @@ import shutil
 import subprocess
 import sys
 import tempfile
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
-from typing import ClassVar
+from typing import Annotated, ClassVar
 
-from patrol_sumo.dynamics.base import DYNAMICS, BuildContext, DynamicsPlan, DynamicsSource, resolve_file
-from patrol_sumo.errors import Problem, SimulationError
+from patrol_sumo.dynamics.base import DYNAMICS, BuildContext, DynamicsPlan, DynamicsSource
+from patrol_sumo.errors import SimulationError
 from patrol_sumo.graph.sumo_net import default_cache_dir
+from patrol_sumo.params import POSITIVE
 from patrol_sumo.sumo_env import sumo_home, sumo_version
 
 log = logging.getLogger("patrol_sumo.dynamics.traffic")
@@ -115,32 +116,20 @@ class TrafficSource(DynamicsSource):
     """
 
     summary: ClassVar[str] = "background vehicles from SUMO demand: congestion emerges in SUMO"
-    period: float = 2.0
+    period: Annotated[float, POSITIVE] = 2.0
     begin: float = 0.0
     end: float | None = None
     fringe_factor: float = 1.0
     min_distance: float = 0.0
     vclass: str = "passenger"
     seed: int | None = None
-    route_files: tuple[str, ...] = ()
+    route_files: tuple[Path, ...] = ()
     truth_window: float = 60.0
-
-    def resolve(self, folder: Path, file: str) -> tuple[DynamicsSource, list[Problem]]:  # noqa: D102
-        paths, problems = [], []
-        for i, f in enumerate(self.route_files):
-            p, pr = resolve_file(folder, file, f"dynamics.route_files[{i}]", f)
-            paths.append(str(p))
-            problems += pr
-        if self.period <= 0:
-            problems.append(
-                Problem(file, "dynamics.period", f"expected a positive number, got {self.period}")
-            )
-        return replace(self, route_files=tuple(paths)), problems
 
     def build(self, ctx: BuildContext) -> DynamicsPlan:  # noqa: D102
         if self.route_files:
             return DynamicsPlan(
-                route_files=tuple(Path(p) for p in self.route_files),
+                route_files=self.route_files,
                 traffic=True,
                 truth_window=self.truth_window,
             )

@@ -6,7 +6,7 @@ import functools
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Literal
 
 from patrol_sumo.graph.generators import (
     PATROLLING_SIM_GRID_ORIGIN,
@@ -17,6 +17,12 @@ from patrol_sumo.graph.generators import (
 from patrol_sumo.graph.patrol_graph import PatrolGraph
 from patrol_sumo.graph.patrolling_sim import read_patrolling_sim_graph
 from patrol_sumo.graph.road_net import RoadNetwork, load_road_network
+from patrol_sumo.params import POSITIVE, Described, Range
+
+#: Patrol edges over POIs: a rule, or an edge-list CSV (``from,to`` of POI ids).
+EdgeRule = Annotated[
+    Literal["delaunay", "complete"] | Path, Described("'delaunay', 'complete' or an edge-list CSV")
+]
 
 
 @dataclass(frozen=True)
@@ -43,10 +49,10 @@ class GridSource:
         origin: Bottom-left vertex position (m).
     """
 
-    rows: int = 5
-    cols: int = 5
-    spacing: float = PATROLLING_SIM_GRID_SPACING
-    origin: tuple[float, float] = PATROLLING_SIM_GRID_ORIGIN
+    rows: Annotated[int, Range(ge=1)] = 5
+    cols: Annotated[int, Range(ge=1)] = 5
+    spacing: Annotated[float, POSITIVE] = PATROLLING_SIM_GRID_SPACING
+    origin: Annotated[tuple[float, float], Described("[x, y] in metres")] = PATROLLING_SIM_GRID_ORIGIN
 
     def load(self, speed: float) -> LoadedGraph:
         """Generate the graph with nominal times at ``speed``."""
@@ -62,8 +68,8 @@ class RingSource:
         edge_length: Side length (m).
     """
 
-    vertices: int = 6
-    edge_length: float = 20.0
+    vertices: Annotated[int, Range(ge=3)] = 6
+    edge_length: Annotated[float, POSITIVE] = 20.0
 
     def load(self, speed: float) -> LoadedGraph:
         """Generate the graph with nominal times at ``speed``."""
@@ -80,7 +86,7 @@ class PatrollingSimSource:
     """
 
     file: Path
-    weights: str = "euclidean"
+    weights: Literal["euclidean", "cost"] = "euclidean"
 
     def load(self, speed: float) -> LoadedGraph:
         """Read the map with nominal times at ``speed``."""
@@ -100,8 +106,8 @@ class SumoNetSource:
 
     net: Path
     pois: Path
-    edges: str | Path = "delaunay"
-    snap_radius: float = 200.0
+    edges: EdgeRule = "delaunay"
+    snap_radius: Annotated[float, POSITIVE] = 200.0
 
     def load(self, speed: float) -> LoadedGraph:
         """Snap the POIs and route the patrol edges, capping lane speeds at ``speed``."""
@@ -122,8 +128,8 @@ class PoiGraphSource:
     """
 
     pois: Path
-    edges: str | Path = "delaunay"
-    detour: float = 1.3
+    edges: EdgeRule = "delaunay"
+    detour: Annotated[float, POSITIVE] = 1.3
 
     def load(self, speed: float) -> LoadedGraph:
         """Build the graph with nominal times at ``speed``."""
@@ -146,9 +152,9 @@ class GeoJsonRoadsSource:
 
     geojson: Path
     pois: Path
-    edges: str | Path = "delaunay"
-    snap_radius: float = 800.0
-    margin: float = 1500.0
+    edges: EdgeRule = "delaunay"
+    snap_radius: Annotated[float, POSITIVE] = 800.0
+    margin: Annotated[float, POSITIVE] = 1500.0
 
     def load(self, speed: float) -> LoadedGraph:
         """Build (or reuse) the network, snap the POIs and route the patrol edges."""

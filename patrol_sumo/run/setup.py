@@ -10,12 +10,11 @@ import hashlib
 import json
 from pathlib import Path
 
-from patrol_sumo.beliefs import BELIEFS
+from patrol_sumo.catalog import default_catalog
 from patrol_sumo.dynamics import BuildContext, DynamicsPlan
 from patrol_sumo.graph.sources import load_graph
 from patrol_sumo.graph.sumo_net import RoadStyle, build_sumo_net
 from patrol_sumo.scenario import Catalog, Scenario
-from patrol_sumo.strategies import STRATEGIES
 from patrol_sumo.world.layout import JunctionLayout, Layout, RoadLayout
 
 #: Lane width of networks built from a patrol graph, by vehicle kind (m).
@@ -24,10 +23,7 @@ LANE_WIDTH = {"robot": 0.8, "car": 3.2}
 
 def catalog() -> Catalog:
     """Parameter classes of every registered strategy and belief, for scenario validation."""
-    return {
-        "strategy": {name: cls.Params for name, cls in STRATEGIES},
-        "belief": {name: cls.Params for name, cls in BELIEFS},
-    }
+    return default_catalog()
 
 
 def run_id(scenario: Scenario) -> str:

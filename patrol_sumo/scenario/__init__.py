@@ -1,6 +1,6 @@
 """Scenario folders: ``scenario.toml`` validated into a frozen, typed :class:`Scenario`."""
 
-from patrol_sumo.scenario.loader import SCENARIO_FILE, Catalog, load_scenario
+from patrol_sumo.scenario.loader import load_scenario
 from patrol_sumo.scenario.model import (
     CommsSettings,
     Component,
@@ -9,6 +9,7 @@ from patrol_sumo.scenario.model import (
     SumoSettings,
     TeamSettings,
 )
+from patrol_sumo.scenario.validate import SCENARIO_FILE, Catalog
 
 __all__ = [
     "SCENARIO_FILE",

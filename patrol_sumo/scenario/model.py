@@ -1,16 +1,68 @@
-"""The typed, frozen scenario a run is made from."""
+"""The typed, frozen scenario a run is made from, and its sections with their defaults and domains.
+
+Each section of ``scenario.toml`` is a frozen dataclass here; its fields' types, defaults and
+domains (``Annotated[float, POSITIVE]``) are the one place they live: validation
+(:meth:`Scenario.from_dict`), the catalogues and the import-map template all read them.
+"""
 
 from __future__ import annotations
 
 import dataclasses
+import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Literal
 
 from patrol_sumo.dynamics import DynamicsSource, source_name
 from patrol_sumo.dynamics.generated import NoDynamics
+from patrol_sumo.errors import InputError, Problem
 from patrol_sumo.graph.sources import SOURCES, GraphSource
+from patrol_sumo.params import NON_NEGATIVE, OUTPUT, POSITIVE, Described, Range
 from patrol_sumo.world.vehicles import VehicleSpec
+
+
+@dataclass(frozen=True)
+class RunSettings:
+    """The ``[scenario]`` table: what the run is and how long it lasts.
+
+    Attributes:
+        name: Scenario name (default: the folder name); results go to ``results/<name>/``.
+        description: Free text.
+        duration: Simulated time T (s).
+        seed: Run seed; every random draw of the run derives from it (SUMO gets ``--seed`` too).
+    """
+
+    name: str | None = None
+    description: str = ""
+    duration: Annotated[float, POSITIVE] = 2500.0
+    seed: Annotated[int, NON_NEGATIVE] = 1
+
+
+@dataclass(frozen=True)
+class VehicleSettings:
+    """The ``[vehicle]`` table: a preset and the fields it overrides.
+
+    Attributes:
+        type: ``"robot"`` (1 m/s, indoor maps) or ``"car"`` (13.89 m/s); default ``car`` on road
+            networks, ``robot`` elsewhere.
+        max_speed: Maximum speed (m/s).
+        accel: Acceleration (m/s²).
+        decel: Comfortable deceleration (m/s²).
+        length: Length (m).
+        min_gap: Gap kept to the vehicle ahead when stopped (m).
+        width: Width (m).
+        dwell: Time spent at each vertex before leaving (s).
+    """
+
+    type: str | None = None
+    max_speed: Annotated[float, POSITIVE] | None = None
+    accel: Annotated[float, POSITIVE] | None = None
+    decel: Annotated[float, POSITIVE] | None = None
+    length: Annotated[float, POSITIVE] | None = None
+    min_gap: Annotated[float, POSITIVE] | None = None
+    width: Annotated[float, POSITIVE] | None = None
+    dwell: Annotated[float, NON_NEGATIVE] | None = None
 
 
 @dataclass(frozen=True)
@@ -25,11 +77,11 @@ class SumoSettings:
         extra_args: More SUMO command-line arguments.
     """
 
-    step_length: float = 1.0
-    time_to_teleport: float = -1.0
+    step_length: Annotated[float, Range(ge=0.001, le=10, what="a step between 0.001 and 10 s")] = 1.0
+    time_to_teleport: Annotated[float, Range()] = -1.0
     additional: tuple[Path, ...] = ()
     route_files: tuple[Path, ...] = ()
-    extra_args: tuple[str, ...] = ()
+    extra_args: Annotated[tuple[str, ...], Described("a list of strings")] = ()
 
 
 @dataclass(frozen=True)
@@ -41,8 +93,15 @@ class TeamSettings:
         starts: Start vertex per agent, or ``None`` to draw distinct starts from the run seed.
     """
 
-    size: int = 1
-    starts: tuple[int, ...] | None = None
+    size: Annotated[int, Range(ge=1)] = 1
+    starts: Annotated[tuple[int, ...] | None, Described("a list of vertex ids")] = None
+
+    def __post_init__(self) -> None:
+        if self.starts is not None and len(self.starts) != self.size:
+            raise ValueError(
+                f"team.starts has {len(self.starts)} entries but team.size is {self.size}: "
+                "expected one start per agent"
+            )
 
 
 @dataclass(frozen=True)
@@ -72,9 +131,9 @@ class PriorSettings:
         noise_redraw: Draw a multiplier again instead of raising it to the floor.
     """
 
-    kind: str = "free-flow"
-    noise: float = 0.0
-    noise_floor: float = 0.05
+    kind: Literal["free-flow", "nominal"] = "free-flow"
+    noise: Annotated[float, NON_NEGATIVE] = 0.0
+    noise_floor: Annotated[float, POSITIVE] = 0.05
     noise_redraw: bool = False
 
 
@@ -89,9 +148,13 @@ class CommsSettings:
         loss: Probability that a broadcast is lost for every receiver (one seeded draw per broadcast).
     """
 
-    latency: float = 0.0
-    range: float | None = None
-    loss: float = 0.0
+    latency: Annotated[float, NON_NEGATIVE] = 0.0
+    range: Annotated[float, Range(ge=0, finite=False)] | None = None
+    loss: Annotated[float, Range(ge=0, le=1, what="a probability in [0, 1]")] = 0.0
+
+    def __post_init__(self) -> None:
+        if self.range is not None and math.isinf(self.range):
+            object.__setattr__(self, "range", None)  # unlimited, as when left out
 
 
 @dataclass(frozen=True)
@@ -106,10 +169,10 @@ class OutputSettings:
             (``weights.parquet``), as ``(u, v)`` pairs; empty records none.
     """
 
-    dir: Path = Path("results")
-    idleness_interval: float = 10.0
+    dir: Annotated[Path, OUTPUT] = Path("results")
+    idleness_interval: Annotated[float, POSITIVE] = 10.0
     plot: bool = False
-    record_edges: tuple[tuple[int, int], ...] = ()
+    record_edges: Annotated[tuple[tuple[int, int], ...], Described("a list of [u, v] patrol edges")] = ()
 
 
 @dataclass(frozen=True)
@@ -149,6 +212,54 @@ class Scenario:
     output: OutputSettings
     prior: PriorSettings = PriorSettings()
     dynamics: DynamicsSource = NoDynamics()
+
+    def __post_init__(self) -> None:
+        # the parts are validated when they are read (from_dict); here only what ties them together,
+        # so that a Scenario built or changed in code cannot be inconsistent
+        where = str(self.folder / "scenario.toml")
+        problems = []
+        if not (isinstance(self.duration, int | float) and 0 < self.duration < math.inf):
+            problems.append(
+                Problem(where, "scenario.duration", f"expected a positive number, got {self.duration!r}")
+            )
+        if self.team.starts is not None and len(self.team.starts) != self.team.size:
+            problems.append(Problem(where, "team.starts", "expected one start per agent (team.size)"))
+        for kind, part in (("strategy", self.strategy), ("belief", self.belief)):
+            if isinstance(part.params, Mapping):
+                problems.append(
+                    Problem(
+                        where,
+                        f"{kind}.params",
+                        "expected the parameter dataclass (Scenario.from_dict reads a dict)",
+                    )
+                )
+        if problems:
+            raise InputError(problems)
+
+    @classmethod
+    def from_dict(
+        cls,
+        data: Mapping[str, Any],
+        folder: Path | None = None,
+        *,
+        catalog: Any = None,
+        file: str | None = None,
+    ) -> Scenario:
+        """Validate a dict shaped like ``scenario.toml`` into a scenario (every problem at once).
+
+        Args:
+            data: ``{"graph": {"source": "grid"}, "team": {"size": 4}, ...}``.
+            folder: Where relative paths start and the default name comes from (default: the
+                working directory).
+            catalog: Parameter classes of the strategies and beliefs (default: the registered ones).
+            file: The file name problems are reported under (default: ``<folder>/scenario.toml``).
+
+        Raises:
+            InputError: With every problem, each naming its key.
+        """
+        from patrol_sumo.scenario.validate import scenario_from_dict
+
+        return scenario_from_dict(data, folder, catalog=catalog, file=file)
 
     def replace(self, **changes: Any) -> Scenario:
         """A copy with some fields changed."""

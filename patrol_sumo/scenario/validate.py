@@ -1,0 +1,285 @@
+"""A plain dict shaped like ``scenario.toml`` validated into a :class:`Scenario`, every problem at once.
+
+Every table goes through :func:`~patrol_sumo.params.build_params` against the dataclass that
+declares it (types, defaults, domains, paths), so a dict built in code and a TOML file meet the
+same rules and the same messages. The patrol graph is then loaded to check starts, recorded edges
+and connectivity.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+from patrol_sumo.dynamics import DYNAMICS, DynamicsSource
+from patrol_sumo.dynamics.generated import NoDynamics
+from patrol_sumo.errors import InputError, Problem
+from patrol_sumo.graph.sources import (
+    SOURCES,
+    GeoJsonRoadsSource,
+    GraphSource,
+    PoiGraphSource,
+    SumoNetSource,
+    load_graph,
+)
+from patrol_sumo.params import Rules, build_params
+from patrol_sumo.scenario.model import (
+    CommsSettings,
+    Component,
+    OutputSettings,
+    PriorSettings,
+    RunSettings,
+    Scenario,
+    SumoSettings,
+    TeamSettings,
+    VehicleSettings,
+)
+from patrol_sumo.world.vehicles import VehicleSpec
+
+SCENARIO_FILE = "scenario.toml"
+
+#: Parameter classes by component kind and name, e.g. ``{"strategy": {"cr": CrParams}}``.
+#: The run layer builds it from the registries, so this package never imports strategies.
+Catalog = Mapping[str, Mapping[str, type[Any]]]
+
+SECTIONS = (
+    "scenario",
+    "graph",
+    "vehicle",
+    "sumo",
+    "team",
+    "strategy",
+    "belief",
+    "comms",
+    "dynamics",
+    "output",
+)
+#: ``[belief]`` keys that describe the prior, not the belief's own parameters.
+PRIOR_KEYS = {"prior": "kind", "noise": "noise", "noise_floor": "noise_floor", "noise_redraw": "noise_redraw"}
+#: Default component names (the TOML tables may leave ``name`` out).
+DEFAULT_COMPONENTS = {"strategy": "cr", "belief": "lazy"}
+
+
+class _Reader:
+    """Reads the tables of one document, collecting problems."""
+
+    def __init__(self, data: Mapping[str, Any], file: str, folder: Path) -> None:
+        self.data, self.file, self.folder = data, file, folder
+        self.problems: list[Problem] = []
+
+    def table(self, key: str) -> dict[str, Any]:
+        value = self.data.get(key, {})
+        if not isinstance(value, Mapping):
+            self.problems.append(Problem(self.file, key, "expected a table"))
+            return {}
+        return dict(value)
+
+    def section(self, cls: type[Any], raw: Mapping[str, Any], key: str, **rules: Any) -> Any:
+        made, problems = build_params(
+            cls,
+            dict(raw),
+            self.file,
+            key,
+            rules=Rules(self.file, key, self.folder, unknown="key", **rules),
+            partial=True,
+        )
+        self.problems += problems
+        return made
+
+    def tagged(
+        self, raw: dict[str, Any], key: str, tag: str, kinds: Mapping[str, type[Any]], default: Any
+    ) -> Any:
+        """A table whose ``tag`` key picks the dataclass that reads the rest (graph, dynamics)."""
+        name = raw.get(tag, default)
+        if name not in kinds:
+            shown = ", ".join(sorted(kinds) if not isinstance(kinds, dict) else kinds)
+            self.problems.append(Problem(self.file, f"{key}.{tag}", f"expected one of {shown}, got {name!r}"))
+            return None
+        unknown = "key" if key == "graph" else "parameter"
+        made, problems = build_params(
+            kinds[name],
+            {k: v for k, v in raw.items() if k != tag},
+            self.file,
+            key,
+            rules=Rules(self.file, key, self.folder, unknown=unknown, extra_keys=frozenset({tag})),
+            partial=True,
+        )
+        self.problems += problems
+        return made
+
+    def component(
+        self, raw: dict[str, Any], kind: str, catalog: Catalog, extra: set[str]
+    ) -> Component | None:
+        for k in raw:
+            if k not in {"name", "params", *extra}:
+                allowed = ", ".join(sorted({"name", "params", *extra}))
+                self.problems.append(Problem(self.file, f"{kind}.{k}", f"unknown key (allowed: {allowed})"))
+        known = catalog.get(kind, {})
+        name = raw.get("name", DEFAULT_COMPONENTS[kind])
+        if name not in known:
+            self.problems.append(
+                Problem(
+                    self.file, f"{kind}.name", f"unknown {kind} {name!r} (known: {', '.join(sorted(known))})"
+                )
+            )
+            return None
+        params, problems = build_params(known[name], raw.get("params"), self.file, f"{kind}.params")
+        self.problems += problems
+        return None if params is None else Component(name, params)
+
+
+def _default_catalog() -> Catalog:
+    from patrol_sumo.catalog import default_catalog
+
+    return default_catalog()
+
+
+def scenario_from_dict(
+    data: Mapping[str, Any],
+    folder: Path | None = None,
+    *,
+    catalog: Catalog | None = None,
+    file: str | None = None,
+) -> Scenario:
+    """See :meth:`Scenario.from_dict`."""
+    if not isinstance(data, Mapping):
+        raise InputError([Problem(file or "scenario", "", "expected a table of sections")])
+    folder = (folder or Path.cwd()).resolve()
+    label = file or str(folder / SCENARIO_FILE)
+    catalog = catalog if catalog is not None else _default_catalog()
+    r = _Reader(data, label, folder)
+    for k in data:
+        if k not in SECTIONS:
+            r.problems.append(Problem(label, k, f"unknown section (allowed: {', '.join(SECTIONS)})"))
+
+    run = r.section(RunSettings, r.table("scenario"), "scenario")
+    graph: GraphSource | None = r.tagged(r.table("graph"), "graph", "source", SOURCES, None)
+    road = isinstance(graph, SumoNetSource | PoiGraphSource | GeoJsonRoadsSource)
+    vehicle = _vehicle(r, "car" if road else "robot")
+    sumo = r.section(SumoSettings, r.table("sumo"), "sumo")
+    team_raw = r.table("team")
+    team = _team(r, team_raw)
+    strategy = r.component(r.table("strategy"), "strategy", catalog, set())
+    belief_raw = r.table("belief")
+    belief = r.component(belief_raw, "belief", catalog, set(PRIOR_KEYS))
+    prior = r.section(
+        PriorSettings,
+        {k: v for k, v in belief_raw.items() if k in PRIOR_KEYS},
+        "belief",
+        aliases={"prior": "kind"},
+        extra_keys=frozenset({"name", "params"}),
+    )
+    dynamics: DynamicsSource | None = r.tagged(r.table("dynamics"), "dynamics", "source", _Names(), "none")
+    comms = r.section(CommsSettings, r.table("comms"), "comms")
+    output = r.section(OutputSettings, r.table("output"), "output")
+
+    if graph is not None and vehicle is not None and team is not None and output is not None:
+        _check_graph(r, graph, vehicle, team, output)
+    parts = (run, graph, vehicle, sumo, team, strategy, belief, prior, comms, output)
+    if r.problems or any(p is None for p in parts) or dynamics is None:
+        raise InputError(r.problems or [Problem(label, "", "invalid scenario")])
+    return Scenario(
+        folder=folder,
+        name=run.name if run.name is not None else folder.name,
+        description=run.description,
+        duration=float(run.duration),
+        seed=run.seed,
+        graph=graph,  # type: ignore[arg-type]
+        vehicle=vehicle,  # type: ignore[arg-type]
+        sumo=sumo,
+        team=team,  # type: ignore[arg-type]
+        strategy=strategy,  # type: ignore[arg-type]
+        belief=belief,  # type: ignore[arg-type]
+        comms=comms,
+        output=output,
+        prior=prior,
+        dynamics=dynamics if dynamics is not None else NoDynamics(),
+    )
+
+
+class _Names(Mapping[str, type[Any]]):
+    """The dynamics registry as a mapping (it loads plug-ins on first use)."""
+
+    def __getitem__(self, name: str) -> type[Any]:
+        return DYNAMICS.get(name)
+
+    def __contains__(self, name: object) -> bool:
+        return name in DYNAMICS
+
+    def __iter__(self) -> Any:
+        return iter(DYNAMICS.names())
+
+    def __len__(self) -> int:
+        return len(DYNAMICS.names())
+
+
+def _vehicle(r: _Reader, default_kind: str) -> VehicleSpec | None:
+    raw = r.table("vehicle")
+    settings = r.section(VehicleSettings, raw, "vehicle")
+    if settings is None:
+        return None
+    kind = settings.type if settings.type is not None else default_kind
+    if kind not in VehicleSpec.kinds():
+        r.problems.append(
+            Problem(r.file, "vehicle.type", f"expected one of {', '.join(VehicleSpec.kinds())}, got {kind!r}")
+        )
+        return None
+    overrides = {
+        k: float(v) for k, v in dataclasses.asdict(settings).items() if k != "type" and v is not None
+    }
+    return VehicleSpec.preset(kind, **overrides)
+
+
+def _team(r: _Reader, raw: dict[str, Any]) -> TeamSettings | None:
+    starts, size = raw.get("starts"), raw.get("size", 1)
+    if isinstance(starts, list | tuple) and isinstance(size, int) and len(starts) != size:
+        r.problems.append(
+            Problem(
+                r.file,
+                "team.starts",
+                f"has {len(starts)} entries but team.size is {size}: expected one start per agent",
+            )
+        )
+        return None
+    team: TeamSettings | None = r.section(TeamSettings, raw, "team")
+    return team
+
+
+def _check_graph(
+    r: _Reader, source: GraphSource, vehicle: VehicleSpec, team: TeamSettings, output: OutputSettings
+) -> None:
+    try:
+        graph = load_graph(source, vehicle.max_speed).graph
+    except InputError as exc:
+        r.problems.extend(exc.problems)
+        return
+    if not graph.is_strongly_connected():
+        import networkx as nx
+
+        parts = nx.number_strongly_connected_components(graph.graph)
+        r.problems.append(
+            Problem(
+                r.file,
+                "graph",
+                f"the patrol graph is not connected ({parts} parts): every vertex must reach every other",
+            )
+        )
+    for i, (u, v) in enumerate(output.record_edges):
+        if not graph.has_edge(u, v):
+            r.problems.append(
+                Problem(r.file, f"output.record_edges[{i}]", f"[{u}, {v}] is not a patrol edge")
+            )
+    for i, v in enumerate(team.starts or ()):
+        if not 0 <= v < graph.n:
+            r.problems.append(
+                Problem(
+                    r.file,
+                    f"team.starts[{i}]",
+                    f"vertex {v} is not in the graph (vertices are 0..{graph.n - 1})",
+                )
+            )
+
+
+__all__ = ["SCENARIO_FILE", "Catalog", "scenario_from_dict"]

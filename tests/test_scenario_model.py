@@ -1,0 +1,71 @@
+"""Scenario.from_dict: the same rules and messages as a TOML file; a Scenario cannot be built invalid."""
+
+from __future__ import annotations
+
+import dataclasses
+import tomllib
+from pathlib import Path
+
+import pytest
+
+from conftest import REPO
+from patrol_sumo import Scenario
+from patrol_sumo.errors import InputError
+from patrol_sumo.scenario import TeamSettings, load_scenario
+
+SHIPPED = sorted(p.parent for p in (REPO / "scenarios").rglob("scenario.toml"))
+
+
+def test_every_shipped_scenario_is_covered() -> None:
+    assert len(SHIPPED) >= 6 and REPO / "scenarios" / "bristol" / "roads" in SHIPPED
+
+
+@pytest.mark.parametrize("folder", SHIPPED, ids=lambda p: str(p.relative_to(REPO / "scenarios")))
+def test_from_dict_of_a_shipped_file_equals_loading_it(folder: Path) -> None:
+    data = tomllib.loads((folder / "scenario.toml").read_text(encoding="utf-8"))
+    assert Scenario.from_dict(data, folder) == load_scenario(folder)
+
+
+def test_a_dict_built_in_code_gets_defaults_from_the_dataclasses(tmp_path: Path) -> None:
+    sc = Scenario.from_dict({"graph": {"source": "grid"}, "team": {"size": 2}}, tmp_path)
+    assert (sc.name, sc.duration, sc.seed, sc.team.size) == (tmp_path.name, 2500.0, 1, 2)
+    assert (sc.graph.rows, sc.graph.cols, sc.graph.spacing) == (5, 5, 5.7)  # type: ignore[union-attr]
+    assert (sc.strategy.name, sc.belief.name, sc.vehicle.kind) == ("cr", "lazy", "robot")
+
+
+def test_a_bad_dict_lists_every_problem_with_its_key() -> None:
+    bad = {
+        "scenario": {"duration": float("inf")},
+        "graph": {"source": "grid", "rows": 0, "spacing": "wide"},
+        "team": {"size": 3, "starts": [0, 1]},
+        "strategy": {"name": "sebs", "params": {"g1": "x"}},
+        "comms": {"loss": 2},
+        "weather": {},
+    }
+    with pytest.raises(InputError) as err:
+        Scenario.from_dict(bad)
+    keys = [p.key for p in err.value.problems]
+    assert keys == [
+        "weather",
+        "scenario.duration",
+        "graph.rows",
+        "graph.spacing",
+        "team.starts",
+        "strategy.params.g1",
+        "comms.loss",
+    ], err.value.problems
+    text = str(err.value)
+    assert "graph.rows: expected an integer >= 1, got 0" in text
+    assert "scenario.duration: expected a positive number, got inf" in text
+    assert "team.starts: has 2 entries but team.size is 3" in text
+    assert "comms.loss: expected a probability in [0, 1], got 2" in text
+
+
+def test_a_scenario_cannot_be_made_inconsistent_in_code(tmp_path: Path) -> None:
+    sc = Scenario.from_dict({"graph": {"source": "grid"}, "team": {"size": 2}}, tmp_path)
+    with pytest.raises(ValueError, match="team.starts has 2 entries but team.size is 3"):
+        TeamSettings(size=3, starts=(0, 1))
+    with pytest.raises(InputError, match="strategy.params: expected the parameter dataclass"):
+        dataclasses.replace(sc, strategy=dataclasses.replace(sc.strategy, params={"start_offset": 1.0}))
+    with pytest.raises(InputError, match="scenario.duration: expected a positive number"):
+        sc.replace(duration=float("inf"))
