@@ -21,14 +21,16 @@ def patrol(belief: str) -> int:
     )
     with Simulation(scenario) as sim:
         sim.run_until(300.0)
-        for agent in sim.agents:
-            print(f"{belief}: agent {agent.index} at vertex {agent.vertex}, 12->13 believed {agent.weights[12, 13]:.0f} s")
+        for a in sim.agents:
+            print(f"{belief}: agent {a.index} at {a.vertex}, 12->13 believed {a.weights[12, 13]:.0f} s")
         for u, v in CLOSED:
             sim.set_edge_factor(u, v, 0.05)  # a crawl: 20 times slower
         result = sim.run()
     after = result.visits[result.visits["time"] > 300.0]
     over = sum(((after["from_vertex"] == u) & (after["vertex"] == v)).sum() for u, v in CLOSED)
-    print(f"{belief}: mean idleness {result.summary['mean_idleness']:.1f} s, {over} trips over the closed road")
+    print(
+        f"{belief}: mean idleness {result.summary['mean_idleness']:.1f} s, {over} trips over the closed road"
+    )
     return int(over)
 
 

@@ -6,7 +6,7 @@ from typing import Any
 
 import numpy as np
 
-from patrol_sumo.strategies import DecisionView, IdlenessEstimate, Strategy, StrategyContext
+from patrol_sumo.strategies import AgentContext, DecisionView, IdlenessEstimate, Strategy
 
 
 def weights_of(n: int, edges: dict[tuple[int, int], float]) -> np.ndarray:
@@ -23,7 +23,7 @@ def neighbours_of(w: np.ndarray) -> tuple[tuple[int, ...], ...]:
 
 
 def build(cls: type[Strategy], w: np.ndarray, params: Any = None, agent: int = 0, team: int = 4) -> Strategy:
-    ctx = StrategyContext(agent, team, neighbours_of(w), np.zeros((len(w), 2)), np.random.default_rng(0))
+    ctx = AgentContext(agent, team, neighbours_of(w), np.zeros((len(w), 2)), np.random.default_rng(0))
     return cls(params if params is not None else cls.Params(), ctx)
 
 

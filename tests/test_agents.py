@@ -5,14 +5,14 @@ import numpy as np
 from patrol_sumo.agents import Agent, CommsBus
 from patrol_sumo.beliefs import BELIEFS, BeliefContext
 from patrol_sumo.graph import ring_graph
-from patrol_sumo.strategies import STRATEGIES, StrategyContext
+from patrol_sumo.strategies import STRATEGIES, AgentContext
 
 
 def make_agent(name: str, index: int, bus: CommsBus, seed: int, n_agents: int = 1) -> Agent:
     g = ring_graph(5, 10.0)
     nbrs = tuple(g.neighbours(v) for v in g.vertices)
     rng = np.random.default_rng(seed)
-    ctx = StrategyContext(agent=index, team_size=n_agents, neighbours=nbrs, positions=g.positions, rng=rng)
+    ctx = AgentContext(agent=index, team_size=n_agents, neighbours=nbrs, positions=g.positions, rng=rng)
     strategy = STRATEGIES.get(name)(STRATEGIES.get(name).Params(), ctx)
     belief = BELIEFS.get("lazy")(
         BELIEFS.get("lazy").Params(), BeliefContext(index, g.nominal_matrix(), True, rng)

@@ -63,7 +63,8 @@ def test_imports_point_one_way(package: str) -> None:
             assert not bad, f"{f.relative_to(REPO)} imports {name}"
 
 
-TOP_LEVEL = {"pyproject.toml", "patrol_sumo", "scenarios", "tools", "tests", "results"}
+# the design card, plus examples/ (issue 11: complete examples a test runs)
+TOP_LEVEL = {"pyproject.toml", "patrol_sumo", "scenarios", "tools", "tests", "results", "examples"}
 TOP_LEVEL_DOCS = {"README.md", "DEVELOPERS.md", "DATA.md"}
 BUILD_LEFTOVERS = ("build", "__pycache__")  # git ignores them; a local build may leave them
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from patrol_sumo.strategies import DecisionView, IdlenessEstimate, Message, StrategyContext
-from patrol_sumo.strategies.sebs import ArriveSebs, SebsParams, SebsStrategy, intention_factor, sebs_posterior
+from patrol_sumo.strategies import AgentContext, DecisionView, IdlenessEstimate, Message
+from patrol_sumo.strategies.sebs import Arrive, SebsParams, SebsStrategy, intention_factor, sebs_posterior
 
 
 def test_posterior_reference_values() -> None:
@@ -34,7 +34,7 @@ def star_view(idle: list[float], weights: list[float], t: float = 100.0) -> Deci
 
 def make(variant: str = "magesim", agent: int = 0, team: int = 4) -> SebsStrategy:
     nbrs = ((1, 2, 3),) + ((0,),) * 3
-    ctx = StrategyContext(agent, team, nbrs, np.zeros((4, 2)), np.random.default_rng(0))
+    ctx = AgentContext(agent, team, nbrs, np.zeros((4, 2)), np.random.default_rng(0))
     return SebsStrategy(SebsParams(variant=variant), ctx)  # type: ignore[arg-type]
 
 
@@ -42,20 +42,20 @@ def test_decision_uses_gain_per_believed_edge_time_and_intentions() -> None:
     s = make()
     # gains 30/6 = 5, 60/6 = 10, 60/3 = 20 -> the short edge to vertex 3 wins
     d = s.decide(star_view([30, 60, 60], [6, 6, 3]))
-    assert d.target == 3 and d.messages == [ArriveSebs(0, 3)]
+    assert d.target == 3 and d.messages == [Arrive(0, 3)]
     # two other agents announced vertex 3: F(2) = 0.2667 against F(0) = 1.0667 -> vertex 2 wins
     est = IdlenessEstimate(4)
-    s.receive(Message(1, 90.0, ArriveSebs(3, 3), delivered_at=91.0), est)
-    s.receive(Message(2, 90.0, ArriveSebs(3, 3), delivered_at=91.0), est)
+    s.receive(Message(1, 90.0, Arrive(3, 3), delivered_at=91.0), est)
+    s.receive(Message(2, 90.0, Arrive(3, 3), delivered_at=91.0), est)
     assert s.decide(star_view([30, 60, 60], [6, 6, 3])).target == 2
 
 
 def test_receipt_resets_idleness_latency_corrected() -> None:
     est = IdlenessEstimate(4)
-    make("magesim").receive(Message(1, 10.0, ArriveSebs(2, 0), delivered_at=11.0), est)
+    make("magesim").receive(Message(1, 10.0, Arrive(2, 0), delivered_at=11.0), est)
     assert est.at(11.0)[2] == pytest.approx(1.0)  # MAGESim writes 1 after its one-tick latency
     est2 = IdlenessEstimate(4)
-    make("patrolling_sim").receive(Message(1, 10.0, ArriveSebs(2, 0), delivered_at=11.0), est2)
+    make("patrolling_sim").receive(Message(1, 10.0, Arrive(2, 0), delivered_at=11.0), est2)
     assert est2.at(11.0)[2] == pytest.approx(0.0)
 
 

@@ -16,7 +16,7 @@ from patrol_sumo.strategies.messages import GoingTo, IdleTable
 from patrol_sumo.strategies.networks import DTYPE, MinimalNetwork, SunsNetwork
 from patrol_sumo.strategies.neural import MinimalNetworkStrategy
 from patrol_sumo.strategies.pooled import normalised_features
-from patrol_sumo.strategies.sebs import ArriveSebs, GbsParams, GbsStrategy, gbs_table_g2
+from patrol_sumo.strategies.sebs import Arrive, GbsParams, GbsStrategy, gbs_table_g2
 from strategy_views import build, view, weights_of
 
 STAR = weights_of(4, {(0, 1): 6.0, (0, 2): 6.0, (0, 3): 6.0})
@@ -169,7 +169,7 @@ def test_cbls_decision_and_arc_update_by_hand() -> None:
     assert isinstance(cbls, CblsStrategy)
     # never visited: curavg = Î; leaves 1 and 2 have degree 1 -> priors 30/40, 10/40; h uniform
     d = cbls.decide(view(w, 0, {1: 30, 2: 10}))
-    assert d.target == 1 and d.messages == [ArriveSebs(0, 1)]
+    assert d.target == 1 and d.messages == [Arrive(0, 1)]
     assert cbls.last is not None and cbls.last.entropy == pytest.approx(0.811278, abs=1e-6)
     # next arrival, at 1: Î1 = 0 is the minimum (punished), Î2 the maximum (rewarded), by 1 - ε
     cbls.decide(view(w, 1, {0: 5, 2: 15}, t=105.0))
@@ -193,7 +193,7 @@ def test_cbls_counts_visits_into_the_running_mean() -> None:
     assert cbls.count[0] == 1
     cbls.arrived(est, 1, 20.0)  # Î1 = 20 at the visit; the agent then resets it
     est.visit(1, 20.0)
-    cbls.receive(Message(1, 29.0, ArriveSebs(1, 0), delivered_at=30.0), est)  # Î1 = 10 then
+    cbls.receive(Message(1, 29.0, Arrive(1, 0), delivered_at=30.0), est)  # Î1 = 10 then
     assert cbls.count[1] == 2 and cbls.mean_idleness[1] == pytest.approx(15.0)
     assert cbls.current_mean(np.array([0.0, 6.0, 0.0]))[1] == pytest.approx((15 * 2 + 6) / 3)
 
@@ -237,10 +237,10 @@ def test_g_ratio_skips_targeted_neighbours_unless_all_are() -> None:
     g = build(GreedyRatioStrategy, STAR)
     est = IdlenessEstimate(4)
     assert g.decide(view(STAR, 0, {1: 10, 2: 60, 3: 30})).target == 2
-    g.receive(Message(1, 99.0, ArriveSebs(2, 2)), est)
+    g.receive(Message(1, 99.0, Arrive(2, 2)), est)
     assert g.decide(view(STAR, 0, {1: 10, 2: 60, 3: 30})).target == 3
-    g.receive(Message(2, 99.0, ArriveSebs(1, 1)), est)
-    g.receive(Message(3, 99.0, ArriveSebs(3, 3)), est)
+    g.receive(Message(2, 99.0, Arrive(1, 1)), est)
+    g.receive(Message(3, 99.0, Arrive(3, 3)), est)
     assert g.decide(view(STAR, 0, {1: 10, 2: 60, 3: 30})).target == 2
 
 

@@ -2,26 +2,9 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
-from patrol_sumo.agents.comms import CommsBus
-from patrol_sumo.beliefs.base import Belief
-from patrol_sumo.strategies.base import DecisionView, IdlenessEstimate, Strategy, StrategyContext
-
-
-@dataclass(frozen=True)
-class Observation:
-    """A measured trip time, shared for the beliefs (``OBS`` in the spec).
-
-    Attributes:
-        edge: The traversed edge ``(from, to)``.
-        weight: The measured travel time (s).
-        time: When it was measured (s).
-    """
-
-    edge: tuple[int, int]
-    weight: float
-    time: float
+from patrol_sumo.beliefs.base import Belief, Observation
+from patrol_sumo.comms import CommsBus
+from patrol_sumo.strategies.base import AgentContext, DecisionView, IdlenessEstimate, Strategy
 
 
 class Agent:
@@ -34,7 +17,7 @@ class Agent:
         bus: The comms bus it sends on and reads from.
     """
 
-    def __init__(self, context: StrategyContext, strategy: Strategy, belief: Belief, bus: CommsBus) -> None:
+    def __init__(self, context: AgentContext, strategy: Strategy, belief: Belief, bus: CommsBus) -> None:
         self.context = context
         self.index = context.agent
         self.strategy = strategy

@@ -15,12 +15,28 @@ from patrol_sumo.registry import Registry
 
 
 @dataclass(frozen=True)
+class Observation:
+    """A measured trip time (``OBS`` in the spec): what agents share for their beliefs.
+
+    Attributes:
+        edge: The traversed edge ``(from, to)``.
+        weight: The measured travel time (s).
+        time: When it was measured (s).
+    """
+
+    edge: tuple[int, int]
+    weight: float
+    time: float
+
+
+@dataclass(frozen=True)
 class BeliefContext:
     """What a belief starts from.
 
     Attributes:
         agent: The agent's index.
-        nominal: Nominal travel times, ``n × n``, 0 where there is no edge (the prior).
+        prior: The travel times the agent starts from, ``n × n``, 0 where there is no edge (free-flow
+            or nominal times, maybe with noise; the lazy belief keeps them).
         symmetric: Whether the graph is undirected (observations then update both directions).
         rng: The agent's own generator for any random draw of the belief.
         truth: The true current travel times at a time, ``n × n`` (only the omniscient belief may
@@ -28,7 +44,7 @@ class BeliefContext:
     """
 
     agent: int
-    nominal: NDArray[np.float64]
+    prior: NDArray[np.float64]
     symmetric: bool
     rng: np.random.Generator
     truth: Callable[[float], NDArray[np.float64]] | None = None
@@ -74,17 +90,21 @@ class MatrixBelief(Belief):
 
     def __init__(self, params: Any, context: BeliefContext) -> None:
         super().__init__(params, context)
-        self._weights = _frozen(context.nominal.copy())  # a private copy: nothing aliases the prior
-        self.edge_mask = context.nominal > 0
+        self._weights = _frozen(context.prior.copy())  # a private copy: nothing aliases the prior
+        self.edge_mask = context.prior > 0
 
     def weights(self, t: float) -> NDArray[np.float64]:  # noqa: D102
         return self._weights
 
-    def _replace(self, new: NDArray[np.float64]) -> None:
+    def set_weights(self, new: NDArray[np.float64]) -> None:
+        """Make ``new`` (a fresh array, not one handed out before) the belief; it is frozen."""
         self._weights = _frozen(new)
 
-    def _write(self, w: NDArray[np.float64], edge: tuple[int, int], weight: float) -> None:
-        """Write an observation into ``w`` (both directions on an undirected graph)."""
+    def write_edge(self, w: NDArray[np.float64], edge: tuple[int, int], weight: float) -> None:
+        """Write ``weight`` for ``edge`` into ``w`` (both directions on an undirected graph).
+
+        ``w`` must be a copy (``self.weights(t).copy()``), then handed to :meth:`set_weights`.
+        """
         u, v = edge
         w[u, v] = weight
         if self.context.symmetric and self.edge_mask[v, u]:
@@ -98,8 +118,8 @@ class MatrixBelief(Belief):
         if w[u, v] == weight and (not both or w[v, u] == weight):
             return
         w = self._weights.copy()
-        self._write(w, edge, weight)
-        self._replace(w)
+        self.write_edge(w, edge, weight)
+        self.set_weights(w)
 
 
 def _frozen(a: NDArray[np.float64]) -> NDArray[np.float64]:

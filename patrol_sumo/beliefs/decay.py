@@ -69,10 +69,10 @@ class DecayBelief(MatrixBelief):
         else:
             w = self._decay_to(t)
             w = w.copy() if w is self._weights else w
-        self._write(w, edge, weight)
-        self._replace(w)
+        self.write_edge(w, edge, weight)
+        self.set_weights(w)
 
     def weights(self, t: float) -> NDArray[np.float64]:  # noqa: D102
         if self.params.mode == "paper" and self.last_update is not None and t > self.last_update:
-            self._replace(self._decay_to(t))  # catch-up decay before a decision between updates
+            self.set_weights(self._decay_to(t))  # catch-up decay before a decision between updates
         return self._weights

@@ -23,7 +23,7 @@ class OmniscientBelief(Belief):
 
     def __init__(self, params: Any, context: BeliefContext) -> None:
         super().__init__(params, context)
-        prior = context.nominal.copy()
+        prior = context.prior.copy()
         prior.setflags(write=False)
         self._truth = context.truth or (lambda t: prior)
 

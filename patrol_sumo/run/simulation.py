@@ -42,7 +42,7 @@ from patrol_sumo.run.seeds import RunSeeds, draw_starts
 from patrol_sumo.run.setup import build_layout, build_plan, run_id
 from patrol_sumo.run.truth import TrueWeights, edge_matrix
 from patrol_sumo.scenario import Scenario
-from patrol_sumo.strategies import STRATEGIES, StrategyContext
+from patrol_sumo.strategies import STRATEGIES, AgentContext
 from patrol_sumo.world.base import Arrival, World
 from patrol_sumo.world.layout import Layout
 from patrol_sumo.world.sumo_world import SumoOptions, SumoWorld
@@ -408,7 +408,7 @@ class Simulation:
         strategy_cls, belief_cls = STRATEGIES.get(sc.strategy.name), BELIEFS.get(sc.belief.name)
         agents = []
         for i, (rng, belief_rng) in enumerate(zip(seeds.agents(n), seeds.beliefs(n), strict=True)):
-            ctx = StrategyContext(
+            ctx = AgentContext(
                 agent=i, team_size=n, neighbours=neighbours, positions=graph.positions, rng=rng
             )
             belief = belief_cls(

@@ -1,13 +1,13 @@
 """Patrol strategies: where to go next, from what the agent knows. They never import SUMO or beliefs."""
 
+from patrol_sumo.comms import Message
 from patrol_sumo.strategies.base import (
     STRATEGIES,
+    AgentContext,
     Decision,
     DecisionView,
     IdlenessEstimate,
-    Message,
     Strategy,
-    StrategyContext,
 )
 
 __all__ = [
@@ -17,5 +17,5 @@ __all__ = [
     "IdlenessEstimate",
     "Message",
     "Strategy",
-    "StrategyContext",
+    "AgentContext",
 ]

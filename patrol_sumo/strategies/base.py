@@ -9,6 +9,7 @@ from typing import Any, ClassVar
 import numpy as np
 from numpy.typing import NDArray
 
+from patrol_sumo.comms.message import Message
 from patrol_sumo.params import NoParams
 from patrol_sumo.registry import Registry
 
@@ -41,24 +42,7 @@ class IdlenessEstimate:
 
 
 @dataclass(frozen=True)
-class Message:
-    """A message on the comms bus.
-
-    Attributes:
-        sender: Sending agent's index.
-        sent_at: Send time (s).
-        payload: The typed content (a frozen dataclass defined by the strategy or belief).
-        delivered_at: Delivery time at the receiver (s).
-    """
-
-    sender: int
-    sent_at: float
-    payload: Any
-    delivered_at: float = 0.0
-
-
-@dataclass(frozen=True)
-class StrategyContext:
+class AgentContext:
     """What an agent knows from the start.
 
     Attributes:
@@ -132,7 +116,7 @@ class Strategy(ABC):
     #: One line for the catalogue.
     summary: ClassVar[str] = ""
 
-    def __init__(self, params: Any, context: StrategyContext) -> None:
+    def __init__(self, params: Any, context: AgentContext) -> None:
         self.params = params
         self.context = context
 

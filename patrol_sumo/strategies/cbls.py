@@ -8,17 +8,17 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from patrol_sumo.comms import Message
 from patrol_sumo.strategies.base import (
     STRATEGIES,
+    AgentContext,
     Decision,
     DecisionView,
     IdlenessEstimate,
-    Message,
     Strategy,
-    StrategyContext,
 )
 from patrol_sumo.strategies.messages import TargetBook
-from patrol_sumo.strategies.sebs import ArriveSebs
+from patrol_sumo.strategies.sebs import Arrive
 
 #: Arc histogram bounds.
 ARC_MIN, ARC_MAX = 0.5, 2.0
@@ -64,7 +64,7 @@ class CblsStrategy(Strategy):
     Params = CblsParams
     summary = "Concurrent Bayesian Learning: free neighbours, mean-idleness prior, learned arc histogram"
 
-    def __init__(self, params: CblsParams, context: StrategyContext) -> None:
+    def __init__(self, params: CblsParams, context: AgentContext) -> None:
         super().__init__(params, context)
         n = context.n
         self.targets = TargetBook(context.team_size, context.agent)
@@ -94,7 +94,7 @@ class CblsStrategy(Strategy):
 
     def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: D102
         p = message.payload
-        if isinstance(p, ArriveSebs):
+        if isinstance(p, Arrive):
             t = message.delivered_at
             self._record_visit(p.vertex, float(t - idleness.last_visit[p.vertex]))
             idleness.visit(p.vertex, t)
@@ -139,7 +139,7 @@ class CblsStrategy(Strategy):
         candidates = [j for j in view.neighbours if not taken[j]] or list(view.neighbours)
         if len(candidates) == 1:
             self.last = _Choice(u, candidates, 1.0)
-            return Decision(candidates[0], [ArriveSebs(u, candidates[0])])
+            return Decision(candidates[0], [Arrive(u, candidates[0])])
         posterior = self.priors(candidates, idle, taken) * self.arc_weights[u, candidates]
         best = [v for v, p in zip(candidates, posterior, strict=True) if p >= posterior.max() - 1e-12]
         cost = [view.weights[u, v] for v in best]
@@ -147,4 +147,4 @@ class CblsStrategy(Strategy):
         total = posterior.sum()
         p = posterior / total if total > 0 else np.full(len(candidates), 1.0 / len(candidates))
         self.last = _Choice(u, candidates, normalised_entropy(p))
-        return Decision(target, [ArriveSebs(u, target)])
+        return Decision(target, [Arrive(u, target)])

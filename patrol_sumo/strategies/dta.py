@@ -7,14 +7,14 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from patrol_sumo.comms import Message
 from patrol_sumo.strategies.base import (
     STRATEGIES,
+    AgentContext,
     Decision,
     DecisionView,
     IdlenessEstimate,
-    Message,
     Strategy,
-    StrategyContext,
 )
 from patrol_sumo.strategies.messages import GoingTo, IdleTable, TargetBook, pool_idleness
 from patrol_sumo.strategies.paths import ShortestPaths
@@ -63,7 +63,7 @@ class DtaGreedyStrategy(Strategy):
     Params = DtaGreedyParams
     summary = "DTA-Greedy: global goal by idleness, path time and distance from start; shared tables"
 
-    def __init__(self, params: DtaGreedyParams, context: StrategyContext) -> None:
+    def __init__(self, params: DtaGreedyParams, context: AgentContext) -> None:
         super().__init__(params, context)
         self.targets = TargetBook(context.team_size, context.agent)
         self.paths = ShortestPaths()

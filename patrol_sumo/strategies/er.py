@@ -8,14 +8,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from patrol_sumo.comms import Message
 from patrol_sumo.strategies.base import (
     STRATEGIES,
+    AgentContext,
     Decision,
     DecisionView,
     IdlenessEstimate,
-    Message,
     Strategy,
-    StrategyContext,
 )
 from patrol_sumo.strategies.messages import TargetBook
 
@@ -76,7 +76,7 @@ class ExpectedReactiveStrategy(Strategy):
     Params = ErParams
     summary = "Expected Reactive: expected idleness at arrival from announced arrival times (ETA)"
 
-    def __init__(self, params: ErParams, context: StrategyContext) -> None:
+    def __init__(self, params: ErParams, context: AgentContext) -> None:
         super().__init__(params, context)
         # announced future arrival times of other agents, per vertex; sorted, equal times merged
         self.queue: list[list[float]] = [[] for _ in range(context.n)]

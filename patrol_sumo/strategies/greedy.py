@@ -5,18 +5,18 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
+from patrol_sumo.comms import Message
 from patrol_sumo.strategies.base import (
     STRATEGIES,
+    AgentContext,
     Decision,
     DecisionView,
     IdlenessEstimate,
-    Message,
     Strategy,
-    StrategyContext,
 )
 from patrol_sumo.strategies.messages import TargetBook
 from patrol_sumo.strategies.pooled import PooledTableStrategy
-from patrol_sumo.strategies.sebs import ArriveSebs
+from patrol_sumo.strategies.sebs import Arrive
 
 
 @STRATEGIES.register("g-avoid")
@@ -39,13 +39,13 @@ class GreedyRatioStrategy(Strategy):
 
     summary = "greedy ratio: idleness / believed edge time, shared visits, skips others' targets"
 
-    def __init__(self, params: object, context: StrategyContext) -> None:
+    def __init__(self, params: object, context: AgentContext) -> None:
         super().__init__(params, context)
         self.targets = TargetBook(context.team_size, context.agent)
 
     def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: D102
         p = message.payload
-        if isinstance(p, ArriveSebs):
+        if isinstance(p, Arrive):
             if message.sent_at > idleness.last_visit[p.vertex]:
                 idleness.visit(p.vertex, message.sent_at)
             self.targets.announce(message.sender, p.next)
@@ -56,4 +56,4 @@ class GreedyRatioStrategy(Strategy):
         nbrs = [j for j in view.neighbours if targeted[j] == 0] or list(view.neighbours)
         ratios = [idle[j] / view.weights[view.vertex, j] for j in nbrs]
         target = nbrs[int(np.argmax(ratios))]
-        return Decision(target, [ArriveSebs(view.vertex, target)])
+        return Decision(target, [Arrive(view.vertex, target)])

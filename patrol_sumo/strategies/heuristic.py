@@ -11,11 +11,11 @@ from numpy.typing import NDArray
 
 from patrol_sumo.strategies.base import (
     STRATEGIES,
+    AgentContext,
     Decision,
     DecisionView,
     IdlenessEstimate,
     Strategy,
-    StrategyContext,
 )
 from patrol_sumo.strategies.conscientious import ConscientiousReactiveParams
 from patrol_sumo.strategies.paths import ShortestPaths, dijkstra, out_edges, path_to
@@ -74,7 +74,7 @@ class HeuristicPathfinderStrategy(_OwnVisits):
 
     summary = "heuristic pathfinder conscientious cognitive: global goal, route through idle vertices"
 
-    def __init__(self, params: ConscientiousReactiveParams, context: StrategyContext) -> None:
+    def __init__(self, params: ConscientiousReactiveParams, context: AgentContext) -> None:
         super().__init__(params, context)
         self.paths = ShortestPaths()
         self.route: list[int] = []  # vertices still to visit, the goal last

@@ -7,7 +7,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from patrol_sumo.strategies.base import IdlenessEstimate, Message
+from patrol_sumo.comms import Message
+from patrol_sumo.strategies.base import IdlenessEstimate
 
 
 @dataclass(frozen=True, eq=False)

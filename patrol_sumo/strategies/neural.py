@@ -7,7 +7,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from patrol_sumo.strategies.base import STRATEGIES, DecisionView, StrategyContext
+from patrol_sumo.strategies.base import STRATEGIES, AgentContext, DecisionView
 from patrol_sumo.strategies.pooled import PooledTableStrategy
 
 
@@ -21,7 +21,7 @@ class MinimalNetworkStrategy(PooledTableStrategy):
 
     summary = "Minimal Network Strategy: 3-neuron net on (idleness, distance), pooled tables, avoids targets"
 
-    def __init__(self, params: Any, context: StrategyContext) -> None:
+    def __init__(self, params: Any, context: AgentContext) -> None:
         super().__init__(params, context)
         import torch  # only neural strategies pay for importing torch
 
@@ -46,7 +46,7 @@ class SunsStrategy(PooledTableStrategy):
 
     summary = "SUNS graph network on (idleness, distance) and normalised edge times, MNS coordination"
 
-    def __init__(self, params: Any, context: StrategyContext) -> None:
+    def __init__(self, params: Any, context: AgentContext) -> None:
         super().__init__(params, context)
         import torch
 

@@ -7,14 +7,8 @@ from abc import abstractmethod
 import numpy as np
 from numpy.typing import NDArray
 
-from patrol_sumo.strategies.base import (
-    Decision,
-    DecisionView,
-    IdlenessEstimate,
-    Message,
-    Strategy,
-    StrategyContext,
-)
+from patrol_sumo.comms import Message
+from patrol_sumo.strategies.base import AgentContext, Decision, DecisionView, IdlenessEstimate, Strategy
 from patrol_sumo.strategies.messages import GoingTo, IdleTable, TargetBook, pool_idleness
 from patrol_sumo.strategies.paths import ShortestPaths
 
@@ -56,7 +50,7 @@ class PooledTableStrategy(Strategy):
     neighbour of highest priority after the coordination penalties. Subclasses give the priority.
     """
 
-    def __init__(self, params: object, context: StrategyContext) -> None:
+    def __init__(self, params: object, context: AgentContext) -> None:
         super().__init__(params, context)
         self.targets = TargetBook(context.team_size, context.agent)
         self.paths = ShortestPaths()

@@ -8,21 +8,21 @@ from typing import Literal
 
 import numpy as np
 
+from patrol_sumo.comms import Message
 from patrol_sumo.strategies.base import (
     STRATEGIES,
+    AgentContext,
     Decision,
     DecisionView,
     IdlenessEstimate,
-    Message,
     Strategy,
-    StrategyContext,
 )
 
 Variant = Literal["magesim", "patrolling_sim"]
 
 
 @dataclass(frozen=True)
-class ArriveSebs:
+class Arrive:
     """``ARRIVE_SEBS(v, next)``: the sender is at ``vertex`` and goes to ``next`` next.
 
     Attributes:
@@ -76,13 +76,13 @@ class SebsStrategy(Strategy):
     Params = SebsParams
     summary = "State Exchange Bayesian Strategy: idleness gain per believed edge time, shared intentions"
 
-    def __init__(self, params: SebsParams, context: StrategyContext) -> None:
+    def __init__(self, params: SebsParams, context: AgentContext) -> None:
         super().__init__(params, context)
         self.intent = np.full(context.team_size, -1, dtype=int)  # last announced next vertex; -1 unknown
 
     def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: D102
         p = message.payload
-        if not isinstance(p, ArriveSebs):
+        if not isinstance(p, Arrive):
             return
         # MAGESim writes 1 s on receipt to undo its one-tick latency: the visit happened at the send time
         seen = message.sent_at if self.params.variant == "magesim" else message.delivered_at
@@ -111,7 +111,7 @@ class SebsStrategy(Strategy):
             target = nbrs[int(np.argmax(self.scores(view)))]  # first maximum in neighbour order
         else:
             target = self.argmax_random_ties(nbrs, self.scores(view))
-        return Decision(target, [ArriveSebs(view.vertex, target)])
+        return Decision(target, [Arrive(view.vertex, target)])
 
 
 #: patrolling_sim's G2 for GBS on the grid map, by team size, in pixel-cost units.
@@ -150,7 +150,7 @@ class GbsStrategy(Strategy):
     Params = GbsParams
     summary = "Greedy Bayesian Strategy: SEBS posterior on own visits only, no communication, random ties"
 
-    def __init__(self, params: GbsParams, context: StrategyContext) -> None:
+    def __init__(self, params: GbsParams, context: AgentContext) -> None:
         super().__init__(params, context)
         self.g2 = params.g2 if params.g2 is not None else gbs_table_g2(context.team_size, params.cost_unit)
 

@@ -17,7 +17,7 @@ import time
 import numpy as np
 
 from patrol_sumo.graph.generators import grid_graph
-from patrol_sumo.strategies import STRATEGIES, DecisionView, IdlenessEstimate, StrategyContext
+from patrol_sumo.strategies import STRATEGIES, AgentContext, DecisionView, IdlenessEstimate
 
 
 def views(size: int, count: int, changing: bool, seed: int = 0) -> list[DecisionView]:
@@ -45,7 +45,7 @@ def time_strategy(name: str, vs: list[DecisionView], team: int, repeats: int) ->
     best = []
     for _ in range(repeats):
         cls = STRATEGIES.get(name)
-        ctx = StrategyContext(0, team, neighbours, np.zeros((g_n, 2)), np.random.default_rng(1))
+        ctx = AgentContext(0, team, neighbours, np.zeros((g_n, 2)), np.random.default_rng(1))
         strategy = cls(cls.Params(), ctx)
         t0 = time.perf_counter()
         for v in vs:

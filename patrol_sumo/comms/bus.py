@@ -10,7 +10,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from patrol_sumo.strategies.base import Message
+from patrol_sumo.comms.message import Message
 
 #: Where every agent is now, ``(n_agents, 2)`` in metres.
 PositionsFn = Callable[[], NDArray[np.float64]]
