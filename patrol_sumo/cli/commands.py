@@ -24,7 +24,9 @@ def _load(folder: Path, overrides: dict[str, Any] | None = None) -> Any:
 def cmd_validate(args: argparse.Namespace) -> int:
     """``validate DIR``: every problem at once, or a one-line OK."""
     from patrol_sumo.cli.main import parse_setting
+    from patrol_sumo.plugins import import_plugins
 
+    import_plugins(args.plugin)
     sc = _load(args.scenario, dict(parse_setting(item) for item in args.set))
     print(
         f"ok: {args.scenario} ({sc.name}: {sc.strategy.name}/{sc.belief.name}, {sc.team.size} agents, "
@@ -38,8 +40,10 @@ def cmd_run(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
     from patrol_sumo.cli.main import overrides_from
+    from patrol_sumo.plugins import import_plugins
     from patrol_sumo.run import run_scenario, write_run
 
+    import_plugins(args.plugin)
     sc = _load(args.scenario, overrides_from(args))
     bar = tqdm(
         total=sc.duration,

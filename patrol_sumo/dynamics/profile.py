@@ -101,7 +101,8 @@ class SpeedProfile:
             if horizon is not None
             else self.times[-1] + (self.times[-1] - self.times[-2] if len(self.times) > 1 else 1.0)
         )
-        widths = np.diff(np.append(self.times, end)).clip(min=0)
+        # samples after the horizon weigh nothing, and the one before it only up to the horizon
+        widths = np.diff(np.minimum(np.append(self.times, end), end)).clip(min=0)
         return np.asarray((values * widths).sum(axis=1) / widths.sum())
 
     # --- files ----------------------------------------------------------------------------

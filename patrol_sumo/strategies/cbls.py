@@ -17,8 +17,7 @@ from patrol_sumo.strategies.base import (
     IdlenessEstimate,
     Strategy,
 )
-from patrol_sumo.strategies.messages import TargetBook
-from patrol_sumo.strategies.sebs import Arrive
+from patrol_sumo.strategies.messages import Arrive, TargetBook
 
 #: Arc histogram bounds.
 ARC_MIN, ARC_MAX = 0.5, 2.0

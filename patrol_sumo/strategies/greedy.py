@@ -14,9 +14,8 @@ from patrol_sumo.strategies.base import (
     IdlenessEstimate,
     Strategy,
 )
-from patrol_sumo.strategies.messages import TargetBook
+from patrol_sumo.strategies.messages import Arrive, TargetBook
 from patrol_sumo.strategies.pooled import PooledTableStrategy
-from patrol_sumo.strategies.sebs import Arrive
 
 
 @STRATEGIES.register("g-avoid")

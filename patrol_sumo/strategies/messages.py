@@ -71,3 +71,16 @@ class TargetBook:
         """How many other agents target each of the ``n`` vertices."""
         known = self.targets[self.targets >= 0]
         return np.bincount(known, minlength=n)
+
+
+@dataclass(frozen=True)
+class Arrive:
+    """``ARRIVE(v, next)`` (the spec's ``ARRIVE_SEBS``): the sender is at ``vertex``, going to ``next``.
+
+    Attributes:
+        vertex: The vertex the sender just reached.
+        next: The vertex it chose.
+    """
+
+    vertex: int
+    next: int

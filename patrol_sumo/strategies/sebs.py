@@ -17,21 +17,9 @@ from patrol_sumo.strategies.base import (
     IdlenessEstimate,
     Strategy,
 )
+from patrol_sumo.strategies.messages import Arrive
 
 Variant = Literal["magesim", "patrolling_sim"]
-
-
-@dataclass(frozen=True)
-class Arrive:
-    """``ARRIVE_SEBS(v, next)``: the sender is at ``vertex`` and goes to ``next`` next.
-
-    Attributes:
-        vertex: The vertex the sender just reached.
-        next: The vertex it chose.
-    """
-
-    vertex: int
-    next: int
 
 
 @dataclass(frozen=True)

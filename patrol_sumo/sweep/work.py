@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import importlib
 import logging
 from dataclasses import dataclass
 from pathlib import Path
@@ -41,9 +40,10 @@ class PreparedRun:
 
 
 def import_plugins(modules: tuple[str, ...]) -> None:
-    """Import plug-in modules (they register strategies or beliefs as a side effect)."""
-    for m in modules:
-        importlib.import_module(m)
+    """Import plug-in modules (they register strategies, beliefs or dynamics sources)."""
+    from patrol_sumo.plugins import import_plugins as load
+
+    load(modules, where="sweep.plugins")
 
 
 def prepare(spec: SweepSpec) -> list[PreparedRun]:

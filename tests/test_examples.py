@@ -1,0 +1,117 @@
+"""The examples under examples/ run as documented, and their plug-ins compute what they say."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import REPO
+from patrol_sumo.beliefs import BELIEFS, BeliefContext
+from patrol_sumo.dynamics import DYNAMICS, BuildContext
+from patrol_sumo.graph import grid_graph
+from patrol_sumo.plugins import import_plugin
+from patrol_sumo.strategies import STRATEGIES
+from strategy_views import build, view, weights_of
+
+EXAMPLES = REPO / "examples"
+GRID = REPO / "scenarios" / "synthetic" / "grid"
+
+
+def cli(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "patrol_sumo.cli.main", *args],
+        capture_output=True,
+        text=True,
+        check=False,
+        cwd=cwd,
+    )
+
+
+def test_step_by_step_agents_that_learn_avoid_the_closed_road(tmp_path: Path) -> None:
+    proc = subprocess.run(
+        [sys.executable, str(EXAMPLES / "step_by_step.py")],
+        capture_output=True,
+        text=True,
+        check=True,
+        cwd=tmp_path,
+    )
+    assert proc.stdout.count("believed 7 s") == 8  # 4 agents x 2 teams printed at 300 s, free-flow prior
+    m = re.search(r"simple (\d+), lazy (\d+)$", proc.stdout.strip())
+    assert m is not None, proc.stdout
+    learning, lazy = int(m.group(1)), int(m.group(2))
+    assert lazy >= 5 and learning * 3 <= lazy  # learners use the crawling road far less
+
+
+def test_step_by_step_is_short_and_imports_from_the_package_root() -> None:
+    text = (EXAMPLES / "step_by_step.py").read_text(encoding="utf-8")
+    code = [
+        line
+        for line in text.split('"""', 2)[2].splitlines()
+        if line.strip() and not line.strip().startswith("#")
+    ]
+    code = [line for line in code if not line.strip().startswith('"""')]
+    assert len(code) < 30
+    imports = [line for line in code if line.startswith(("import ", "from "))]
+    assert imports == ["from patrol_sumo import Scenario, Simulation"]
+
+
+@pytest.mark.parametrize(
+    ("example", "option", "name"),
+    [
+        ("no_backtrack_strategy.py", "--strategy", "no-backtrack"),
+        ("ewma_belief.py", "--belief", "ewma"),
+        ("rush_hour_dynamics.py", "--dynamics", "rush-hour"),
+    ],
+)
+def test_plugin_examples_run_through_the_cli(example: str, option: str, name: str, tmp_path: Path) -> None:
+    plugin = str(EXAMPLES / example)
+    ok = cli("validate", str(GRID), "--plugin", plugin, option, name) if option == "--none" else None
+    assert ok is None
+    assert cli("validate", str(GRID), "--plugin", plugin).returncode == 0
+    proc = cli("run", str(GRID), "--plugin", plugin, option, name, "--duration", "300", "--no-progress",
+               "--output", str(tmp_path))  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    summary = json.loads(next(tmp_path.rglob("summary.json")).read_text())
+    key = {"--strategy": "strategy", "--belief": "belief", "--dynamics": "dynamics"}[option]
+    assert summary[key] == name and summary["trips"] > 0
+    # without the plug-in the name is unknown: one line, exit 2
+    bad = cli("run", str(GRID), option, name, "--duration", "300", "--no-progress", "--output", str(tmp_path))
+    assert bad.returncode == 2 and name in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_the_example_plugins_compute_their_documented_values() -> None:
+    for f in ("no_backtrack_strategy.py", "ewma_belief.py", "rush_hour_dynamics.py"):
+        import_plugin(str(EXAMPLES / f))
+    # no-backtrack: at 1 between 0 (idle 100, just left) and 2 (idle 30): 100 * 0.25 < 30
+    w = weights_of(3, {(0, 1): 5.0, (1, 2): 5.0})
+    cls = STRATEGIES.get("no-backtrack")
+    v = dataclasses.replace(view(w, 1, {0: 100.0, 2: 30.0}), previous=0)
+    assert build(cls, w).decide(v).target == 2
+    assert build(cls, w, cls.Params(backtrack=1.0)).decide(v).target == 0
+    # ewma: prior 7, observed 17, alpha 0.5 -> 12 both ways; a new array, the old one untouched
+    prior = weights_of(2, {(0, 1): 7.0})
+    belief = BELIEFS.get("ewma")(
+        BELIEFS.get("ewma").Params(), BeliefContext(0, prior, True, np.random.default_rng(0))
+    )
+    before = belief.weights(0.0)
+    belief.observe((0, 1), 17.0, 10.0, own=True)
+    after = belief.weights(10.0)
+    assert after is not before and after[0, 1] == after[1, 0] == 12.0 and before[0, 1] == 7.0
+    # rush hour: 20 % of the time at 0.2 -> E[1/s] = 0.2 * 5 + 0.8 * 1 = 1.8
+    profile = DYNAMICS.get("rush-hour")(factor=0.2).build(BuildContext(grid_graph(3, 3), 2500.0, 0)).profile
+    assert profile is not None
+    assert profile.inverse_mean(2000.0) == pytest.approx(1.8)
+    assert profile.at(450.0)[0] == 0.2 and profile.at(650.0)[0] == 1.0
+
+
+def test_a_plugin_that_does_not_import_is_one_line() -> None:
+    proc = cli("validate", str(GRID), "--plugin", "no_such_module_here")
+    assert proc.returncode == 2 and proc.stderr.count("\n") == 1
+    assert "--plugin: no_such_module_here: cannot import: ModuleNotFoundError" in proc.stderr
