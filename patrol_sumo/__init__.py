@@ -10,10 +10,12 @@ ground-truth idleness into a :class:`~patrol_sumo.run.RunResult`.
 from importlib.metadata import PackageNotFoundError, version
 from typing import TYPE_CHECKING, Any
 
-try:
-    __version__ = version("patrol-sumo")
-except PackageNotFoundError:  # running from a source tree that was never installed
-    __version__ = "0.0.0+unknown"
+
+def _version() -> str:
+    try:
+        return version("patrol-sumo")
+    except PackageNotFoundError:  # running from a source tree that was never installed
+        return "0.0.0+unknown"
 
 
 # The public names load on first use, so that `import patrol_sumo` (and the CLI's --help) stays light.
@@ -28,6 +30,7 @@ _PUBLIC = {
 }
 
 if TYPE_CHECKING:
+    __version__: str
     from patrol_sumo.errors import InputError
     from patrol_sumo.run.results import RunResult
     from patrol_sumo.run.runner import run_scenario
@@ -37,6 +40,10 @@ if TYPE_CHECKING:
 
 
 def __getattr__(name: str) -> Any:
+    if name == "__version__":  # read from the installed metadata on first use (~50 ms)
+        value = _version()
+        globals()["__version__"] = value
+        return value
     if name in _PUBLIC:
         import importlib
 

@@ -11,15 +11,23 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from patrol_sumo import __version__
 from patrol_sumo.errors import InputError, PatrolSumoError, Problem
 
 EXIT_INPUT = 2
 
 
+class _Version(argparse.Action):
+    """``--version``, reading the installed version only when asked."""
+
+    def __call__(self, parser: argparse.ArgumentParser, *args: Any) -> None:
+        import patrol_sumo
+
+        parser.exit(message=f"patrol-sumo {patrol_sumo.__version__}\n")
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="patrol-sumo", description=__doc__)
-    p.add_argument("--version", action="version", version=f"patrol-sumo {__version__}")
+    p.add_argument("--version", action=_Version, nargs=0, help="show the version and exit")
     p.add_argument("-v", "--verbose", action="count", default=0, help="more log output (-vv for debug)")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 

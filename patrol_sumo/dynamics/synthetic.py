@@ -10,7 +10,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.signal import lfilter
 
 
 @dataclass(frozen=True)
@@ -100,6 +99,8 @@ def smooth_walk(steps: int, dt: float, rng: np.random.Generator, p: SmoothWalkPa
     n = steps + w
     z = p.accel_scale * rng.standard_normal(n)
     z[0] = 0.0  # v(0) = 0
+    from scipy.signal import lfilter  # here, not at the top: scipy.signal takes ~1 s to import
+
     v = lfilter([1.0], [1.0, -p.momentum], z)  # v(t) = β v(t-1) + z(t)
     x = 1.0 + np.cumsum(v)
     c = np.cumsum(np.insert(x, 0, 0.0))

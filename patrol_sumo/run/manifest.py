@@ -9,7 +9,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from patrol_sumo import __version__
+import patrol_sumo
 from patrol_sumo.sumo_env import sumo_version
 
 
@@ -30,7 +30,7 @@ def environment_manifest() -> dict[str, Any]:
     """Versions and provenance common to every run."""
     return {
         "package": "patrol-sumo",
-        "package_version": __version__,
+        "package_version": patrol_sumo.__version__,
         "sumo_version": sumo_version(),
         "python_version": sys.version.split()[0],
         "platform": platform.platform(),

@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from patrol_sumo import __version__
+import patrol_sumo
 from patrol_sumo.agents import CommsBus
 from patrol_sumo.atomic import atomic_directory
 from patrol_sumo.dynamics import SpeedProfile, source_name
@@ -161,7 +161,7 @@ def run_manifest(
         environment_manifest()
         | {"seed": scenario.seed}
         | run_info
-        | {"wall_time_s": wall_time, "sim_steps": stats.steps, "package_version": __version__}
+        | {"wall_time_s": wall_time, "sim_steps": stats.steps, "package_version": patrol_sumo.__version__}
     )
 
 

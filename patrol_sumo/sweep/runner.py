@@ -14,7 +14,7 @@ from typing import Any
 
 import pandas as pd
 
-from patrol_sumo import __version__
+import patrol_sumo
 from patrol_sumo.atomic import atomic_path, write_text_atomic
 from patrol_sumo.run.manifest import environment_manifest
 from patrol_sumo.run.results import write_run
@@ -121,7 +121,7 @@ def run_sweep(
         "sweep": spec.name,
         "sweep_folder": str(spec.folder),
         "command": command,
-        "package_version": __version__,
+        "package_version": patrol_sumo.__version__,
         "executor": type(executor).__name__,
         "jobs": executor.jobs,
         "runs": len(runs),

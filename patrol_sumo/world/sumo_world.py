@@ -14,7 +14,11 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import traci.constants as tc
+
+try:  # the same constants; libsumo's come without importing the whole traci client (~50 ms)
+    from libsumo import constants as tc
+except ImportError:  # pragma: no cover - a platform without the libsumo wheel
+    import traci.constants as tc
 from numpy.typing import NDArray
 
 from patrol_sumo.errors import SimulationError
