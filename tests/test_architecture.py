@@ -11,35 +11,52 @@ from conftest import REPO
 
 PACKAGE = REPO / "patrol_sumo"
 SUMO = ("libsumo", "traci", "sumolib", "sumo")
+DRIVES_SUMO = ("libsumo", "traci")
 
-WORLD_AND_UP = ("patrol_sumo.world", "patrol_sumo.strategies", "patrol_sumo.beliefs", "patrol_sumo.run")
+
+def pkgs(*names: str) -> tuple[str, ...]:
+    return tuple(f"patrol_sumo.{n}" for n in names)
+
+
+# What each package may never import, following the data flow (scenario -> world -> agents ->
+# monitor -> run -> sweep/report -> cli); every package of patrol_sumo must be listed.
+ABOVE_RUN = pkgs("run", "sweep", "report", "cli")
 FORBIDDEN = {
+    "comms": (*SUMO, *pkgs("world", "strategies", "beliefs", "agents", "scenario", "dynamics"), *ABOVE_RUN),
+    "strategies": (*SUMO, *pkgs("world", "beliefs", "agents", "scenario", "dynamics", "graph"), *ABOVE_RUN),
+    "beliefs": (*SUMO, *pkgs("world", "strategies", "agents", "scenario", "dynamics", "graph"), *ABOVE_RUN),
+    "agents": (*SUMO, *pkgs("world", "scenario", "dynamics"), *ABOVE_RUN),
+    "monitor": (*SUMO, *pkgs("world", "strategies", "beliefs", "agents", "scenario", "dynamics"), *ABOVE_RUN),
     # dynamics may read networks with sumolib, but never drives SUMO
-    "dynamics": ("libsumo", "traci", *WORLD_AND_UP),
-    "travel": (*SUMO, *WORLD_AND_UP),
-    "strategies": (
-        *SUMO,
-        "patrol_sumo.world",
-        "patrol_sumo.beliefs",
-        "patrol_sumo.agents",
-        "patrol_sumo.run",
+    "dynamics": (*DRIVES_SUMO, *pkgs("world", "strategies", "beliefs", "agents", "scenario"), *ABOVE_RUN),
+    "travel": (*SUMO, *pkgs("world", "strategies", "beliefs", "agents", "scenario", "dynamics"), *ABOVE_RUN),
+    "graph": (
+        *DRIVES_SUMO,
+        *pkgs("world", "strategies", "beliefs", "agents", "scenario", "dynamics"),
+        *ABOVE_RUN,
     ),
-    "beliefs": (
-        *SUMO,
-        "patrol_sumo.world",
-        "patrol_sumo.strategies",
-        "patrol_sumo.agents",
-        "patrol_sumo.run",
+    "world": (*pkgs("strategies", "beliefs", "agents", "scenario", "dynamics", "monitor"), *ABOVE_RUN),
+    # scenario reads the vehicle presets (world.vehicles) but never a simulator
+    "scenario": (
+        *DRIVES_SUMO,
+        *pkgs("world.sumo_world", "world.connection", "world.layout", "strategies", "beliefs", "agents"),
+        *ABOVE_RUN,
     ),
-    "graph": ("patrol_sumo.strategies", "patrol_sumo.beliefs", "patrol_sumo.agents", "patrol_sumo.run"),
-    "world": ("patrol_sumo.strategies", "patrol_sumo.beliefs", "patrol_sumo.agents", "patrol_sumo.run"),
-    "monitor": (
-        *SUMO,
-        "patrol_sumo.world",
-        "patrol_sumo.strategies",
-        "patrol_sumo.beliefs",
-        "patrol_sumo.run",
-    ),
+    "run": pkgs("sweep", "cli"),
+    "sweep": pkgs("cli", "report"),
+    "report": (*DRIVES_SUMO, *pkgs("world", "strategies", "beliefs", "agents", "sweep", "cli")),
+    "cli": (),
+}
+MODULES = {
+    "__init__",
+    "atomic",
+    "catalog",
+    "errors",
+    "kinematics",
+    "params",
+    "plugins",
+    "registry",
+    "sumo_env",
 }
 
 
@@ -51,6 +68,12 @@ def imports_of(path: Path) -> set[str]:
         elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
             out.add(node.module)
     return out
+
+
+def test_every_package_has_its_rules() -> None:
+    found = {p.name for p in PACKAGE.iterdir() if p.is_dir() and (p / "__init__.py").exists()}
+    assert found == set(FORBIDDEN)
+    assert {p.stem for p in PACKAGE.glob("*.py")} == MODULES
 
 
 @pytest.mark.parametrize("package", sorted(FORBIDDEN))

@@ -107,8 +107,10 @@ def test_beliefs_that_learn_avoid_a_blocked_edge(small_grid_with_a_blocked_edge:
             )
             for seed in (1, 2, 3)
         )
-    print(strategy, counts)
-    assert counts["lazy"] >= 40
+    # measured (seeds 1-3 summed): sebs lazy 72, simple 3, decay 31, omniscient 2; er lazy 168,
+    # simple 23, decay 56, omniscient 20. Decay is the slowest learner (it relaxes back towards the
+    # mean belief), at 0.43 and 0.33 of lazy; 0.6 leaves room for seed-to-seed spread.
+    assert counts["lazy"] >= 40, counts
     for belief in ("simple", "decay", "omniscient"):
         assert counts[belief] < 0.6 * counts["lazy"], counts
 
@@ -117,8 +119,11 @@ def test_background_traffic_slows_patrol_trips(city: Path) -> None:
     base = {"strategy.name": "sebs", "scenario.duration": 1800.0}
     free = run(city, **base).summary
     busy = run(city, **base, **{"dynamics.source": "traffic", "dynamics.period": 1.0}).summary
-    print("mean trip without / with traffic:", free["mean_trip_time"], busy["mean_trip_time"])
-    assert busy["mean_trip_time"] > 1.3 * free["mean_trip_time"]
+    # measured: 45.2 s without, 74.9 s with one background car a second (ratio 1.66)
+    assert busy["mean_trip_time"] > 1.3 * free["mean_trip_time"], (
+        free["mean_trip_time"],
+        busy["mean_trip_time"],
+    )
     assert busy["dynamics"] == "traffic" and busy["profile_digest"] is None
 
 

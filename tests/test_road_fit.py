@@ -73,10 +73,9 @@ def test_replay_on_the_road_network_matches_the_profile_within_tolerance() -> No
         ]
     )
     rel = np.abs(v["trip_time"].to_numpy() - expected)[inside] / expected[inside]
-    print("road replay: fit RMS residual", s["road_fit_rms_residual"], "median |error|", np.median(rel))
     # real roads add junction and turn delays that vary with the speeds, and shared roads cannot
-    # meet every route's profile: stated tolerance, median relative error <= 25 %
-    assert inside.sum() > 100 and np.median(rel) <= 0.25
+    # meet every route's profile: stated tolerance, median relative error <= 25 % (measured: 12.9 %)
+    assert inside.sum() > 100 and np.median(rel) <= 0.25, np.median(rel)
 
 
 OSM = """<?xml version="1.0" encoding="UTF-8"?>

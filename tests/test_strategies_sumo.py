@@ -78,7 +78,9 @@ def test_sebs_without_comms_range_is_less_coordinated() -> None:
         assert full.summary["messages_out_of_range"] == 0 and full.summary["messages_delivered"] > 0
         assert deaf.summary["messages_delivered"] == 0
         assert deaf.summary["messages_out_of_range"] == 3 * deaf.summary["messages_sent"]
-        # without intentions and shared visits, agents crowd the same vertices: idleness goes up
+        # without intentions and shared visits, agents crowd the same vertices: idleness goes up.
+        # Measured on seeds 1-3: 38.99/33.32/38.64 s deaf against 24.40/25.14/25.22 s (x1.60, 1.33,
+        # 1.53); 1.15 is below the smallest with margin, far above run-to-run noise (same seed: 0).
         assert deaf.summary["mean_idleness"] > 1.15 * full.summary["mean_idleness"]
         # losing every message is the same as hearing nobody
         lost = run(GRID, **{"strategy.name": "sebs", "scenario.seed": seed, "comms.loss": 1.0})

@@ -103,8 +103,10 @@ def test_grid_visit_intervals_are_sums_of_measured_trips() -> None:
         pooled += per_vertex["time"].sort_values().diff().dropna().tolist()
     assert result.summary["interval_count"] == len(pooled)
     assert result.summary["global_interval_mean"] == pytest.approx(sum(pooled) / len(pooled))
-    # a vertex cannot be revisited faster than out-and-back over two edges by one agent, or two agents meeting
-    assert min(pooled) >= 0
+    # one agent cannot come back to a vertex faster than out and back over its shortest edge
+    shortest = trips["trip_time"].min()
+    for _, own in visits.groupby(["agent", "vertex"]):
+        assert (own["time"].sort_values().diff().dropna() >= 2 * shortest - 1e-9).all()
 
 
 def test_same_seed_same_summary_and_random_seeds_differ(tmp_path: Path) -> None:
@@ -118,7 +120,7 @@ def test_same_seed_same_summary_and_random_seeds_differ(tmp_path: Path) -> None:
     a, b, c = summary(1), summary(1), summary(2)
     assert a == b
     assert json.loads(a)["mean_idleness"] != json.loads(c)["mean_idleness"]
-    assert json.loads(a)["starts"] != json.loads(c)["starts"] or a != c
+    assert json.loads(a)["starts"] != json.loads(c)["starts"]  # the seed draws the start vertices too
 
 
 def test_traci_backend_gives_the_libsumo_results() -> None:

@@ -90,6 +90,8 @@ class Simulation:
         cache_dir: Where built networks are cached.
         sumo_log: File for SUMO's own messages.
         world_factory: Builds the world instead of :class:`SumoWorld` (for tests of the loop).
+        layout: The network binding to use instead of building one (with ``world_factory``, no
+            SUMO tool runs at all).
     """
 
     def __init__(
@@ -102,11 +104,13 @@ class Simulation:
         cache_dir: Path | None = None,
         sumo_log: Path | None = None,
         world_factory: WorldFactory | None = None,
+        layout: Layout | None = None,
     ) -> None:
         self.scenario = scenario
         self._backend, self._gui, self._progress = backend, gui, progress
         self._cache_dir, self._sumo_log = cache_dir, sumo_log
         self._world_factory: WorldFactory = world_factory or SumoWorld
+        self._layout_given = layout
         self._world: World | None = None
         self._closed = False
 
@@ -131,7 +135,7 @@ class Simulation:
         sc = self.scenario
         self._started = datetime.now(UTC)
         self._wall0 = time.perf_counter()
-        layout = build_layout(sc, self._cache_dir)
+        layout = self._layout_given or build_layout(sc, self._cache_dir)
         graph = layout.graph
         seeds = RunSeeds(sc.seed)
         self.starts = tuple(sc.team.starts or draw_starts(seeds.starts(), graph.n, sc.team.size))
@@ -318,6 +322,8 @@ class Simulation:
         sc = self.scenario
         world = self._open_world(allow_closed=True)
         horizon = min(sc.duration, self._end_time if self._closed else world.time)
+        if horizon <= 0:
+            raise SimulationError("no results yet: the simulation has not advanced past t = 0")
         stats = self._stats if self._closed else world.stats
         rid = run_id(sc)
         visits = visits_frame(self._monitor)
