@@ -11,7 +11,8 @@ import pytest
 from scipy.stats import wilcoxon
 
 from conftest import REPO
-from patrol_sumo.report.study import relative_to_lazy, relative_to_no_dynamics, wilcoxon_tests, write_report
+from patrol_sumo.report.study import write_report
+from patrol_sumo.report.tables import relative_to_lazy, relative_to_no_dynamics, wilcoxon_tests
 from patrol_sumo.sweep import LocalExecutor, load_sweep, run_sweep
 
 TINY = REPO / "scenarios" / "synthetic" / "paper-constructed-tiny"

@@ -245,7 +245,7 @@ def test_g_ratio_skips_targeted_neighbours_unless_all_are() -> None:
 
 
 def test_every_strategy_has_a_summary_and_documented_params() -> None:
-    from patrol_sumo.params import describe_params
+    from patrol_sumo.catalog import describe_params
 
     names = [name for name, _ in STRATEGIES]
     for expected in ("sebs", "gbs", "er", "mns", "suns", "cr", "hcr", "hpcc", "cbls", "random", "dta-greedy"):

@@ -183,9 +183,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``patrol-sumo`` command."""
     args = _parser().parse_args(argv)
     _setup_logging(args.verbose)
-    from patrol_sumo.cli import commands
+    import importlib
 
-    handler = getattr(commands, "cmd_" + args.command.replace("-", "_"))
+    name = "cmd_" + args.command.replace("-", "_")
+    modules = ("commands", "plot_commands", "data_commands", "study_commands")
+    found = (getattr(importlib.import_module(f"patrol_sumo.cli.{m}"), name, None) for m in modules)
+    handler = next(h for h in found if h is not None)
     try:
         return int(handler(args))
     except InputError as exc:

@@ -1,7 +1,6 @@
-"""The study report: the paper's tables from a sweep's dataset, tests on matched runs, figures.
+"""The study report: ``report.md`` with the paper's tables beside ours, CSV tables and figures.
 
-Ratios are formed per matched run (same map, strategy, team size, start set, profile instance and
-noise, differing only in the factor compared) and then averaged with the arithmetic mean.
+The numbers come from :mod:`patrol_sumo.report.tables`; this module lays them out.
 """
 
 from __future__ import annotations
@@ -15,127 +14,27 @@ import numpy as np
 import pandas as pd
 
 from patrol_sumo.atomic import atomic_path, write_text_atomic
-from patrol_sumo.errors import InputError, Problem
 from patrol_sumo.report import paper_values as paper
+from patrol_sumo.report.figures import figures, profile_statistics
+from patrol_sumo.report.tables import (
+    METHODS,
+    _paper_index,
+    _pivot,
+    load_runs,
+    markdown_table,
+    relative_to_lazy,
+    relative_to_no_dynamics,
+    relative_to_no_noise,
+    wilcoxon_tests,
+)
 
 log = logging.getLogger("patrol_sumo.report")
-
-METHODS = ("simple", "decay", "omniscient")
-#: What identifies a matched scenario besides the factor being compared.
-MATCH = ["map", "strategy", "agents", "starts", "duration"]
-
-
-def load_runs(results: Path) -> pd.DataFrame:
-    """The finished runs of a sweep (``runs.parquet``).
-
-    Raises:
-        InputError: If there is no dataset or no finished run.
-    """
-    file = results / "runs.parquet"
-    if not file.is_file():
-        raise InputError(
-            [Problem(str(results), "", "expected a sweep's results folder holding runs.parquet")]
-        )
-    df = pd.read_parquet(file)
-    ok = df[df["status"] == "ok"].copy()
-    if ok.empty:
-        raise InputError([Problem(str(file), "status", "no finished runs to report on")])
-    for col, default in (("dynamics", "none"), ("prior_noise", 0.0)):
-        if col not in ok:
-            ok[col] = default
-        ok[col] = ok[col].fillna(default)
-    ok["profile_digest"] = ok.get("profile_digest", pd.Series(index=ok.index, dtype=object)).fillna("-")
-    return ok
-
-
-def relative_to_lazy(df: pd.DataFrame) -> pd.DataFrame:
-    """Per matched run under a dynamics profile: each method's mean idleness over lazy's."""
-    base = df[(df["prior_noise"] == 0)]
-    keys = [*MATCH, "dynamics", "profile_digest"]
-    lazy = base[base["belief"] == "lazy"].set_index(keys)["mean_idleness"]
-    out = base[base["belief"].isin(METHODS)].join(lazy.rename("lazy_idleness"), on=keys, how="inner")
-    out["ratio"] = out["mean_idleness"] / out["lazy_idleness"]
-    return out
-
-
-def relative_to_no_dynamics(df: pd.DataFrame) -> pd.DataFrame:
-    """Per matched lazy run: mean idleness under a profile over the same run with no dynamics."""
-    lazy = df[(df["belief"] == "lazy") & (df["prior_noise"] == 0)]
-    none = lazy[lazy["dynamics"] == "none"].set_index(MATCH)["mean_idleness"]
-    out = lazy[lazy["dynamics"] != "none"].join(none.rename("none_idleness"), on=MATCH, how="inner")
-    out["ratio"] = out["mean_idleness"] / out["none_idleness"]
-    return out
-
-
-def relative_to_no_noise(df: pd.DataFrame) -> pd.DataFrame:
-    """Per matched lazy run with no dynamics: mean idleness with prior noise σ over σ = 0."""
-    lazy = df[(df["belief"] == "lazy") & (df["dynamics"] == "none")]
-    clean = lazy[lazy["prior_noise"] == 0].set_index(MATCH)["mean_idleness"]
-    out = lazy[lazy["prior_noise"] > 0].join(clean.rename("clean_idleness"), on=MATCH, how="inner")
-    out["ratio"] = out["mean_idleness"] / out["clean_idleness"]
-    return out
-
-
-def _pivot(rel: pd.DataFrame, rows: str, cols: list[str]) -> pd.DataFrame:
-    return rel.pivot_table(index=rows, columns=cols, values="ratio", aggfunc="mean")
 
 
 def _cell(ours: float | None, theirs: float | None) -> str:
     if ours is None or not np.isfinite(ours):
         return "–"
     return f"{ours:.2f}" + (f" ({theirs:.2f})" if theirs is not None else "")
-
-
-def _markdown_table(header: list[str], rows: list[list[str]]) -> str:
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(r) + " |" for r in rows]
-    return "\n".join(lines)
-
-
-def _paper_index(strategy: str) -> int | None:
-    return paper.STRATEGIES.index(strategy) if strategy in paper.STRATEGIES else None
-
-
-def wilcoxon_tests(rel: pd.DataFrame) -> pd.DataFrame:
-    """Signed-rank tests on matched runs: decay vs simple and each method vs lazy.
-
-    Pairs are relative idlenesses (method / lazy) of the same matched run; against lazy that is
-    the ratio against 1. The effect size is the matched-pairs rank-biserial correlation
-    (positive: the first method has the lower idleness).
-    """
-    from scipy.stats import wilcoxon
-
-    keys = [*MATCH, "dynamics", "profile_digest"]
-    wide = rel.pivot_table(index=keys, columns="belief", values="ratio", aggfunc="first")
-    tests = [("decay", "simple")] + [(m, "lazy") for m in METHODS]
-    rows = []
-    for a, b in tests:
-        if a not in wide or (b != "lazy" and b not in wide):
-            continue
-        pair = wide[[a] + ([b] if b != "lazy" else [])].dropna()
-        x = pair[a].to_numpy()
-        y = pair[b].to_numpy() if b != "lazy" else np.ones(len(pair))
-        d = x - y
-        nz = d[d != 0]
-        if len(nz) < 2:
-            continue
-        two = wilcoxon(x, y, alternative="two-sided")
-        less = wilcoxon(x, y, alternative="less")
-        ranks = pd.Series(np.abs(nz)).rank().to_numpy()
-        effect = float((ranks[nz < 0].sum() - ranks[nz > 0].sum()) / ranks.sum())
-        rows.append(
-            {
-                "comparison": f"{a} vs {b}",
-                "pairs": len(pair),
-                "mean_a": float(x.mean()),
-                "mean_b": float(y.mean()),
-                "a_lower_fraction": float((d < 0).mean()),
-                "p_two_sided": float(two.pvalue),
-                "p_one_sided_a_lower": float(less.pvalue),
-                "rank_biserial": effect,
-            }
-        )
-    return pd.DataFrame(rows)
 
 
 def write_report(results: Path, output: Path | None = None) -> Path:
@@ -183,7 +82,7 @@ def write_report(results: Path, output: Path | None = None) -> Path:
             "",
             "Mean over maps and start sets of (mean idleness under the profile) / (same run, no dynamics).",
             "",
-            _markdown_table(["n", *[f"{p} {s.upper()}" for p in profiles for s in strategies]], rows),
+            markdown_table(["n", *[f"{p} {s.upper()}" for p in profiles for s in strategies]], rows),
             "",
         ]
 
@@ -206,7 +105,7 @@ def write_report(results: Path, output: Path | None = None) -> Path:
             "",
             "Mean over maps, team sizes and start sets of (method) / (lazy, same run); paper in brackets.",
             "",
-            _markdown_table(["profile", *[f"{m} {s.upper()}" for m in METHODS for s in strategies]], rows),
+            markdown_table(["profile", *[f"{m} {s.upper()}" for m in METHODS for s in strategies]], rows),
             "",
         ]
         city = set(profiles) <= set(paper.CITY_PROFILES)
@@ -229,7 +128,7 @@ def write_report(results: Path, output: Path | None = None) -> Path:
             "",
             "Mean over maps, profiles and start sets.",
             "",
-            _markdown_table(["n", *[f"{m} {s.upper()}" for m in METHODS for s in strategies]], rows),
+            markdown_table(["n", *[f"{m} {s.upper()}" for m in METHODS for s in strategies]], rows),
             "",
         ]
         grand = dyn.groupby("belief")["ratio"].mean()
@@ -245,7 +144,7 @@ def write_report(results: Path, output: Path | None = None) -> Path:
             "Over every profile, strategy, team size, map and start set"
             + (" (paper: the mean of its Table 6)." if city else "."),
             "",
-            _markdown_table(
+            markdown_table(
                 ["method", "ours", "paper", *[f"ours, {m}" for m in by_map.index]],
                 [
                     [m, f"{grand.get(m, np.nan):.3f}", f"{paper_grand[m]:.3f}"]
@@ -271,7 +170,7 @@ def write_report(results: Path, output: Path | None = None) -> Path:
                     else f"Paper: decay vs simple p = {paper.WILCOXON_DECAY_VS_SIMPLE_P}."
                 ),
                 "",
-                _markdown_table(
+                markdown_table(
                     [
                         "comparison",
                         "pairs",
@@ -305,7 +204,7 @@ def write_report(results: Path, output: Path | None = None) -> Path:
         md += [
             "## Methods with no dynamics (relative to lazy)",
             "",
-            _markdown_table(
+            markdown_table(
                 ["method", *[s.upper() for s in strategies]],
                 [[m, *[_cell(_get(t0, m, s), None) for s in strategies]] for m in METHODS if m in t0.index],
             ),
@@ -333,12 +232,12 @@ def write_report(results: Path, output: Path | None = None) -> Path:
             "",
             "Lazy, no dynamics; mean over maps, team sizes and start sets.",
             "",
-            _markdown_table(["σ", *[s.upper() for s in strategies]], rows),
+            markdown_table(["σ", *[s.upper() for s in strategies]], rows),
             "",
         ]
     if not dyn.empty:
-        md += _profile_statistics(df, results, profiles)
-        md += _figures(dyn, df, results, out, profiles)
+        md += profile_statistics(df, results, profiles)
+        md += figures(dyn, df, results, out, profiles)
     write_text_atomic(out / "report.md", "\n".join(md) + "\n")
     return out
 
@@ -392,117 +291,3 @@ def _header(df: pd.DataFrame, manifest: dict[str, Any]) -> list[str]:
         "",
     ]
     return lines
-
-
-def _profile_statistics(df: pd.DataFrame, results: Path, profiles: list[str]) -> list[str]:
-    """E[1/s] and the mean inter-edge correlation of each profile instance the study used."""
-    from patrol_sumo.dynamics import SpeedProfile
-    from patrol_sumo.travel.table import mean_pairwise_correlation
-
-    rows = []
-    for (m, p), g in df[df["dynamics"].isin(profiles)].groupby(["map", "dynamics"]):
-        row = g.iloc[0]
-        f = results / "runs" / str(row["scenario"]) / str(row["run_id"]) / "profile.parquet"
-        if not f.exists():
-            continue
-        prof = SpeedProfile.load(f)
-        corr = mean_pairwise_correlation(1.0 / prof.factors)  # travel time ∝ 1 / factor
-        rows.append([str(m), str(p), f"{prof.inverse_mean():.3f}", f"{corr:.3f}", prof.digest()])
-    if not rows:
-        return []
-    note = (
-        f" The paper's real-world profile: {paper.REAL_CORRELATION}."
-        if set(profiles) & set(paper.CITY_PROFILES)
-        else ""
-    )
-    return [
-        "## Profiles used",
-        "",
-        "Mean slow-down E[1/s] over edges and time, and the mean Pearson correlation between the edges' "
-        f"travel-time series.{note}",
-        "",
-        _markdown_table(["map", "profile", "E[1/s]", "mean inter-edge correlation", "digest"], rows),
-        "",
-    ]
-
-
-def _figures(dyn: pd.DataFrame, df: pd.DataFrame, results: Path, out: Path, profiles: list[str]) -> list[str]:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    md = ["## Figures", ""]
-    # relative idleness per method, one panel per profile
-    fig, axes = plt.subplots(
-        1, len(profiles), figsize=(4 * len(profiles), 3.8), dpi=110, squeeze=False, sharey=True
-    )
-    for ax, p in zip(axes[0], profiles, strict=True):
-        data = [dyn[(dyn["dynamics"] == p) & (dyn["belief"] == m)]["ratio"].to_numpy() for m in METHODS]
-        ax.boxplot(data, showfliers=False)
-        ax.set_xticks(range(1, len(METHODS) + 1), METHODS)
-        ax.axhline(1.0, color="0.5", linewidth=0.8, linestyle="--")
-        ax.set_title(p, fontsize=9)
-        ax.grid(alpha=0.3, axis="y")
-    axes[0, 0].set_ylabel("mean idleness / lazy (matched runs)")
-    fig.tight_layout()
-    with atomic_path(out / "figures" / "relative_idleness.png") as tmp:
-        fig.savefig(tmp, format="png")
-    plt.close(fig)
-    md += ["![relative idleness per method](figures/relative_idleness.png)", ""]
-
-    # idleness over time for one matched scenario, every method
-    # a representative matched scenario: SEBS with 4 agents where there is one
-    pick = dyn.assign(_s=(dyn["strategy"] != "sebs").astype(int), _n=(dyn["agents"] - 4).abs()).sort_values(
-        ["_s", "_n", "map", "starts"]
-    )
-    if not pick.empty:
-        first = pick.iloc[0]
-        same = df[
-            (df["map"] == first["map"])
-            & (df["strategy"] == first["strategy"])
-            & (df["agents"] == first["agents"])
-            & (df["starts"] == first["starts"])
-            & (df["dynamics"] == (profiles[0] if profiles else first["dynamics"]))
-            & (df["prior_noise"] == 0)
-        ]
-        fig, ax = plt.subplots(figsize=(9, 4), dpi=110)
-        for row in same.sort_values("belief").itertuples():
-            f = results / "runs" / str(row.scenario) / str(row.run_id) / "idleness.parquet"
-            if f.exists():
-                s = pd.read_parquet(f).groupby("time")["idleness"].mean()
-                ax.plot(s.index, s.to_numpy(), linewidth=1.0, label=str(row.belief))
-        ax.set_xlabel("simulation time (s)")
-        ax.set_ylabel("mean idleness over vertices (s)")
-        ax.set_title(
-            f"{first['map']}, {first['strategy']}, n = {first['agents']}, starts {first['starts']}, "
-            f"{profiles[0] if profiles else ''}",
-            fontsize=9,
-        )
-        ax.grid(alpha=0.3)
-        ax.legend()
-        fig.tight_layout()
-        with atomic_path(out / "figures" / "idleness_over_time.png") as tmp:
-            fig.savefig(tmp, format="png")
-        plt.close(fig)
-        md += ["![idleness over time](figures/idleness_over_time.png)", ""]
-
-    # example profiles: the instance each profile used on the first map
-    from patrol_sumo.dynamics import SpeedProfile
-    from patrol_sumo.report.plots import plot_profile
-
-    for p in profiles:
-        rows = df[(df["dynamics"] == p)].sort_values(["map", "run_id"])
-        if rows.empty:
-            continue
-        row = rows.iloc[0]
-        f = results / "runs" / str(row["scenario"]) / str(row["run_id"]) / "profile.parquet"
-        if not f.exists():
-            continue
-        prof = SpeedProfile.load(f)
-        edges = [prof.edges[i] for i in np.linspace(0, len(prof.edges) - 1, 3).round().astype(int)]
-        name = f"profile_{p}.png"
-        with atomic_path(out / "figures" / name) as tmp:
-            plot_profile(prof, edges, tmp, title=f"{row['map']}: {p}")
-        md += [f"![{p} profile](figures/{name})", ""]
-    return md

@@ -8,14 +8,29 @@ from __future__ import annotations
 
 import hashlib
 import json
+import logging
+from collections.abc import Callable
 from pathlib import Path
 
+import numpy as np
+from numpy.typing import NDArray
+
+from patrol_sumo.agents import Agent
+from patrol_sumo.beliefs import BELIEFS, BeliefContext
+from patrol_sumo.beliefs.prior import noisy_prior
 from patrol_sumo.catalog import default_catalog
+from patrol_sumo.comms import CommsBus
 from patrol_sumo.dynamics import BuildContext, DynamicsPlan
+from patrol_sumo.graph.patrol_graph import PatrolGraph
 from patrol_sumo.graph.sources import load_graph
 from patrol_sumo.graph.sumo_net import RoadStyle, build_sumo_net
+from patrol_sumo.run.seeds import RunSeeds
 from patrol_sumo.scenario import Catalog, Scenario
+from patrol_sumo.strategies import STRATEGIES, AgentContext
 from patrol_sumo.world.layout import JunctionLayout, Layout, RoadLayout
+from patrol_sumo.world.sumo_world import SumoOptions
+
+log = logging.getLogger("patrol_sumo.run")
 
 #: Lane width of networks built from a patrol graph, by vehicle kind (m).
 LANE_WIDTH = {"robot": 0.8, "car": 3.2}
@@ -82,3 +97,67 @@ def build_plan(
         free_flow_trips,
     )
     return scenario.dynamics.build(context)
+
+
+def sumo_options(
+    scenario: Scenario, plan: DynamicsPlan, seeds: RunSeeds, backend: str, gui: bool, sumo_log: Path | None
+) -> SumoOptions:
+    """How SUMO is started for a run: step, seed, files, the speed headroom the dynamics need."""
+    sc = scenario
+    extra: list[str] = []
+    if sc.sumo.additional:
+        extra += ["-a", ",".join(str(p) for p in sc.sumo.additional)]
+    route_files = [*sc.sumo.route_files, *plan.route_files]
+    if route_files:
+        extra += ["-r", ",".join(str(p) for p in route_files)]
+    fit, profile = plan.road_fit, plan.profile
+    return SumoOptions(
+        step_length=sc.sumo.step_length,
+        seed=seeds.sumo(),
+        backend="traci" if gui else backend,
+        gui=gui,
+        time_to_teleport=sc.sumo.time_to_teleport,
+        extra_args=(*extra, *sc.sumo.extra_args),
+        log_file=sumo_log,
+        speed_headroom=max(
+            1.0,
+            float(fit.factors.max()) if fit is not None else 1.0,
+            float(profile.factors.max()) if profile is not None else 1.0,
+        ),
+    )
+
+
+def starting_prior(
+    scenario: Scenario, free_flow: NDArray[np.float64], graph: PatrolGraph, seeds: RunSeeds
+) -> tuple[NDArray[np.float64], float | None]:
+    """The belief every agent starts from (read-only), and the fraction of noisy multipliers clipped."""
+    p = scenario.prior
+    prior = free_flow if p.kind == "free-flow" else graph.nominal_matrix()
+    clipped = None
+    if p.noise > 0:
+        noisy = noisy_prior(prior, p.noise, seeds.prior(), p.noise_floor, p.noise_redraw)
+        prior, clipped = noisy.weights, noisy.clipped_fraction
+        log.info("noisy prior: sigma %.3g, %.1f%% of edges raised to the floor", p.noise, 100 * clipped)
+    prior.setflags(write=False)
+    return prior, clipped
+
+
+def make_agents(
+    scenario: Scenario,
+    graph: PatrolGraph,
+    prior: NDArray[np.float64],
+    seeds: RunSeeds,
+    n: int,
+    bus: CommsBus,
+    truth: Callable[[float], NDArray[np.float64]],
+) -> list[Agent]:
+    """The team: each agent with its strategy, belief and own generators from the run seed."""
+    sc = scenario
+    neighbours = tuple(graph.neighbours(v) for v in graph.vertices)
+    strategy_cls, belief_cls = STRATEGIES.get(sc.strategy.name), BELIEFS.get(sc.belief.name)
+    agents = []
+    for i, (rng, belief_rng) in enumerate(zip(seeds.agents(n), seeds.beliefs(n), strict=True)):
+        ctx = AgentContext(agent=i, team_size=n, neighbours=neighbours, positions=graph.positions, rng=rng)
+        belief = belief_cls(sc.belief.params, BeliefContext(i, prior, graph.is_symmetric, belief_rng, truth))
+        agents.append(Agent(ctx, strategy_cls(sc.strategy.params, ctx), belief, bus))
+    return agents

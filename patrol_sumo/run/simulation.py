@@ -21,13 +21,9 @@ from typing import Any, Self
 import numpy as np
 from numpy.typing import NDArray
 
-from patrol_sumo.agents import Agent, CommsBus
-from patrol_sumo.beliefs import BELIEFS, BeliefContext
-from patrol_sumo.beliefs.prior import noisy_prior
-from patrol_sumo.dynamics import DynamicsPlan
+from patrol_sumo.agents import CommsBus
 from patrol_sumo.dynamics.profile import with_changes
 from patrol_sumo.errors import SimulationError
-from patrol_sumo.graph.patrol_graph import PatrolGraph
 from patrol_sumo.monitor import IdlenessMonitor
 from patrol_sumo.run.recorder import WeightRecorder
 from patrol_sumo.run.results import (
@@ -39,10 +35,9 @@ from patrol_sumo.run.results import (
     visits_frame,
 )
 from patrol_sumo.run.seeds import RunSeeds, draw_starts
-from patrol_sumo.run.setup import build_layout, build_plan, run_id
+from patrol_sumo.run.setup import build_layout, build_plan, make_agents, run_id, starting_prior, sumo_options
 from patrol_sumo.run.truth import TrueWeights, edge_matrix
 from patrol_sumo.scenario import Scenario
-from patrol_sumo.strategies import STRATEGIES, AgentContext
 from patrol_sumo.world.base import Arrival, World
 from patrol_sumo.world.layout import Layout
 from patrol_sumo.world.sumo_world import SumoOptions, SumoWorld
@@ -142,14 +137,14 @@ class Simulation:
         n = len(self.starts)
         plan = build_plan(sc, layout, self._cache_dir)
         self._base_profile, self._road_fit = plan.profile, plan.road_fit
-        self._options = self._sumo_options(plan, seeds)
+        self._options = sumo_options(sc, plan, seeds, self._backend, self._gui, self._sumo_log)
         world = self._world_factory(layout, sc.vehicle, self._options)
         self._world = world
         try:
             self._layout, self.graph = layout, graph
             step = sc.sumo.step_length
             free_flow = edge_matrix(graph, layout.free_flow_times(sc.vehicle, step))
-            prior, self._noise_clipped = self._prior(free_flow, graph, seeds)
+            prior, self._noise_clipped = starting_prior(sc, free_flow, graph, seeds)
             self._truth = TrueWeights(
                 layout,
                 sc.vehicle,
@@ -167,7 +162,7 @@ class Simulation:
                 rng=seeds.comms(),
                 positions=world.agent_positions,
             )
-            self._agents = self._make_agents(graph, prior, seeds, n)
+            self._agents = make_agents(sc, graph, prior, seeds, n, self._bus, self._truth.at)
             self._recorder = WeightRecorder(sc.output.record_edges, self._truth.at)
             self._monitor = IdlenessMonitor(graph.n)
             self._changes: list[tuple[float, int, float]] = []
@@ -368,57 +363,3 @@ class Simulation:
         if self._closed and not allow_closed:
             raise SimulationError("the Simulation is closed")
         return self._world
-
-    def _sumo_options(self, plan: DynamicsPlan, seeds: RunSeeds) -> SumoOptions:
-        sc = self.scenario
-        extra: list[str] = []
-        if sc.sumo.additional:
-            extra += ["-a", ",".join(str(p) for p in sc.sumo.additional)]
-        route_files = [*sc.sumo.route_files, *plan.route_files]
-        if route_files:
-            extra += ["-r", ",".join(str(p) for p in route_files)]
-        fit, profile = plan.road_fit, plan.profile
-        return SumoOptions(
-            step_length=sc.sumo.step_length,
-            seed=seeds.sumo(),
-            backend="traci" if self._gui else self._backend,
-            gui=self._gui,
-            time_to_teleport=sc.sumo.time_to_teleport,
-            extra_args=(*extra, *sc.sumo.extra_args),
-            log_file=self._sumo_log,
-            speed_headroom=max(
-                1.0,
-                float(fit.factors.max()) if fit is not None else 1.0,
-                float(profile.factors.max()) if profile is not None else 1.0,
-            ),
-        )
-
-    def _prior(
-        self, free_flow: NDArray[np.float64], graph: PatrolGraph, seeds: RunSeeds
-    ) -> tuple[NDArray[np.float64], float | None]:
-        p = self.scenario.prior
-        prior = free_flow if p.kind == "free-flow" else graph.nominal_matrix()
-        clipped = None
-        if p.noise > 0:
-            noisy = noisy_prior(prior, p.noise, seeds.prior(), p.noise_floor, p.noise_redraw)
-            prior, clipped = noisy.weights, noisy.clipped_fraction
-            log.info("noisy prior: sigma %.3g, %.1f%% of edges raised to the floor", p.noise, 100 * clipped)
-        prior.setflags(write=False)
-        return prior, clipped
-
-    def _make_agents(
-        self, graph: PatrolGraph, prior: NDArray[np.float64], seeds: RunSeeds, n: int
-    ) -> list[Agent]:
-        sc = self.scenario
-        neighbours = tuple(graph.neighbours(v) for v in graph.vertices)
-        strategy_cls, belief_cls = STRATEGIES.get(sc.strategy.name), BELIEFS.get(sc.belief.name)
-        agents = []
-        for i, (rng, belief_rng) in enumerate(zip(seeds.agents(n), seeds.beliefs(n), strict=True)):
-            ctx = AgentContext(
-                agent=i, team_size=n, neighbours=neighbours, positions=graph.positions, rng=rng
-            )
-            belief = belief_cls(
-                sc.belief.params, BeliefContext(i, prior, graph.is_symmetric, belief_rng, self._truth.at)
-            )
-            agents.append(Agent(ctx, strategy_cls(sc.strategy.params, ctx), belief, self._bus))
-        return agents

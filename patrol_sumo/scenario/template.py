@@ -6,7 +6,7 @@ import json
 from collections.abc import Mapping
 from typing import Any
 
-from patrol_sumo.params import field_defaults
+from patrol_sumo.catalog import field_defaults
 from patrol_sumo.scenario.model import RunSettings
 from patrol_sumo.scenario.validate import DEFAULT_COMPONENTS
 

@@ -1,0 +1,127 @@
+"""The study report's figures and profile statistics (matplotlib, headless)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from patrol_sumo.atomic import atomic_path
+from patrol_sumo.report import paper_values as paper
+from patrol_sumo.report.tables import METHODS, markdown_table
+
+
+def profile_statistics(df: pd.DataFrame, results: Path, profiles: list[str]) -> list[str]:
+    """E[1/s] and the mean inter-edge correlation of each profile instance the study used."""
+    from patrol_sumo.dynamics import SpeedProfile
+    from patrol_sumo.travel.table import mean_pairwise_correlation
+
+    rows = []
+    for (m, p), g in df[df["dynamics"].isin(profiles)].groupby(["map", "dynamics"]):
+        row = g.iloc[0]
+        f = results / "runs" / str(row["scenario"]) / str(row["run_id"]) / "profile.parquet"
+        if not f.exists():
+            continue
+        prof = SpeedProfile.load(f)
+        corr = mean_pairwise_correlation(1.0 / prof.factors)  # travel time ∝ 1 / factor
+        rows.append([str(m), str(p), f"{prof.inverse_mean():.3f}", f"{corr:.3f}", prof.digest()])
+    if not rows:
+        return []
+    note = (
+        f" The paper's real-world profile: {paper.REAL_CORRELATION}."
+        if set(profiles) & set(paper.CITY_PROFILES)
+        else ""
+    )
+    return [
+        "## Profiles used",
+        "",
+        "Mean slow-down E[1/s] over edges and time, and the mean Pearson correlation between the edges' "
+        f"travel-time series.{note}",
+        "",
+        markdown_table(["map", "profile", "E[1/s]", "mean inter-edge correlation", "digest"], rows),
+        "",
+    ]
+
+
+def figures(dyn: pd.DataFrame, df: pd.DataFrame, results: Path, out: Path, profiles: list[str]) -> list[str]:
+    """Write the report's figures under ``out/figures/``; return the Markdown that shows them."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    md = ["## Figures", ""]
+    # relative idleness per method, one panel per profile
+    fig, axes = plt.subplots(
+        1, len(profiles), figsize=(4 * len(profiles), 3.8), dpi=110, squeeze=False, sharey=True
+    )
+    for ax, p in zip(axes[0], profiles, strict=True):
+        data = [dyn[(dyn["dynamics"] == p) & (dyn["belief"] == m)]["ratio"].to_numpy() for m in METHODS]
+        ax.boxplot(data, showfliers=False)
+        ax.set_xticks(range(1, len(METHODS) + 1), METHODS)
+        ax.axhline(1.0, color="0.5", linewidth=0.8, linestyle="--")
+        ax.set_title(p, fontsize=9)
+        ax.grid(alpha=0.3, axis="y")
+    axes[0, 0].set_ylabel("mean idleness / lazy (matched runs)")
+    fig.tight_layout()
+    with atomic_path(out / "figures" / "relative_idleness.png") as tmp:
+        fig.savefig(tmp, format="png")
+    plt.close(fig)
+    md += ["![relative idleness per method](figures/relative_idleness.png)", ""]
+
+    # idleness over time for one matched scenario, every method
+    # a representative matched scenario: SEBS with 4 agents where there is one
+    pick = dyn.assign(_s=(dyn["strategy"] != "sebs").astype(int), _n=(dyn["agents"] - 4).abs()).sort_values(
+        ["_s", "_n", "map", "starts"]
+    )
+    if not pick.empty:
+        first = pick.iloc[0]
+        same = df[
+            (df["map"] == first["map"])
+            & (df["strategy"] == first["strategy"])
+            & (df["agents"] == first["agents"])
+            & (df["starts"] == first["starts"])
+            & (df["dynamics"] == (profiles[0] if profiles else first["dynamics"]))
+            & (df["prior_noise"] == 0)
+        ]
+        fig, ax = plt.subplots(figsize=(9, 4), dpi=110)
+        for row in same.sort_values("belief").itertuples():
+            f = results / "runs" / str(row.scenario) / str(row.run_id) / "idleness.parquet"
+            if f.exists():
+                s = pd.read_parquet(f).groupby("time")["idleness"].mean()
+                ax.plot(s.index, s.to_numpy(), linewidth=1.0, label=str(row.belief))
+        ax.set_xlabel("simulation time (s)")
+        ax.set_ylabel("mean idleness over vertices (s)")
+        ax.set_title(
+            f"{first['map']}, {first['strategy']}, n = {first['agents']}, starts {first['starts']}, "
+            f"{profiles[0] if profiles else ''}",
+            fontsize=9,
+        )
+        ax.grid(alpha=0.3)
+        ax.legend()
+        fig.tight_layout()
+        with atomic_path(out / "figures" / "idleness_over_time.png") as tmp:
+            fig.savefig(tmp, format="png")
+        plt.close(fig)
+        md += ["![idleness over time](figures/idleness_over_time.png)", ""]
+
+    # example profiles: the instance each profile used on the first map
+    from patrol_sumo.dynamics import SpeedProfile
+    from patrol_sumo.report.plots import plot_profile
+
+    for p in profiles:
+        rows = df[(df["dynamics"] == p)].sort_values(["map", "run_id"])
+        if rows.empty:
+            continue
+        row = rows.iloc[0]
+        f = results / "runs" / str(row["scenario"]) / str(row["run_id"]) / "profile.parquet"
+        if not f.exists():
+            continue
+        prof = SpeedProfile.load(f)
+        edges = [prof.edges[i] for i in np.linspace(0, len(prof.edges) - 1, 3).round().astype(int)]
+        name = f"profile_{p}.png"
+        with atomic_path(out / "figures" / name) as tmp:
+            plot_profile(prof, edges, tmp, title=f"{row['map']}: {p}")
+        md += [f"![{p} profile](figures/{name})", ""]
+    return md
