@@ -11,6 +11,7 @@ files are problems, each naming its key; nothing is silently ignored.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import types
 import typing
@@ -298,8 +299,7 @@ def build_params(
     if not isinstance(raw, dict):
         what = "a table of parameters" if key.endswith("params") else "a table"
         return None, [Problem(file, key, f"expected {what}")]
-    hints = typing.get_type_hints(cls, include_extras=True)
-    fields = {f.name: f for f in dataclasses.fields(cls)}  # type: ignore[arg-type]
+    hints, fields = _schema(cls)  # type: ignore[arg-type]
     reverse = {name: alias for alias, name in rules.aliases.items()}
     table_keys = {reverse.get(f, f): f for f in fields}  # table key -> field
     problems: list[Problem] = []
@@ -338,6 +338,12 @@ def build_params(
         return cls(**values), problems
     except (TypeError, ValueError) as exc:
         return None, problems or [Problem(file, key, str(exc))]
+
+
+@functools.cache
+def _schema(cls: type[Any]) -> tuple[dict[str, Any], dict[str, dataclasses.Field[Any]]]:
+    """A dataclass's resolved type hints and fields (resolving hints is slow; sweeps read thousands)."""
+    return typing.get_type_hints(cls, include_extras=True), {f.name: f for f in dataclasses.fields(cls)}
 
 
 def _tuples(value: Any) -> Any:

@@ -115,3 +115,14 @@ def test_a_plugin_that_does_not_import_is_one_line() -> None:
     proc = cli("validate", str(GRID), "--plugin", "no_such_module_here")
     assert proc.returncode == 2 and proc.stderr.count("\n") == 1
     assert "--plugin: no_such_module_here: cannot import: ModuleNotFoundError" in proc.stderr
+
+
+def test_the_readme_python_example_runs(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    text = (REPO / "README.md").read_text(encoding="utf-8")
+    section = text.split("## From Python", 1)[1]
+    code = section.split("```python", 1)[1].split("```", 1)[0]
+    monkeypatch.chdir(tmp_path)
+    namespace: dict[str, object] = {}
+    exec(compile(code, "README.md", "exec"), namespace)  # noqa: S102 - our own documentation
+    result = namespace["result"]
+    assert result.summary["strategy"] == "sebs" and result.summary["trips"] > 100  # type: ignore[attr-defined]

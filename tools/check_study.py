@@ -39,13 +39,10 @@ def _row_of(table: pd.DataFrame, part: str, scenario: str, factors: dict[str, An
     return found.iloc[0] if len(found) == 1 else None
 
 
-def _run(args: tuple[Path, int]) -> dict[str, Any]:
-    """Re-run the ``index``-th prepared run of the sweep in ``folder`` (in a worker process)."""
-    from patrol_sumo.sweep.spec import load_sweep
-    from patrol_sumo.sweep.work import execute, prepare
+def _run(run: Any) -> dict[str, Any]:
+    """Re-run one prepared run (in a worker process) and return its summary."""
+    from patrol_sumo.sweep.work import execute
 
-    folder, index = args
-    run = prepare(load_sweep(folder))[index]
     return dict(execute(run).summary)
 
 
@@ -89,7 +86,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {args.runs_csv}: {len(unmatched)} runs have no single matching row", file=sys.stderr)
         return 2
     with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-        summaries = list(pool.map(_run, [(args.sweep, i) for i in indices]))
+        summaries = list(pool.map(_run, [runs[i] for i in indices]))
     bad = 0
     for i, summary in zip(indices, summaries, strict=True):
         r, row = runs[i], rows[i]
