@@ -99,3 +99,15 @@ def test_the_loop_matches_for_two_agents_whatever_the_step_size(tmp_path: Path) 
         stepped = sim.result()
     assert np.array_equal(whole.visits.to_numpy(), stepped.visits.to_numpy())
     assert whole.summary == stepped.summary
+
+
+def test_parameters_of_another_strategy_are_refused_before_the_run(tmp_path: Path) -> None:
+    from patrol_sumo import InputError
+    from patrol_sumo.scenario import Component
+
+    sc = ring(tmp_path)
+    sebs = Scenario.from_dict({"graph": {"source": "ring"}, "strategy": {"name": "sebs"}}, tmp_path)
+    mixed = sc.replace(strategy=Component("sebs", sc.strategy.params))  # cr's parameters, sebs' name
+    with pytest.raises(InputError, match="strategy.params: expected SebsParams of strategy 'sebs', got"):
+        fake_sim(mixed).open()
+    assert type(sebs.strategy.params).__name__ == "SebsParams"

@@ -21,6 +21,7 @@ from patrol_sumo.beliefs.prior import noisy_prior
 from patrol_sumo.catalog import default_catalog
 from patrol_sumo.comms import CommsBus
 from patrol_sumo.dynamics import BuildContext, DynamicsPlan
+from patrol_sumo.errors import InputError, Problem
 from patrol_sumo.graph.patrol_graph import PatrolGraph
 from patrol_sumo.graph.sources import load_graph
 from patrol_sumo.graph.sumo_net import RoadStyle, build_sumo_net
@@ -155,6 +156,11 @@ def make_agents(
     sc = scenario
     neighbours = tuple(graph.neighbours(v) for v in graph.vertices)
     strategy_cls, belief_cls = STRATEGIES.get(sc.strategy.name), BELIEFS.get(sc.belief.name)
+    for kind, part, cls in (("strategy", sc.strategy, strategy_cls), ("belief", sc.belief, belief_cls)):
+        if not isinstance(part.params, cls.Params):
+            where = str(sc.folder / "scenario.toml")
+            expected = f"{cls.Params.__name__} of {kind} {part.name!r}, got {type(part.params).__name__}"
+            raise InputError([Problem(where, f"{kind}.params", f"expected {expected}")])
     agents = []
     for i, (rng, belief_rng) in enumerate(zip(seeds.agents(n), seeds.beliefs(n), strict=True)):
         ctx = AgentContext(agent=i, team_size=n, neighbours=neighbours, positions=graph.positions, rng=rng)
