@@ -102,6 +102,7 @@ OUTPUT = _Output()
 
 #: Number domains used throughout.
 POSITIVE = Range(gt=0)
+FINITE = Range()
 NON_NEGATIVE = Range(ge=0)
 FRACTION = Range(ge=0, le=1)
 
@@ -337,7 +338,11 @@ def build_params(
     try:
         return cls(**values), problems
     except (TypeError, ValueError) as exc:
-        return None, problems or [Problem(file, key, str(exc))]
+        # a check across fields may name the field first: "field: what is wrong"
+        text = str(exc)
+        head, sep, rest = text.partition(": ")
+        where = f"{key}.{head}" if sep and head in fields else key
+        return None, problems or [Problem(file, where, rest if where != key else text)]
 
 
 @functools.cache

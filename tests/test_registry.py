@@ -46,6 +46,6 @@ def test_builtin_catalogue_lists_parameters(capsys: pytest.CaptureFixture[str]) 
     assert main(["strategies"]) == 0
     out = capsys.readouterr().out
     assert "cr " in out and "random " in out
-    assert "start_offset (a number, default 0.1)" in out
+    assert "start_offset (a number >= 0, default 0.1)" in out  # the domain is shown
     assert main(["beliefs"]) == 0
     assert "lazy" in capsys.readouterr().out

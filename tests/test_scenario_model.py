@@ -63,7 +63,7 @@ def test_a_bad_dict_lists_every_problem_with_its_key() -> None:
 
 def test_a_scenario_cannot_be_made_inconsistent_in_code(tmp_path: Path) -> None:
     sc = Scenario.from_dict({"graph": {"source": "grid"}, "team": {"size": 2}}, tmp_path)
-    with pytest.raises(ValueError, match="team.starts has 2 entries but team.size is 3"):
+    with pytest.raises(ValueError, match="starts: has 2 entries but team.size is 3"):
         TeamSettings(size=3, starts=(0, 1))
     with pytest.raises(InputError, match="strategy.params: expected the parameter dataclass"):
         dataclasses.replace(sc, strategy=dataclasses.replace(sc.strategy, params={"start_offset": 1.0}))

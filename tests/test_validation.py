@@ -69,7 +69,7 @@ def test_unknown_strategy_and_bad_params_are_reported(tmp_path: Path) -> None:
     with pytest.raises(InputError) as err:
         load_scenario(folder, catalog())
     text = str(err.value)
-    assert "strategy.params.start_offset: expected a number, got 'soon'" in text
+    assert "strategy.params.start_offset: expected a number >= 0, got 'soon'" in text
     assert "strategy.params.speed: unknown parameter (known: start_offset)" in text
     assert "belief.name: unknown belief 'psychic'" in text
 

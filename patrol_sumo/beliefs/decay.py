@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
 
 from patrol_sumo.beliefs.base import BELIEFS, BeliefContext, MatrixBelief
+from patrol_sumo.params import Range
 
 
 @dataclass(frozen=True)
@@ -25,8 +26,8 @@ class DecayParams:
     """
 
     mode: Literal["code", "paper"] = "code"
-    factor: float = 0.975
-    phi: float = 0.0025
+    factor: Annotated[float, Range(gt=0, le=1)] = 0.975
+    phi: Annotated[float, Range(ge=0, lt=1)] = 0.0025
 
 
 def relax(w: NDArray[np.float64], mask: NDArray[np.bool_], retain: float) -> NDArray[np.float64]:

@@ -80,6 +80,9 @@ class DynamicsSource:
                 object.__setattr__(self, f.name, Path(value))
             elif f.type in ("tuple[Path, ...]",) and any(isinstance(v, str) for v in value):
                 object.__setattr__(self, f.name, tuple(Path(v) for v in value))
+        later = getattr(super(), "__post_init__", None)  # a parameter mixin's own checks
+        if later is not None:
+            later()
 
     def build(self, ctx: BuildContext) -> DynamicsPlan:
         """The dynamics of one run."""

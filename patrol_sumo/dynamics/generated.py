@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, ClassVar
+from typing import Annotated, Any, ClassVar
 
 import numpy as np
 
@@ -12,6 +12,7 @@ from patrol_sumo.dynamics import synthetic
 from patrol_sumo.dynamics.base import DYNAMICS, BuildContext, DynamicsPlan, DynamicsSource, undirected_edges
 from patrol_sumo.dynamics.profile import SpeedProfile
 from patrol_sumo.errors import InputError, Problem
+from patrol_sumo.params import NON_NEGATIVE, POSITIVE, Described
 
 
 @DYNAMICS.register("none")
@@ -27,8 +28,8 @@ class NoDynamics(DynamicsSource):
 
 @dataclass(frozen=True)
 class _Synthetic(DynamicsSource):
-    seed: int | None = None
-    resolution: float = 1.0
+    seed: Annotated[int, NON_NEGATIVE] | None = None
+    resolution: Annotated[float, POSITIVE] = 1.0
 
     generator: ClassVar[Any]
     kind: ClassVar[str]
@@ -132,10 +133,10 @@ class ClosuresSource(DynamicsSource):
     """
 
     summary: ClassVar[str] = "chosen edges at a fixed factor for a time window (road works, closures)"
-    edges: tuple[tuple[int, ...], ...] = ()
-    factor: float = 0.1
-    start: float = 0.0
-    end: float | None = None
+    edges: Annotated[tuple[tuple[int, int], ...], Described("a list of [u, v] patrol edges")] = ()
+    factor: Annotated[float, POSITIVE] = 0.1
+    start: Annotated[float, NON_NEGATIVE] = 0.0
+    end: Annotated[float, POSITIVE] | None = None
     both_directions: bool = True
 
     def build(self, ctx: BuildContext) -> DynamicsPlan:  # noqa: D102

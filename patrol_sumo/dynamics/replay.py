@@ -5,7 +5,7 @@ from __future__ import annotations
 import csv
 from dataclasses import dataclass
 from pathlib import Path
-from typing import ClassVar, Literal
+from typing import Annotated, ClassVar, Literal
 
 import numpy as np
 import pandas as pd
@@ -13,6 +13,7 @@ import pandas as pd
 from patrol_sumo.dynamics.base import DYNAMICS, BuildContext, DynamicsPlan, DynamicsSource
 from patrol_sumo.dynamics.profile import Interpolation, SpeedProfile, from_long_frame
 from patrol_sumo.errors import InputError, Problem
+from patrol_sumo.params import NON_NEGATIVE, POSITIVE
 
 
 @DYNAMICS.register("replay")
@@ -36,8 +37,8 @@ class ReplaySource(DynamicsSource):
     file: Path
     interpolation: Interpolation = "hold"
     reference: Literal["min", "nominal"] = "min"
-    time_offset: float = 0.0
-    update_interval: float = 10.0
+    time_offset: Annotated[float, NON_NEGATIVE] = 0.0
+    update_interval: Annotated[float, POSITIVE] = 10.0
 
     def read(self) -> pd.DataFrame:
         """The table, checked.

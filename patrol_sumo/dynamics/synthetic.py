@@ -7,9 +7,12 @@ independent and an edge's series does not depend on how many other edges there a
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Annotated
 
 import numpy as np
 from numpy.typing import NDArray
+
+from patrol_sumo.params import FRACTION, NON_NEGATIVE, POSITIVE, Range
 
 
 @dataclass(frozen=True)
@@ -24,11 +27,16 @@ class BlockagesParams:
         initial_blocked: Probability that an edge starts blocked (with a fresh duration).
     """
 
-    blocked_factor: float = 0.1
-    blocked_min: float = 200.0
-    blocked_max: float = 600.0
-    open_mean: float = 1600.0
-    initial_blocked: float = 0.2
+    blocked_factor: Annotated[float, Range(gt=0, le=1)] = 0.1
+    blocked_min: Annotated[float, POSITIVE] = 200.0
+    blocked_max: Annotated[float, POSITIVE] = 600.0
+    open_mean: Annotated[float, POSITIVE] = 1600.0
+    initial_blocked: Annotated[float, FRACTION] = 0.2
+
+    def __post_init__(self) -> None:
+        if self.blocked_max < self.blocked_min:
+            low, high = self.blocked_min, self.blocked_max
+            raise ValueError(f"blocked_max: {high:g} is below blocked_min ({low:g}): expected at least it")
 
 
 def blockages(steps: int, dt: float, rng: np.random.Generator, p: BlockagesParams) -> NDArray[np.float64]:
@@ -56,10 +64,10 @@ class FastWalkParams:
         floor: Lowest factor.
     """
 
-    noise_scale: float = 0.25
-    walk_scale: float = 0.05
-    blockage_chance: float = 0.0
-    floor: float = 0.1
+    noise_scale: Annotated[float, NON_NEGATIVE] = 0.25
+    walk_scale: Annotated[float, NON_NEGATIVE] = 0.05
+    blockage_chance: Annotated[float, FRACTION] = 0.0
+    floor: Annotated[float, Range(gt=0, le=1)] = 0.1
 
 
 def fast_walk(steps: int, dt: float, rng: np.random.Generator, p: FastWalkParams) -> NDArray[np.float64]:
@@ -87,10 +95,10 @@ class SmoothWalkParams:
         floor: Lowest factor (no upper clip).
     """
 
-    momentum: float = 0.99
-    accel_scale: float = 1e-4
-    window: float = 60.0
-    floor: float = 0.1
+    momentum: Annotated[float, Range(ge=0, lt=1)] = 0.99
+    accel_scale: Annotated[float, NON_NEGATIVE] = 1e-4
+    window: Annotated[float, POSITIVE] = 60.0
+    floor: Annotated[float, POSITIVE] = 0.1
 
 
 def smooth_walk(steps: int, dt: float, rng: np.random.Generator, p: SmoothWalkParams) -> NDArray[np.float64]:

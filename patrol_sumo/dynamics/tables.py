@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, ClassVar, Literal
+from typing import Annotated, Any, ClassVar, Literal
 
 import numpy as np
 
@@ -17,6 +17,7 @@ from patrol_sumo.dynamics.profile import Interpolation, SpeedProfile
 from patrol_sumo.errors import InputError, Problem
 from patrol_sumo.graph.patrol_graph import PatrolGraph
 from patrol_sumo.kinematics import ramp_time
+from patrol_sumo.params import NON_NEGATIVE
 
 
 def table_profile(table: Any, ctx: BuildContext, interpolation: Interpolation, file: str) -> SpeedProfile:
@@ -89,7 +90,7 @@ class SyntheticCitySource(DynamicsSource):
     summary: ClassVar[str] = (
         "SYNTHETIC 24-h city travel times with AM/PM peaks (calibrated to Bristol figures)"
     )
-    seed: int = 1
+    seed: Annotated[int, NON_NEGATIVE] = 1
     interpolation: Interpolation = "hold"
     fit: Literal["auto", "patrol-edges", "roads"] = "auto"
 

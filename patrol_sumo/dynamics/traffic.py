@@ -16,7 +16,7 @@ from typing import Annotated, ClassVar
 from patrol_sumo.dynamics.base import DYNAMICS, BuildContext, DynamicsPlan, DynamicsSource
 from patrol_sumo.errors import SimulationError
 from patrol_sumo.graph.sumo_net import default_cache_dir
-from patrol_sumo.params import POSITIVE
+from patrol_sumo.params import NON_NEGATIVE, POSITIVE
 from patrol_sumo.sumo_env import sumo_home, sumo_version
 
 log = logging.getLogger("patrol_sumo.dynamics.traffic")
@@ -117,14 +117,14 @@ class TrafficSource(DynamicsSource):
 
     summary: ClassVar[str] = "background vehicles from SUMO demand: congestion emerges in SUMO"
     period: Annotated[float, POSITIVE] = 2.0
-    begin: float = 0.0
-    end: float | None = None
-    fringe_factor: float = 1.0
-    min_distance: float = 0.0
+    begin: Annotated[float, NON_NEGATIVE] = 0.0
+    end: Annotated[float, POSITIVE] | None = None
+    fringe_factor: Annotated[float, POSITIVE] = 1.0
+    min_distance: Annotated[float, NON_NEGATIVE] = 0.0
     vclass: str = "passenger"
-    seed: int | None = None
+    seed: Annotated[int, NON_NEGATIVE] | None = None
     route_files: tuple[Path, ...] = ()
-    truth_window: float = 60.0
+    truth_window: Annotated[float, NON_NEGATIVE] = 60.0
 
     def build(self, ctx: BuildContext) -> DynamicsPlan:  # noqa: D102
         if self.route_files:

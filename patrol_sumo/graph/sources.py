@@ -54,6 +54,10 @@ class GridSource:
     spacing: Annotated[float, POSITIVE] = PATROLLING_SIM_GRID_SPACING
     origin: Annotated[tuple[float, float], Described("[x, y] in metres")] = PATROLLING_SIM_GRID_ORIGIN
 
+    def __post_init__(self) -> None:
+        if self.rows * self.cols < 2:
+            raise ValueError(f"a {self.rows}x{self.cols} grid has one vertex: patrol needs at least 2")
+
     def load(self, speed: float) -> LoadedGraph:
         """Generate the graph with nominal times at ``speed``."""
         return LoadedGraph(grid_graph(self.rows, self.cols, self.spacing, self.origin, speed=speed))

@@ -99,9 +99,12 @@ class TeamSettings:
     def __post_init__(self) -> None:
         if self.starts is not None and len(self.starts) != self.size:
             raise ValueError(
-                f"team.starts has {len(self.starts)} entries but team.size is {self.size}: "
+                f"starts: has {len(self.starts)} entries but team.size is {self.size}: "
                 "expected one start per agent"
             )
+        if self.starts is not None and len(set(self.starts)) != len(self.starts):
+            twice = sorted({v for v in self.starts if self.starts.count(v) > 1})
+            raise ValueError(f"starts: has vertex {twice[0]} more than once: expected distinct starts")
 
 
 @dataclass(frozen=True)

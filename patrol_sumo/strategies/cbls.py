@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Annotated
 
 import numpy as np
 from numpy.typing import NDArray
 
 from patrol_sumo.comms import Message
+from patrol_sumo.params import NON_NEGATIVE
 from patrol_sumo.strategies.base import (
     STRATEGIES,
     AgentContext,
@@ -32,8 +34,8 @@ class CblsParams:
         neighbour_weight: Weight of the best free neighbour-of-candidate in a candidate's prior.
     """
 
-    start_offset: float = 0.1
-    neighbour_weight: float = 0.25
+    start_offset: Annotated[float, NON_NEGATIVE] = 0.1
+    neighbour_weight: Annotated[float, NON_NEGATIVE] = 0.25
 
 
 def normalised_entropy(p: NDArray[np.float64]) -> float:

@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Annotated
 
 import numpy as np
 
+from patrol_sumo.params import NON_NEGATIVE
 from patrol_sumo.strategies.base import STRATEGIES, Decision, DecisionView, IdlenessEstimate, Strategy
 
 
@@ -18,7 +20,7 @@ class ConscientiousReactiveParams:
             agent does not return to it first (patrolling_sim uses 0.1 s).
     """
 
-    start_offset: float = 0.1
+    start_offset: Annotated[float, NON_NEGATIVE] = 0.1
 
 
 @STRATEGIES.register("cr")

@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Annotated
 
 import numpy as np
 from numpy.typing import NDArray
 
 from patrol_sumo.comms import Message
+from patrol_sumo.params import FINITE, NON_NEGATIVE
 from patrol_sumo.strategies.base import (
     STRATEGIES,
     AgentContext,
@@ -31,10 +33,10 @@ class DtaGreedyParams:
         initial_idleness: Idleness every vertex but the start is believed to have at time 0 (s).
     """
 
-    theta_idleness: float = 1.0
-    theta_cost: float = -0.75
-    theta_origin: float = -5.0
-    initial_idleness: float = 100.0
+    theta_idleness: Annotated[float, FINITE] = 1.0
+    theta_cost: Annotated[float, FINITE] = -0.75
+    theta_origin: Annotated[float, FINITE] = -5.0
+    initial_idleness: Annotated[float, NON_NEGATIVE] = 100.0
 
 
 def dta_utility(

@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Literal
+from typing import Annotated, Literal
 
 import numpy as np
 
 from patrol_sumo.comms import Message
+from patrol_sumo.params import POSITIVE, Range
 from patrol_sumo.strategies.base import (
     STRATEGIES,
     AgentContext,
@@ -34,8 +35,8 @@ class SebsParams:
             visit counts from its receipt).
     """
 
-    g1: float = 0.1
-    g2: float = 100.0
+    g1: Annotated[float, Range(gt=0, lt=1)] = 0.1
+    g2: Annotated[float, POSITIVE] = 100.0
     variant: Variant = "magesim"
 
 
@@ -126,9 +127,9 @@ class GbsParams:
         cost_unit: Metres per edge-cost unit of the G2 table (0.075: the grid map's resolution).
     """
 
-    g1: float = 0.1
-    g2: float | None = None
-    cost_unit: float = 0.075
+    g1: Annotated[float, Range(gt=0, lt=1)] = 0.1
+    g2: Annotated[float, POSITIVE] | None = None
+    cost_unit: Annotated[float, POSITIVE] = 0.075
 
 
 @STRATEGIES.register("gbs")
