@@ -25,6 +25,17 @@ class _Version(argparse.Action):
         parser.exit(message=f"patrol-sumo {patrol_sumo.__version__}\n")
 
 
+def _add_plugin_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--plugin",
+        action="append",
+        default=[],
+        metavar="MODULE",
+        help="import a plug-in first (a module name or a .py file) so its strategies, beliefs or"
+        " dynamics sources can be named; repeatable",
+    )
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="patrol-sumo", description=__doc__)
     p.add_argument("--version", action=_Version, nargs=0, help="show the version and exit")
@@ -57,26 +68,12 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--gui", action="store_true", help="watch it in sumo-gui (uses traci)")
     r.add_argument("--plot", action="store_true", help="also write idleness.png")
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
-    r.add_argument(
-        "--plugin",
-        action="append",
-        default=[],
-        metavar="MODULE",
-        help="import a plug-in first (a module name or a .py file) so its strategies, beliefs or"
-        " dynamics sources can be named; repeatable",
-    )
+    _add_plugin_option(r)
 
     v = sub.add_parser("validate", help="check a scenario folder and list every problem")
     v.add_argument("scenario", type=Path)
     v.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="as for run")
-    v.add_argument(
-        "--plugin",
-        action="append",
-        default=[],
-        metavar="MODULE",
-        help="import a plug-in first (a module name or a .py file) so its strategies, beliefs or"
-        " dynamics sources can be named; repeatable",
-    )
+    _add_plugin_option(v)
 
     sub.add_parser("doctor", help="show SUMO's version and binaries and check that libsumo loads")
 
