@@ -231,3 +231,43 @@ def test_ray_executor_gives_the_local_rows(tmp_path: Path) -> None:
     ray = run_sweep(spec, RayExecutor(2), output=tmp_path / "ray-results")
     assert ray.finished == local.finished == 4
     pd.testing.assert_frame_equal(summaries(local.folder), summaries(ray.folder))
+
+
+def test_an_edited_input_file_reruns_exactly_the_runs_that_read_it(tmp_path: Path) -> None:
+    from patrol_sumo.graph import grid_graph
+
+    folder = make_sweep(
+        tmp_path / "s",
+        """
+        [sweep]
+        name = "edited"
+        scenarios = ["grid"]
+        [factors]
+        "strategy.name" = ["cr", "sebs"]
+        dynamics = [{ source = "none" }, { source = "replay", file = "times.csv" }]
+        [fixed]
+        "scenario.duration" = 300.0
+        """,
+    )
+    edges = grid_graph().edges
+
+    def write_table(slow: float) -> None:
+        rows = [
+            f"{u},{v},{t},{7.0 * (slow if (u, v) == (6, 7) and t else 1.0)}"
+            for u, v in edges
+            for t in (0, 100)
+        ]
+        (folder / "grid" / "times.csv").write_text("from,to,time,travel_time\n" + "\n".join(rows) + "\n")
+
+    write_table(1.0)
+    spec = load_sweep(folder)
+    first = run_sweep(spec, LocalExecutor(1), output=tmp_path / "r")
+    assert first.finished == 4
+    before = pd.read_parquet(first.folder / "runs.parquet").set_index("run_id")
+    write_table(20.0)  # same path, new contents
+    again = run_sweep(load_sweep(folder), LocalExecutor(1), output=tmp_path / "r")
+    assert again.skipped == 2 and again.finished == 2  # the two replay runs, not the two without dynamics
+    after = pd.read_parquet(again.folder / "runs.parquet").set_index("run_id")
+    replay_ids = set(after.index[after["dynamics"] == "replay"])
+    assert set(after.index[after["dynamics"] == "none"]) <= set(before.index)
+    assert not replay_ids & set(before.index)

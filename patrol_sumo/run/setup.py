@@ -6,11 +6,14 @@
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import logging
+import os
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -43,16 +46,40 @@ def catalog() -> Catalog:
 
 
 def run_id(scenario: Scenario) -> str:
-    """A stable id: the main factors plus a hash of the resolved configuration.
+    """A stable id: the main factors plus a hash of the resolved configuration and its inputs' contents.
 
-    Paths inside the scenario folder enter the hash relative to it, so the same scenario gives the
-    same id wherever the folder is checked out.
+    Every input file (graph, POIs, networks, tables, profiles, route and additional files) enters
+    the hash by the digest of its contents, not its path: an edited input gives a new id (so a
+    resumed sweep re-runs it), and the same scenario gives the same id wherever it is checked out.
     """
     config = {k: v for k, v in scenario.to_dict().items() if k != "folder"}
-    text = json.dumps(config, sort_keys=True, default=str).replace(str(scenario.folder) + "/", "")
+    config["output"] = {k: v for k, v in config["output"].items() if k != "dir"}  # where, not what
+    text = json.dumps(_with_digests(config), sort_keys=True, default=str)
     digest = hashlib.sha256(text.encode()).hexdigest()[:8]
     factors = f"{scenario.strategy.name}-{scenario.belief.name}-n{scenario.team.size}-seed{scenario.seed}"
     return f"{factors}-{digest}"
+
+
+@functools.lru_cache(maxsize=256)
+def file_digest(path: str, mtime_ns: int, size: int) -> str:
+    """SHA-256 of a file's bytes (cached on path, modification time and size)."""
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()[:16]
+
+
+def _with_digests(value: Any) -> Any:
+    """``value`` with every string that names an existing absolute file replaced by its content digest."""
+    if isinstance(value, dict):
+        return {k: _with_digests(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_with_digests(v) for v in value]
+    if isinstance(value, str) and value.startswith("/") and os.path.isfile(value):
+        st = os.stat(value)
+        return "sha256:" + file_digest(value, st.st_mtime_ns, st.st_size)
+    return value
 
 
 def build_layout(scenario: Scenario, cache_dir: Path | None = None) -> Layout:
