@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass
+from pathlib import Path
 
 
 class PatrolSumoError(Exception):
@@ -39,3 +40,31 @@ class InputError(PatrolSumoError):
 
 class SimulationError(PatrolSumoError):
     """SUMO failed or behaved in a way the run cannot recover from."""
+
+
+def read_text(path: Path, label: str | None = None) -> str:
+    """A UTF-8 text file's contents, or an :class:`InputError` naming it (unreadable, or not text).
+
+    Args:
+        path: The file.
+        label: How the file is named in the message (default: the path).
+    """
+    name = label or str(path)
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise InputError([Problem(name, "", f"cannot read: {exc.strerror or exc}")]) from None
+    if b"\0" in data[:8192]:
+        raise InputError([Problem(name, "", "a binary file: expected UTF-8 text")])
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise InputError(
+            [
+                Problem(
+                    name,
+                    "",
+                    f"not UTF-8 text (byte {data[exc.start]:#04x} at offset {exc.start}): expected UTF-8",
+                )
+            ]
+        ) from None

@@ -119,7 +119,9 @@ def test_bad_replay_tables_name_the_file_and_column(tmp_path: Path) -> None:
     with pytest.raises(InputError, match="a.csv: time: missing column"):
         ReplaySource(file=str(bad_col)).build(BuildContext(g, 100.0, 0))
     bad_value = write_table(tmp_path / "b.csv", ["0,1,0,5", "0,1,600,fast"])
-    with pytest.raises(InputError, match="b.csv: travel_time: row 3: expected a number, got 'fast'"):
+    with pytest.raises(
+        InputError, match="b.csv: travel_time: row 3: expected a positive travel time in seconds, got .fast."
+    ):
         ReplaySource(file=str(bad_value)).build(BuildContext(g, 100.0, 0))
     bad_edge = write_table(tmp_path / "c.csv", ["0,1,0,5", "7,8,0,5"])
     with pytest.raises(InputError, match=r"c.csv: from,to: not patrol edges of the graph: \[\(7, 8\)\]"):

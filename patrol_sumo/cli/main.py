@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import errno
 import logging
 import os
 import sys
@@ -11,9 +12,24 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from patrol_sumo.errors import InputError, PatrolSumoError, Problem
+from patrol_sumo.errors import InputError, PatrolSumoError, Problem, SimulationError
 
 EXIT_INPUT = 2
+EXIT_FAULT = 1
+
+
+def _os_error(exc: OSError) -> str:
+    """``PATH: what failed`` for a file-system error."""
+    what = {
+        errno.EACCES: "permission denied (read-only?)",
+        errno.EROFS: "read-only file system",
+        errno.ENOSPC: "no space left on the device",
+        errno.ENOTDIR: "a path component is a file, not a folder",
+        errno.EISDIR: "is a folder, expected a file",
+        errno.EEXIST: "already exists",
+    }.get(exc.errno or -1, exc.strerror or str(exc))
+    path = exc.filename if exc.filename is not None else "?"
+    return f"{path}: {what}"
 
 
 class _Version(argparse.Action):
@@ -192,9 +208,15 @@ def main(argv: Sequence[str] | None = None) -> int:
         for problem in exc.problems:
             print(f"error: {problem}", file=sys.stderr)
         return EXIT_INPUT
+    except SimulationError as exc:  # SUMO failed: not the user's input
+        print(f"error: {exc}", file=sys.stderr)
+        return EXIT_FAULT
     except PatrolSumoError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_INPUT
+    except OSError as exc:  # the file system: read-only, full, not a folder, …
+        print(f"error: {_os_error(exc)}", file=sys.stderr)
+        return EXIT_FAULT
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130

@@ -84,6 +84,14 @@ class DynamicsSource:
         if later is not None:
             later()
 
+    def check(self, ctx: BuildContext) -> None:
+        """Open and check every file the source reads against the graph; raise :class:`InputError`.
+
+        Called by validation (``validate``, ``run`` and ``sweep`` before any run) with the patrol
+        graph, the duration and the seed only, so it must not need SUMO. Sources that read no file
+        need nothing here.
+        """
+
     def build(self, ctx: BuildContext) -> DynamicsPlan:
         """The dynamics of one run."""
         raise NotImplementedError

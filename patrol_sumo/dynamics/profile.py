@@ -162,6 +162,12 @@ def from_long_frame(
     Raises:
         InputError: If some edge lacks a time the others have, or values are not positive.
     """
+    if df.empty:
+        raise InputError([Problem(file, "", "no rows: expected a value per edge and time")])
+    if df.duplicated(["from_vertex", "to_vertex", "time"]).any():
+        raise InputError([Problem(file, "time", "an edge has two rows at one time: expected one")])
+    if not np.isfinite(pd.to_numeric(df[value], errors="coerce")).all():
+        raise InputError([Problem(file, value, "expected finite numbers")])
     wide = df.pivot_table(index=["from_vertex", "to_vertex"], columns="time", values=value, aggfunc="first")
     if wide.isna().any().any():
         raise InputError([Problem(file, value, "every edge needs a value at every time of the table")])

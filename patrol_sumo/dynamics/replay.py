@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import io
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, ClassVar, Literal
@@ -12,7 +13,7 @@ import pandas as pd
 
 from patrol_sumo.dynamics.base import DYNAMICS, BuildContext, DynamicsPlan, DynamicsSource
 from patrol_sumo.dynamics.profile import Interpolation, SpeedProfile, from_long_frame
-from patrol_sumo.errors import InputError, Problem
+from patrol_sumo.errors import InputError, Problem, read_text
 from patrol_sumo.params import NON_NEGATIVE, POSITIVE
 
 
@@ -41,37 +42,52 @@ class ReplaySource(DynamicsSource):
     update_interval: Annotated[float, POSITIVE] = 10.0
 
     def read(self) -> pd.DataFrame:
-        """The table, checked.
+        """The table, checked: UTF-8 text, the four columns, finite numbers, positive times.
 
         Raises:
-            InputError: If a column is missing or a value is not a number.
+            InputError: Naming the file, the column and the first bad row.
         """
         name = str(self.file)
-        try:
-            with open(self.file, newline="", encoding="utf-8") as fh:
-                header = next(csv.reader(fh), [])
-            df = pd.read_csv(self.file)
-        except (OSError, ValueError) as exc:
-            raise InputError([Problem(name, "", f"cannot read: {exc}")]) from None
+        text = read_text(self.file)
+        header = next(csv.reader(io.StringIO(text)), [])
         need = ["from", "to", "time", "travel_time"]
         missing = [c for c in need if c not in header]
         if missing:
             raise InputError([Problem(name, missing[0], f"missing column (expected {', '.join(need)})")])
+        try:
+            df = pd.read_csv(io.StringIO(text))
+        except ValueError as exc:
+            raise InputError([Problem(name, "", f"not a CSV table: {exc}")]) from None
+        if df.empty:
+            raise InputError([Problem(name, "", "no rows: expected from,to,time,travel_time for every edge")])
         for col in need:
             values = pd.to_numeric(df[col], errors="coerce")
-            if values.isna().any():
-                row = int(values.isna().to_numpy().nonzero()[0][0]) + 2
+            bad = values.isna() | ~np.isfinite(values.fillna(0.0))
+            if col in ("from", "to"):
+                bad |= values.fillna(0.5) % 1 != 0
+            if col == "travel_time":
+                bad |= values.fillna(1.0) <= 0
+            if bad.any():
+                row = int(bad.to_numpy().nonzero()[0][0])
+                what = {"from": "a vertex id", "to": "a vertex id", "time": "a time in seconds"}.get(
+                    col, "a positive travel time in seconds"
+                )
                 raise InputError(
-                    [
-                        Problem(
-                            str(self.file),
-                            col,
-                            f"row {row}: expected a number, got {df[col].iloc[row - 2]!r}",
-                        )
-                    ]
+                    [Problem(name, col, f"row {row + 2}: expected {what}, got {df[col].iloc[row]!r}")]
                 )
             df[col] = values
+        dup = df.duplicated(["from", "to", "time"])
+        if dup.any():
+            r = df[dup].iloc[0]
+            at = f"{int(r['from'])}->{int(r['to'])} at time {r['time']:g}"
+            raise InputError(
+                [Problem(name, "time", f"{at} appears twice: expected one row per edge and time")]
+            )
         return df
+
+    def check(self, ctx: BuildContext) -> None:
+        """Read and check the table against the graph (before SUMO starts)."""
+        self.build(ctx)
 
     def build(self, ctx: BuildContext) -> DynamicsPlan:  # noqa: D102
         name = str(self.file)
@@ -83,6 +99,12 @@ class ReplaySource(DynamicsSource):
         )
         if unknown:
             raise InputError([Problem(name, "from,to", f"not patrol edges of the graph: {unknown[:5]}")])
+        have = {(int(u), int(v)) for u, v in zip(df["from"], df["to"], strict=True)}
+        absent = [e for e in ctx.graph.edges if e not in have]
+        if absent:
+            u, v = absent[0]
+            msg = f"{len(absent)} patrol edges have no rows, e.g. {u}->{v} (every edge is needed)"
+            raise InputError([Problem(name, "from,to", msg)])
         frame = df.rename(columns={"from": "from_vertex", "to": "to_vertex"})
         times = from_long_frame(frame, "travel_time", name, self.interpolation, "replay")
         if self.reference == "min":
@@ -109,6 +131,10 @@ class ProfileFileSource(DynamicsSource):
 
     summary: ClassVar[str] = "a saved profile.parquet (reuse one instance across runs)"
     file: Path
+
+    def check(self, ctx: BuildContext) -> None:
+        """Read the profile and check its edges against the graph (before SUMO starts)."""
+        self.build(ctx)
 
     def build(self, ctx: BuildContext) -> DynamicsPlan:  # noqa: D102
         profile = SpeedProfile.load(self.file)

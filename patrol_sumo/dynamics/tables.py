@@ -66,6 +66,12 @@ class TravelTimesSource(DynamicsSource):
     interpolation: Interpolation = "hold"
     fit: Literal["auto", "patrol-edges", "roads"] = "auto"
 
+    def check(self, ctx: BuildContext) -> None:
+        """Read the table and check it covers every patrol edge in every slot."""
+        from patrol_sumo.travel.table import TravelTimeTable
+
+        TravelTimeTable.load(self.file, list(ctx.graph.edges))
+
     def build(self, ctx: BuildContext) -> DynamicsPlan:  # noqa: D102
         from patrol_sumo.travel.table import TravelTimeTable
 

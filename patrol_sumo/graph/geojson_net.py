@@ -15,7 +15,7 @@ from collections import Counter
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from patrol_sumo.errors import InputError, Problem
+from patrol_sumo.errors import InputError, Problem, read_text
 from patrol_sumo.graph.sumo_net import netconvert_cached
 
 log = logging.getLogger("patrol_sumo.graph.geojson")
@@ -47,7 +47,7 @@ def geojson_plain_xml(
         InputError: If the file is not GeoJSON linestrings or nothing falls in the box.
     """
     try:
-        doc = json.loads(path.read_text(encoding="utf-8"))
+        doc = json.loads(read_text(path))
         feats = doc["features"]
     except (OSError, ValueError, KeyError) as exc:
         raise InputError([Problem(str(path), "", f"expected GeoJSON features: {exc}")]) from None

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import networkx as nx
 
-from patrol_sumo.errors import InputError, Problem
+from patrol_sumo.errors import InputError, Problem, read_text
 from patrol_sumo.graph.patrol_graph import PatrolGraph
 
 DIRECTIONS = frozenset({"N", "NE", "E", "SE", "S", "SW", "W", "NW"})
@@ -31,10 +31,7 @@ def read_patrolling_sim_graph(path: Path, *, weights: str = "euclidean", speed: 
     if weights not in WEIGHTS:
         raise ValueError(f"weights must be one of {WEIGHTS}")
     name = str(path)
-    try:
-        tokens = path.read_text(encoding="utf-8").split()
-    except OSError as exc:
-        raise InputError([Problem(name, "", f"cannot read: {exc.strerror}")]) from None
+    tokens = read_text(path, name).split()
     pos = 0
 
     def take(what: str, kind: type[int] | type[float] | type[str] = int) -> int | float | str:

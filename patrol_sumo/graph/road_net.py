@@ -10,6 +10,7 @@ is routed over the road network by free-flow time; that time is the edge's nomin
 from __future__ import annotations
 
 import csv
+import io
 import logging
 import warnings
 from dataclasses import dataclass
@@ -17,7 +18,7 @@ from pathlib import Path
 
 import networkx as nx
 
-from patrol_sumo.errors import InputError, Problem
+from patrol_sumo.errors import InputError, Problem, read_text
 from patrol_sumo.graph.patrol_graph import PatrolGraph
 
 log = logging.getLogger("patrol_sumo.graph.road_net")
@@ -62,11 +63,7 @@ def read_poi_csv(path: Path) -> tuple[list[str], list[tuple[float, float]], bool
     Raises:
         InputError: If the file is unreadable or lacks ``x,y`` / ``lat,lon`` columns.
     """
-    try:
-        with path.open(newline="", encoding="utf-8") as fh:
-            rows = list(csv.DictReader(fh))
-    except OSError as exc:
-        raise InputError([Problem(str(path), "", f"cannot read: {exc.strerror}")]) from None
+    rows = list(csv.DictReader(io.StringIO(read_text(path), newline="")))
     if not rows:
         raise InputError([Problem(str(path), "", "no POIs: expected a header and at least two rows")])
     cols = set(rows[0])
@@ -197,11 +194,7 @@ def load_road_network(
 
 def _read_edge_list(path: Path, labels: list[str]) -> set[tuple[int, int]]:
     index = {label: i for i, label in enumerate(labels)} | {str(i): i for i in range(len(labels))}
-    try:
-        with path.open(newline="", encoding="utf-8") as fh:
-            rows = list(csv.DictReader(fh))
-    except OSError as exc:
-        raise InputError([Problem(str(path), "", f"cannot read: {exc.strerror}")]) from None
+    rows = list(csv.DictReader(io.StringIO(read_text(path), newline="")))
     pairs: set[tuple[int, int]] = set()
     problems = []
     for i, row in enumerate(rows, start=2):

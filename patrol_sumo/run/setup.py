@@ -194,3 +194,27 @@ def make_agents(
         belief = belief_cls(sc.belief.params, BeliefContext(i, prior, graph.is_symmetric, belief_rng, truth))
         agents.append(Agent(ctx, strategy_cls(sc.strategy.params, ctx), belief, bus))
     return agents
+
+
+def sumo_start_message(scenario: Scenario, exc: Any) -> str:
+    """``FILE: KEY: SUMO did not start: …``, naming what SUMO rejected where it can be told.
+
+    SUMO's complaint about its command line points at ``sumo.extra_args``; one naming a file, a
+    route or a vehicle points at the route or additional file it came from.
+    """
+    where = str(scenario.folder / "scenario.toml")
+    said = f"{getattr(exc, 'said', '')} {getattr(exc, 'reason', exc)}"
+    lines = [ln.strip() for ln in str(getattr(exc, "said", "")).splitlines() if ln.strip()]
+    detail = " ".join(lines[:2]) or str(getattr(exc, "reason", exc))
+    sumo = scenario.sumo
+    route_files = [*sumo.route_files, *getattr(scenario.dynamics, "route_files", ())]
+    for key, files in (("sumo.route_files", sumo.route_files), ("sumo.additional", sumo.additional)):
+        for i, f in enumerate(files):
+            if Path(f).name in said:
+                return f"{where}: {key}[{i}]: SUMO rejected {Path(f).name}: {detail}"
+    if "option" in said.lower() and sumo.extra_args:
+        return f"{where}: sumo.extra_args: SUMO rejected its options {list(sumo.extra_args)}: {detail}"
+    if route_files and ("route" in said.lower() or "vehicle" in said.lower()):
+        key = "sumo.route_files[0]" if sumo.route_files else "dynamics.route_files[0]"
+        return f"{where}: {key}: SUMO rejected {Path(route_files[0]).name}: {detail}"
+    return f"{where}: sumo: SUMO did not start: {detail}"

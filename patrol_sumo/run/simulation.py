@@ -35,10 +35,19 @@ from patrol_sumo.run.results import (
     visits_frame,
 )
 from patrol_sumo.run.seeds import RunSeeds, draw_starts
-from patrol_sumo.run.setup import build_layout, build_plan, make_agents, run_id, starting_prior, sumo_options
+from patrol_sumo.run.setup import (
+    build_layout,
+    build_plan,
+    make_agents,
+    run_id,
+    starting_prior,
+    sumo_options,
+    sumo_start_message,
+)
 from patrol_sumo.run.truth import TrueWeights, edge_matrix
 from patrol_sumo.scenario import Scenario
 from patrol_sumo.world.base import Arrival, World
+from patrol_sumo.world.connection import SumoStartError
 from patrol_sumo.world.layout import Layout
 from patrol_sumo.world.sumo_world import SumoOptions, SumoWorld
 
@@ -179,7 +188,10 @@ class Simulation:
                 sc.duration,
             )
             self._next_edit = 0.0 if self._profile is not None else math.inf
-            world.start(self.starts)
+            try:
+                world.start(self.starts)
+            except SumoStartError as exc:
+                raise SimulationError(sumo_start_message(sc, exc)) from None
             self._targets = list(self.starts)
             for agent, v in zip(self._agents, self.starts, strict=True):
                 self._monitor.visit(v, 0.0, agent.index)

@@ -12,7 +12,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from patrol_sumo.errors import InputError, Problem
+from patrol_sumo.errors import InputError, Problem, read_text
 from patrol_sumo.scenario.model import Scenario
 from patrol_sumo.scenario.validate import SCENARIO_FILE, Catalog
 
@@ -57,7 +57,7 @@ def load_scenario(
             [Problem(label, "", f"not found: expected a scenario folder holding {SCENARIO_FILE}")]
         )
     try:
-        doc = tomllib.loads(file.read_text(encoding="utf-8"))
+        doc = tomllib.loads(read_text(file, label))
     except tomllib.TOMLDecodeError as exc:
         raise InputError([Problem(label, "", f"not valid TOML: {exc}")]) from None
     # a new strategy/belief name or dynamics source drops the file's parameters first, so

@@ -176,7 +176,9 @@ def scenario_from_dict(
     output = r.section(OutputSettings, r.table("output"), "output")
 
     if graph is not None and vehicle is not None and team is not None and output is not None:
-        _check_graph(r, graph, vehicle, team, output)
+        loaded = _check_graph(r, graph, vehicle, team, output)
+        if loaded is not None and dynamics is not None and run is not None:
+            _check_dynamics(r, dynamics, loaded, float(run.duration), run.seed)
     parts = (run, graph, vehicle, sumo, team, strategy, belief, prior, comms, output)
     if r.problems or any(p is None for p in parts) or dynamics is None:
         raise InputError(r.problems or [Problem(label, "", "invalid scenario")])
@@ -247,14 +249,24 @@ def _team(r: _Reader, raw: dict[str, Any]) -> TeamSettings | None:
     return team
 
 
+def _check_dynamics(r: _Reader, source: DynamicsSource, graph: Any, duration: float, seed: int) -> None:
+    """Open the dynamics' files and check them against the graph, before any SUMO starts."""
+    from patrol_sumo.dynamics import BuildContext
+
+    try:
+        source.check(BuildContext(graph, duration, seed))
+    except InputError as exc:
+        r.problems.extend(exc.problems)
+
+
 def _check_graph(
     r: _Reader, source: GraphSource, vehicle: VehicleSpec, team: TeamSettings, output: OutputSettings
-) -> None:
+) -> Any:
     try:
         graph = load_graph(source, vehicle.max_speed).graph
     except InputError as exc:
         r.problems.extend(exc.problems)
-        return
+        return None
     if not graph.is_strongly_connected():
         import networkx as nx
 
@@ -280,6 +292,7 @@ def _check_graph(
                     f"vertex {v} is not in the graph (vertices are 0..{graph.n - 1})",
                 )
             )
+    return graph
 
 
 __all__ = ["SCENARIO_FILE", "Catalog", "scenario_from_dict"]

@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from patrol_sumo.errors import InputError, Problem
+from patrol_sumo.errors import InputError, Problem, read_text
 from patrol_sumo.run.start_sets import magesim_start_set
 
 SWEEP_FILE = "sweep.toml"
@@ -129,7 +129,7 @@ def load_sweep(folder: Path) -> SweepSpec:
     if not file.is_file():
         raise InputError([Problem(label, "", "expected a sweep folder holding sweep.toml")])
     try:
-        doc = tomllib.loads(file.read_text(encoding="utf-8"))
+        doc = tomllib.loads(read_text(file, label))
     except tomllib.TOMLDecodeError as exc:
         raise InputError([Problem(label, "", f"not valid TOML: {exc}")]) from None
     problems: list[Problem] = []

@@ -9,7 +9,11 @@ from __future__ import annotations
 import contextlib
 import io
 import logging
+import os
 import subprocess
+import sys
+import tempfile
+from collections.abc import Callable, Iterator
 from typing import Any
 
 from patrol_sumo.errors import SimulationError
@@ -17,6 +21,39 @@ from patrol_sumo.errors import SimulationError
 log = logging.getLogger("patrol_sumo.world.connection")
 
 BACKENDS = ("libsumo", "traci")
+
+
+class SumoStartError(SimulationError):
+    """SUMO refused to start; ``said`` holds what it printed (its ``Error:`` lines).
+
+    Attributes:
+        reason: The exception's text.
+        said: SUMO's own messages.
+    """
+
+    def __init__(self, reason: str, said: str) -> None:
+        self.reason, self.said = reason, said
+        first = next((ln.strip() for ln in said.splitlines() if ln.strip()), "")
+        detail = f"{first} {reason}".strip() if first and first not in reason else reason
+        super().__init__(f"SUMO did not start: {detail}")
+
+
+@contextlib.contextmanager
+def _captured_stderr() -> Iterator[Callable[[], str]]:
+    """Send file descriptor 2 (where SUMO's C++ core prints) to a temporary file for the block."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    with tempfile.TemporaryFile(mode="w+b") as tmp:
+        os.dup2(tmp.fileno(), 2)
+        text: list[str] = []
+        try:
+            yield lambda: "".join(text)
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+            tmp.seek(0)
+            text.append(tmp.read().decode("utf-8", "replace"))
+
 
 _libsumo_running = False  # libsumo holds one simulation per process; a second start would replace it
 
@@ -48,10 +85,18 @@ class SumoConnection:
                 raise SimulationError("a libsumo simulation is already running in this process")
             import libsumo
 
-            try:
-                libsumo.start(cmd)
-            except Exception as exc:  # libsumo raises its own TraCIException / FatalTraCIError
-                raise SimulationError(f"SUMO did not start: {exc}") from None
+            with _captured_stderr() as said:
+                try:
+                    libsumo.start(cmd)
+                except Exception as exc:  # libsumo raises its own TraCIException / FatalTraCIError
+                    failure: Exception | None = exc
+                else:
+                    failure = None
+            if failure is not None:
+                raise SumoStartError(str(failure), said())
+            replay = said()
+            if replay:  # SUMO's warnings at start-up, shown as SUMO would have shown them
+                sys.stderr.write(replay)
             _libsumo_running = True
             return cls(libsumo, backend)
         if backend == "traci":
@@ -68,7 +113,7 @@ class SumoConnection:
                 conn = traci.getConnection(label)
             except Exception as exc:
                 proc.kill()
-                raise SimulationError(f"SUMO did not start (traci): {exc}") from None
+                raise SumoStartError(str(exc), "") from None
             return cls(conn, backend, proc)
         raise ValueError(f"backend must be one of {BACKENDS}")
 

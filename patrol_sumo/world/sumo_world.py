@@ -283,7 +283,10 @@ class SumoWorld(World):
         by_id = self._by_id
         eps = self.options.step_length * 1e-3
         while self._time < until - eps:
-            step()
+            try:
+                step()
+            except Exception as exc:  # SUMO died or refused to go on (libsumo/traci raise their own)
+                raise SimulationError(f"SUMO stopped at t = {self._time:g} s: {exc}") from None
             self._stats.steps += 1
             self._time = float(sim.getTime())
             res = sim.getSubscriptionResults()
