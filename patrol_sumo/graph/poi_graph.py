@@ -40,7 +40,7 @@ def poi_edges(pois: Path, rule: str) -> tuple[list[str], list[tuple[float, float
         raise InputError([Problem(str(pois), "", "expected lat,lon columns")])
     xy = project(coords)
     if rule == "delaunay":
-        pairs = _delaunay_pairs([tuple(p) for p in xy.tolist()])
+        pairs = _delaunay_pairs([tuple(p) for p in xy.tolist()], str(pois))
     elif rule == "complete":
         pairs = {(i, j) for i in range(len(labels)) for j in range(len(labels)) if i != j}
     else:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import csv
 import io
 import logging
+import math
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
@@ -71,20 +72,53 @@ def read_poi_csv(path: Path) -> tuple[list[str], list[tuple[float, float]], bool
     if not geo and not {"x", "y"} <= cols:
         raise InputError([Problem(str(path), "", "expected columns x,y (network metres) or lat,lon")])
     labels, coords = [], []
+    problems: list[Problem] = []
+    seen: dict[tuple[float, float], int] = {}
     for i, row in enumerate(rows, start=2):
         try:
             a, b = (float(row["lon"]), float(row["lat"])) if geo else (float(row["x"]), float(row["y"]))
         except (TypeError, ValueError):
-            raise InputError([Problem(str(path), f"line {i}", "coordinates must be numbers")]) from None
+            problems.append(Problem(str(path), f"line {i}", "coordinates must be numbers"))
+            continue
+        if not (math.isfinite(a) and math.isfinite(b)):
+            problems.append(Problem(str(path), f"line {i}", f"coordinates must be finite, got {a}, {b}"))
+            continue
+        if geo and not (-180 <= a <= 180 and -90 <= b <= 90):
+            problems.append(
+                Problem(
+                    str(path), f"line {i}", f"lat {b} / lon {a} out of range: expected -90..90 / -180..180"
+                )
+            )
+            continue
+        if (a, b) in seen:
+            problems.append(
+                Problem(str(path), f"line {i}", f"the same place as line {seen[(a, b)]}: POIs must differ")
+            )
+            continue
+        seen[(a, b)] = i
         labels.append(row.get("name") or row.get("id") or str(i - 2))
         coords.append((a, b))
+    if problems:
+        raise InputError(problems)
+    if len(coords) < 2:
+        raise InputError([Problem(str(path), "", f"{len(coords)} POI: a patrol needs at least 2")])
     return labels, coords, geo
 
 
-def _delaunay_pairs(coords: list[tuple[float, float]]) -> set[tuple[int, int]]:
-    from scipy.spatial import Delaunay
+def _delaunay_pairs(coords: list[tuple[float, float]], file: str = "") -> set[tuple[int, int]]:
+    """Delaunay neighbours, both directions; fewer than 3 POIs, or all on one line, form a chain."""
+    from scipy.spatial import Delaunay, QhullError
 
-    tri = Delaunay(coords)
+    order = sorted(range(len(coords)), key=lambda k: coords[k])
+    chain = {(a, b) for a, b in zip(order, order[1:], strict=False)}
+    if len(coords) < 3:
+        return chain | {(b, a) for a, b in chain}
+    try:
+        tri = Delaunay(coords)
+    except QhullError:  # every POI on one line: no triangle; neighbours along the line instead
+        if file:
+            log.warning("%s: the POIs lie on one line; Delaunay neighbours are the line's order", file)
+        return chain | {(b, a) for a, b in chain}
     pairs: set[tuple[int, int]] = set()
     for simplex in tri.simplices:
         for i in range(3):
@@ -155,7 +189,7 @@ def load_road_network(
     elif edges == "complete":
         pairs = {(a, b) for a in range(len(coords)) for b in range(len(coords)) if a != b}
     elif edges == "delaunay":
-        pairs = _delaunay_pairs(coords)
+        pairs = _delaunay_pairs(coords, str(pois))
     else:
         raise ValueError(f"edges must be a CSV path or one of {EDGE_RULES}")
 
