@@ -10,7 +10,7 @@ import sys
 import tomllib
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 from patrol_sumo.errors import InputError, PatrolSumoError, Problem, SimulationError
 
@@ -41,6 +41,33 @@ class _Version(argparse.Action):
         parser.exit(message=f"patrol-sumo {patrol_sumo.__version__}\n")
 
 
+class _Parser(argparse.ArgumentParser):
+    """Command-line mistakes as one line (``error: --jobs: …``) with exit status 2."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(EXIT_INPUT, f"error: {self.prog}: {message} (see {self.prog} --help)\n")
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 1, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 1, got {value}")
+    return value
+
+
+def _positive_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive number, got {text!r}") from None
+    if not 0 < value < float("inf"):
+        raise argparse.ArgumentTypeError(f"expected a positive number, got {value}")
+    return value
+
+
 def _add_plugin_option(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--plugin",
@@ -53,7 +80,7 @@ def _add_plugin_option(p: argparse.ArgumentParser) -> None:
 
 
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="patrol-sumo", description=__doc__)
+    p = _Parser(prog="patrol-sumo", description=__doc__)
     p.add_argument("--version", action=_Version, nargs=0, help="show the version and exit")
     p.add_argument("-v", "--verbose", action="count", default=0, help="more log output (-vv for debug)")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -118,12 +145,12 @@ def _parser() -> argparse.ArgumentParser:
 
     sw = sub.add_parser("sweep", help="run a sweep.toml's matched runs in parallel workers (resumable)")
     sw.add_argument("folder", type=Path, help="folder holding sweep.toml")
-    sw.add_argument("--jobs", "-j", type=int, default=1, help="worker processes (default 1)")
+    sw.add_argument("--jobs", "-j", type=_positive_int, default=1, help="worker processes (default 1)")
     sw.add_argument("--executor", choices=("local", "ray"), default="local", help="where runs execute")
     sw.add_argument("--address", help="Ray cluster address (default: start a local Ray instance)")
     sw.add_argument("--output", type=Path, help="results root (default: the sweep's output, results)")
     sw.add_argument(
-        "--timeout", type=float, help="wall-time limit per run in seconds (overrides the sweep's)"
+        "--timeout", type=_positive_float, help="wall-time limit per run in seconds (overrides the sweep's)"
     )
     sw.add_argument(
         "--dry-run", action="store_true", help="list the runs and how many are finished, run nothing"

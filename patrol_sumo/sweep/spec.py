@@ -195,23 +195,55 @@ def load_sweep(folder: Path) -> SweepSpec:
         for k, v in factors.items():
             if not isinstance(v, list) or not v:
                 problems.append(Problem(label, f"{pre}factors.{k}", f"expected a non-empty list, got {v!r}"))
-        if "scenario" in factors:
+        if isinstance(factors.get("start_set"), list):
+            bad = [r for r in factors["start_set"] if not isinstance(r, int) or isinstance(r, bool) or r < 1]
+            if bad:
+                problems.append(
+                    Problem(label, f"{pre}factors.start_set", f"expected start sets 1, 2, …, got {bad[0]!r}")
+                )
+        if isinstance(factors.get("scenario"), list):
             for s in factors["scenario"]:
                 if s not in scenarios:
                     problems.append(
                         Problem(label, f"{pre}factors.scenario", f"{s!r} is not one of {sorted(scenarios)}")
                     )
+        known = set(flatten({k: v[0] for k, v in factors.items() if isinstance(v, list) and v}))
+        known |= {
+            f"{k}.{sub}"
+            for k, v in factors.items()
+            if isinstance(v, list)
+            for x in v
+            if isinstance(x, dict)
+            for sub in x
+        }
+        known |= set(factors)
         for rule_kind in ("exclude", "only"):
             rules = rp.get(rule_kind, [])
             if not isinstance(rules, list) or not all(isinstance(r, dict) for r in rules):
                 problems.append(
                     Problem(label, f"{pre}{rule_kind}", "expected [[...]] tables of factor values")
                 )
+                continue
+            for j, rule in enumerate(rules):
+                for key in rule:
+                    if key not in known:
+                        problems.append(
+                            Problem(
+                                label,
+                                f"{pre}{rule_kind}[{j}].{key}",
+                                f"not a factor of this part (factors: {', '.join(sorted(known))})",
+                            )
+                        )
+        fixed = rp.get("fixed", {})
+        if not isinstance(fixed, dict):
+            problems.append(
+                Problem(label, f"{pre}fixed", f"expected a table of scenario keys, got {fixed!r}")
+            )
         parts.append(
             Part(
                 name=str(rp.get("name", f"part{i + 1}")),
                 factors={k: v for k, v in factors.items() if isinstance(v, list)},
-                fixed=dict(rp.get("fixed", {})),
+                fixed=dict(fixed) if isinstance(fixed, dict) else {},
                 exclude=list(rp.get("exclude", [])),
                 only=list(rp.get("only", [])),
             )
