@@ -29,6 +29,8 @@ def _os_error(exc: OSError) -> str:
         errno.EEXIST: "already exists",
     }.get(exc.errno or -1, exc.strerror or str(exc))
     path = exc.filename if exc.filename is not None else "?"
+    if exc.errno == errno.EEXIST and os.path.isfile(str(path)):
+        what = "is a file: expected a folder"
     return f"{path}: {what}"
 
 

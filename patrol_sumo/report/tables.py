@@ -30,7 +30,16 @@ def load_runs(results: Path) -> pd.DataFrame:
         raise InputError(
             [Problem(str(results), "", "expected a sweep's results folder holding runs.parquet")]
         )
-    df = pd.read_parquet(file)
+    try:
+        df = pd.read_parquet(file)
+    except Exception as exc:  # pyarrow's ArrowInvalid and friends: not a Parquet table
+        raise InputError(
+            [Problem(str(file), "", f"not a readable runs table ({type(exc).__name__})")]
+        ) from None
+    need = {"status", "mean_idleness", "strategy", "belief"}
+    if not need <= set(df.columns):
+        missing = ", ".join(sorted(need - set(df.columns)))
+        raise InputError([Problem(str(file), "", f"missing columns {missing}: expected a sweep's dataset")])
     ok = df[df["status"] == "ok"].copy()
     if ok.empty:
         raise InputError([Problem(str(file), "status", "no finished runs to report on")])
