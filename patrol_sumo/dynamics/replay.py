@@ -55,7 +55,7 @@ class ReplaySource(DynamicsSource):
         if missing:
             raise InputError([Problem(name, missing[0], f"missing column (expected {', '.join(need)})")])
         try:
-            df = pd.read_csv(io.StringIO(text))
+            df = pd.read_csv(io.StringIO(text), dtype=str, keep_default_na=False)  # as written, for messages
         except ValueError as exc:
             raise InputError([Problem(name, "", f"not a CSV table: {exc}")]) from None
         if df.empty:

@@ -1,0 +1,409 @@
+"""A corpus of malformed inputs and faults, each with the exit status and the words its one line must hold.
+
+A case writes its files into a fresh folder (``scenario.toml`` from the grid unless it says otherwise),
+then runs one ``patrol-sumo`` command there. ``expect`` must appear in the single ``error:`` line.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+GRID_TOML = """[scenario]
+name = "case"
+duration = 50.0
+seed = 1
+[graph]
+source = "grid"
+rows = 3
+cols = 3
+[team]
+size = 2
+[strategy]
+name = "cr"
+"""
+
+
+@dataclass(frozen=True)
+class Case:
+    """One malformed input.
+
+    Attributes:
+        name: Test id.
+        args: The command after ``patrol-sumo`` (``{dir}`` is the case folder).
+        expect: Text the error line must contain (the key, the file name, what is wrong).
+        files: Extra files, name -> text or bytes (``scenario.toml`` replaces the default).
+        sets: ``--set`` values added to ``run``/``validate`` commands.
+        status: Expected exit status (2: the user's input, 1: a fault of the system or SUMO).
+        prepare: Called with the case folder before the command (for file-system faults).
+    """
+
+    name: str
+    args: tuple[str, ...]
+    expect: str
+    files: dict[str, str | bytes] = field(default_factory=dict)
+    sets: tuple[str, ...] = ()
+    status: int = 2
+    prepare: Callable[[Path], None] | None = None
+
+
+def v(name: str, expect: str, *sets: str, files: dict[str, str | bytes] | None = None) -> Case:
+    """A ``validate`` case with ``--set`` overrides."""
+    return Case(name, ("validate", "{dir}"), expect, files or {}, sets)
+
+
+def r(
+    name: str, expect: str, *sets: str, files: dict[str, str | bytes] | None = None, status: int = 2
+) -> Case:
+    """A ``run`` case (20 s) with ``--set`` overrides."""
+    return Case(name, ("run", "{dir}", "--duration", "20", "--no-progress", "--output", "{dir}/out"), expect,
+                files or {}, sets, status)  # fmt: skip
+
+
+def grid_edges(rows: int = 3, cols: int = 3) -> list[tuple[int, int]]:
+    from patrol_sumo.graph import grid_graph
+
+    return list(grid_graph(rows, cols).edges)
+
+
+def replay_rows(skip: tuple[int, int] | None = None, value: str | None = None) -> str:
+    edges = [e for e in grid_edges() if e != skip]
+    rows = [f"{u},{w},{t},{value if value and (u, w) == (0, 1) else 7}" for u, w in edges for t in (0, 100)]
+    return "from,to,time,travel_time\n" + "\n".join(rows) + "\n"
+
+
+def replay(name: str, expect: str, table: str) -> Case:
+    return v(name, expect, "dynamics.source=replay", "dynamics.file=times.csv", files={"times.csv": table})
+
+
+def pois(name: str, expect: str, text: str | bytes) -> Case:
+    body = '[graph]\nsource = "pois"\npois = "pois.csv"\n[vehicle]\ntype = "car"\n'
+    return Case(name, ("validate", "{dir}"), expect, {"scenario.toml": body, "pois.csv": text})
+
+
+def sweep(name: str, expect: str, body: str, *extra: str) -> Case:
+    return Case(name, ("sweep", "{dir}", "--dry-run", *extra), expect, {"sweep.toml": body})
+
+
+SWEEP_HEAD = '[sweep]\nname = "s"\n'
+PATROLLING_SIM_TOML = '[graph]\nsource = "patrolling_sim"\nfile = "map.graph"\n'
+
+
+def _file_where_results_go(d: Path) -> None:
+    (d / "out").mkdir()
+    (d / "out" / "case").write_text("a file where the results folder should go")
+
+
+def _output_is_a_file(d: Path) -> None:
+    (d / "out").write_text("not a folder")
+
+
+CASES: list[Case] = [
+    # --- values that pass the type check but not the domain -----------------------------------
+    v("duration-inf", "scenario.duration: expected a positive number, got inf", "scenario.duration=inf"),
+    v("duration-negative", "scenario.duration: expected a positive number, got -5", "scenario.duration=-5"),
+    v(
+        "duration-text",
+        "scenario.duration: expected a positive number, got 'long'",
+        'scenario.duration="long"',
+    ),
+    v("seed-negative", "scenario.seed: expected an integer >= 0", "scenario.seed=-1"),
+    v("seed-fraction", "scenario.seed: expected an integer >= 0, got 1.5", "scenario.seed=1.5"),
+    v("grid-rows-zero", "graph.rows: expected an integer >= 1", "graph.rows=0"),
+    v("grid-one-vertex", "graph: a 1x1 grid has one vertex", "graph.rows=1", "graph.cols=1"),
+    v("grid-spacing-zero", "graph.spacing: expected a positive number", "graph.spacing=0"),
+    v("grid-origin-shape", "graph.origin: expected [x, y] in metres", "graph.origin=[1]"),
+    v("team-size-zero", "team.size: expected an integer >= 1, got 0", "team.size=0"),
+    v("starts-count", "team.starts: has 1 entries but team.size is 2", "team.starts=[3]"),
+    v("starts-duplicate", "team.starts: has vertex 3 more than once", "team.starts=[3, 3]"),
+    v("starts-outside", "team.starts[1]: vertex 99 is not in the graph", "team.starts=[0, 99]"),
+    v("strategy-unknown", "strategy.name: unknown strategy 'nope'", "strategy.name=nope"),
+    v(
+        "sebs-g1-negative",
+        "strategy.params.g1: expected a number in (0, 1), got -1",
+        "strategy.name=sebs",
+        "strategy.params.g1=-1",
+    ),  # fmt: skip
+    v(
+        "sebs-g2-zero",
+        "strategy.params.g2: expected a positive number, got 0",
+        "strategy.name=sebs",
+        "strategy.params.g2=0",
+    ),  # fmt: skip
+    v(
+        "cr-offset-nan",
+        "strategy.params.start_offset: expected a number >= 0, got nan",
+        "strategy.params.start_offset=nan",
+    ),
+    v("param-unknown", "strategy.params.speed: unknown parameter", "strategy.params.speed=3"),
+    v(
+        "decay-factor-2",
+        "belief.params.factor: expected a number in (0, 1], got 2.0",
+        "belief.name=decay",
+        "belief.params.factor=2.0",
+    ),  # fmt: skip
+    v("belief-prior-kind", "belief.prior: expected one of 'free-flow', 'nominal'", 'belief.prior="guess"'),
+    v("noise-negative", "belief.noise: expected a number >= 0", "belief.noise=-0.1"),
+    v("loss-two", "comms.loss: expected a probability in [0, 1], got 2", "comms.loss=2"),
+    v("latency-negative", "comms.latency: expected a number >= 0", "comms.latency=-1"),
+    v("range-negative", "comms.range: expected a number >= 0", "comms.range=-1"),
+    v("max-speed-inf", "vehicle.max_speed: expected a positive number, got inf", "vehicle.max_speed=inf"),
+    v("vehicle-type", "vehicle.type: expected one of car, robot, got 'boat'", "vehicle.type=boat"),
+    v("step-zero", "sumo.step_length: expected a step between 0.001 and 10 s", "sumo.step_length=0"),
+    v(
+        "teleport-nan",
+        "sumo.time_to_teleport: expected a finite number, got nan",
+        "sumo.time_to_teleport=nan",
+    ),
+    v("interval-zero", "output.idleness_interval: expected a positive number", "output.idleness_interval=0"),
+    v(
+        "record-not-edge",
+        "output.record_edges[0]: [0, 8] is not a patrol edge",
+        "output.record_edges=[[0, 8]]",
+    ),
+    v("unknown-section", "weather: unknown section", "weather.rain=1"),
+    v("unknown-key", "team.colour: unknown key (allowed: size, starts)", "team.colour=red"),
+    v("dynamics-unknown", "dynamics.source: expected one of", "dynamics.source=rain"),
+    v(
+        "blockages-resolution-zero",
+        "dynamics.resolution: expected a positive number, got 0",
+        "dynamics.source=blockages",
+        "dynamics.resolution=0",
+    ),  # fmt: skip
+    v(
+        "blocked-factor-zero",
+        "dynamics.blocked_factor: expected a number in (0, 1], got 0",
+        "dynamics.source=blockages",
+        "dynamics.blocked_factor=0",
+    ),  # fmt: skip
+    v(
+        "blocked-max-below-min",
+        "dynamics.blocked_max: 100 is below blocked_min (200)",
+        "dynamics.source=blockages",
+        "dynamics.blocked_max=100",
+    ),  # fmt: skip
+    v(
+        "closure-factor-zero",
+        "dynamics.factor: expected a positive number, got 0",
+        "dynamics.source=closures",
+        "dynamics.edges=[[0, 1]]",
+        "dynamics.factor=0",
+    ),  # fmt: skip
+    v(
+        "fast-walk-floor",
+        "dynamics.floor: expected a number in (0, 1], got 0",
+        "dynamics.source=fast-walk",
+        "dynamics.floor=0",
+    ),  # fmt: skip
+    v(
+        "smooth-momentum",
+        "dynamics.momentum: expected a number in [0, 1), got 1",
+        "dynamics.source=smooth-walk",
+        "dynamics.momentum=1",
+    ),  # fmt: skip
+    v(
+        "traffic-period",
+        "dynamics.period: expected a positive number, got 0",
+        "dynamics.source=traffic",
+        "dynamics.period=0",
+    ),  # fmt: skip
+    # --- files that are not what they claim ------------------------------------------------
+    Case(
+        "scenario-not-utf8",
+        ("validate", "{dir}"),
+        "scenario.toml: not UTF-8 text",
+        {"scenario.toml": b"\xff\xfe[x]"},
+    ),
+    Case(
+        "scenario-binary",
+        ("validate", "{dir}"),
+        "scenario.toml: a binary file",
+        {"scenario.toml": b"\x00\x01\x02"},
+    ),
+    Case(
+        "scenario-bad-toml",
+        ("validate", "{dir}"),
+        "scenario.toml: not valid TOML",
+        {"scenario.toml": "[graph\n"},
+    ),
+    Case(
+        "scenario-missing", ("validate", "{dir}/nowhere"), "expected a scenario folder holding scenario.toml"
+    ),
+    Case(
+        "graph-file-missing",
+        ("validate", "{dir}"),
+        "graph.file: file not found: map.graph",
+        {"scenario.toml": PATROLLING_SIM_TOML},
+    ),  # fmt: skip
+    Case(
+        "graph-not-utf8",
+        ("validate", "{dir}"),
+        "map.graph: not UTF-8 text",
+        {"scenario.toml": PATROLLING_SIM_TOML, "map.graph": b"2\n\xff\xff"},
+    ),  # fmt: skip
+    Case(
+        "graph-short",
+        ("validate", "{dir}"),
+        "map.graph: file ends early",
+        {"scenario.toml": PATROLLING_SIM_TOML, "map.graph": "3\n10 10 0.1 0 0\n0 1 1 1\n"},
+    ),  # fmt: skip
+    pois("pois-not-utf8", "pois.csv: not UTF-8 text", b"id,lat,lon\n0,\xff,1\n"),
+    pois("pois-one", "pois.csv: 1 POI: a patrol needs at least 2", "id,name,lat,lon\n0,A,51.45,-2.6\n"),
+    pois(
+        "pois-duplicate",
+        "pois.csv: line 3: the same place as line 2",
+        "id,name,lat,lon\n0,A,51.45,-2.6\n1,B,51.45,-2.6\n2,C,51.46,-2.5\n",
+    ),  # fmt: skip
+    pois(
+        "pois-nan",
+        "pois.csv: line 3: coordinates must be finite",
+        "id,name,lat,lon\n0,A,51.45,-2.6\n1,B,nan,-2.5\n",
+    ),
+    pois(
+        "pois-out-of-range",
+        "pois.csv: line 3: lat 95.0 / lon -2.5 out of range",
+        "id,name,lat,lon\n0,A,51.45,-2.6\n1,B,95,-2.5\n",
+    ),  # fmt: skip
+    pois("pois-columns", "pois.csv: expected columns x,y", "id,name,north,east\n0,A,1,2\n1,B,3,4\n"),
+    # --- data tables, opened by validate ------------------------------------------------------
+    replay("replay-missing-column", "times.csv: time: missing column", "from,to,travel_time\n0,1,7\n"),
+    replay(
+        "replay-nan",
+        "times.csv: travel_time: row 2: expected a positive travel time in seconds, got 'nan'",
+        replay_rows(value="nan"),
+    ),
+    replay(
+        "replay-names",
+        "times.csv: from: row 2: expected a vertex id, got 'A'",
+        "from,to,time,travel_time\nA,B,0,7\n",
+    ),  # fmt: skip
+    replay(
+        "replay-duplicate", "times.csv: time: 0->1 at time 0 appears twice", replay_rows() + "0,1,0,9\n"
+    ),  # fmt: skip
+    replay(
+        "replay-not-edge",
+        "times.csv: from,to: not patrol edges of the graph: [(0, 8)]",
+        replay_rows() + "0,8,0,7\n",
+    ),
+    replay(
+        "replay-missing-edge",
+        "times.csv: from,to: 1 patrol edges have no rows, e.g. 0->1",
+        replay_rows(skip=(0, 1)),
+    ),
+    replay(
+        "replay-first-time",
+        "times.csv: time: expected the first time to be 0, got 5",
+        replay_rows().replace(",0,7\n", ",5,7\n"),
+    ),  # fmt: skip
+    replay(
+        "replay-negative-time",
+        "times.csv: travel_time: row 2: expected a positive travel time",
+        "from,to,time,travel_time\n0,1,0,-7\n",
+    ),  # fmt: skip
+    v(
+        "profile-not-parquet",
+        "profile.parquet: cannot read a profile",
+        "dynamics.source=file",
+        "dynamics.file=profile.parquet",
+        files={"profile.parquet": "junk"},
+    ),  # fmt: skip
+    v(
+        "travel-times-not-a-table",
+        "tt.csv",
+        "dynamics.source=travel-times",
+        "dynamics.file=tt.csv",
+        files={"tt.csv": "a,b\n1,2\n"},
+    ),  # fmt: skip
+    # --- sweeps -------------------------------------------------------------------------------
+    sweep(
+        "sweep-fixed-3",
+        "sweep.toml: fixed: expected a table of scenario keys, got 3",
+        "fixed = 3\n" + SWEEP_HEAD + '[factors]\n"team.size" = [1, 2]\n',
+    ),  # fmt: skip
+    sweep(
+        "sweep-scenario-5",
+        "sweep.toml: factors.scenario: expected a non-empty list, got 5",
+        SWEEP_HEAD + "[factors]\nscenario = 5\n",
+    ),  # fmt: skip
+    sweep(
+        "sweep-start-set-0",
+        "sweep.toml: factors.start_set: expected start sets 1, 2, …, got 0",
+        SWEEP_HEAD + "[factors]\nstart_set = [0]\n",
+    ),  # fmt: skip
+    sweep(
+        "sweep-exclude-unknown",
+        "sweep.toml: exclude[0].team.sise: not a factor",
+        SWEEP_HEAD + '[factors]\n"team.size" = [1, 2]\n[[exclude]]\n"team.sise" = 1\n',
+    ),  # fmt: skip
+    sweep(
+        "sweep-jobs-0",
+        "--jobs/-j: expected an integer >= 1, got 0",
+        SWEEP_HEAD + '[factors]\n"team.size" = [1]\n',
+        "--jobs",
+        "0",
+    ),  # fmt: skip
+    sweep(
+        "sweep-bad-run",
+        "team.size: expected an integer >= 1, got 0 (in the run team.size=0)",
+        SWEEP_HEAD + '[factors]\n"team.size" = [2, 0]\n',
+    ),  # fmt: skip
+    Case(
+        "sweep-not-utf8",
+        ("sweep", "{dir}", "--dry-run"),
+        "sweep.toml: not UTF-8 text",
+        {"sweep.toml": b"\xff"},
+    ),
+    # --- command-line values ------------------------------------------------------------------
+    r("cli-duration-inf", "scenario.duration: expected a positive number, got inf", "scenario.duration=inf"),
+    Case(
+        "cli-agents-0",
+        ("run", "{dir}", "--agents", "0", "--no-progress"),
+        "team.size: expected an integer >= 1",
+    ),
+    Case(
+        "cli-starts-text",
+        ("run", "{dir}", "--starts", "a,b", "--no-progress"),
+        "--starts: expected comma-separated",
+    ),
+    Case("cli-set-junk", ("validate", "{dir}", "--set", "junk"), "--set: junk: expected KEY=VALUE"),
+    Case(
+        "cli-plugin-missing",
+        ("validate", "{dir}", "--plugin", "no_such_plugin_module"),
+        "--plugin: no_such_plugin_module: cannot import",
+    ),  # fmt: skip
+    # --- faults of the file system and SUMO (exit 1) -------------------------------------------
+    Case(
+        "output-is-a-file",
+        ("run", "{dir}", "--duration", "20", "--no-progress", "--output", "{dir}/out"),
+        "out/case: a path component is a file",
+        status=1,
+        prepare=_output_is_a_file,
+    ),  # fmt: skip
+    Case(
+        "results-name-is-a-file",
+        ("run", "{dir}", "--duration", "20", "--no-progress", "--output", "{dir}/out"),
+        "out/case: is a file: expected a folder",
+        status=1,
+        prepare=_file_where_results_go,
+    ),  # fmt: skip
+    r(
+        "sumo-extra-args",
+        "sumo.extra_args: SUMO rejected its options",
+        'sumo.extra_args=["--bogus"]',
+        status=1,
+    ),
+    r(
+        "sumo-route-file",
+        "sumo.route_files[0]: SUMO rejected bad.rou.xml",
+        'sumo.route_files=["bad.rou.xml"]',
+        files={"bad.rou.xml": "<routes><vehicle id='x' route='nope' depart='0'/></routes>\n"},
+        status=1,
+    ),  # fmt: skip
+    Case(
+        "report-corrupt",
+        ("report", "{dir}"),
+        "runs.parquet: not a readable runs table",
+        {"runs.parquet": "junk"},
+    ),
+]

@@ -1,0 +1,72 @@
+"""Every case of the malformed-input corpus: its exit status, one error line naming it, no traceback,
+and nothing half-written (no results, no temporary files) — through the patrol-sumo command line."""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+import pytest
+
+from malformed_corpus import CASES, GRID_TOML, Case
+from patrol_sumo.cli.main import main
+
+
+def test_the_corpus_is_large_and_names_are_unique() -> None:
+    assert len(CASES) >= 60
+    assert len({c.name for c in CASES}) == len(CASES)
+
+
+def every_file(folder: Path) -> set[Path]:
+    return {p for p in folder.rglob("*")}
+
+
+@pytest.mark.parametrize("case", CASES, ids=lambda c: c.name)
+def test_malformed_input_is_one_clear_line(
+    case: Case, tmp_path: Path, capfd: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.chdir(tmp_path)
+    files = {"scenario.toml": GRID_TOML} | case.files if case.args[0] != "sweep" else case.files
+    if case.args[0] == "sweep":
+        (tmp_path / "grid").mkdir()
+        (tmp_path / "grid" / "scenario.toml").write_text(GRID_TOML)
+        files = {"sweep.toml": files["sweep.toml"]}
+        head = files["sweep.toml"]
+        if isinstance(head, str):
+            files["sweep.toml"] = head.replace('name = "s"\n', 'name = "s"\nscenarios = ["grid"]\n', 1)
+    for name, body in files.items():
+        target = tmp_path / name
+        target.write_bytes(body) if isinstance(body, bytes) else target.write_text(body, encoding="utf-8")
+    if case.prepare is not None:
+        case.prepare(tmp_path)
+    before = every_file(tmp_path)
+    args = [a.replace("{dir}", str(tmp_path)) for a in case.args]
+    args += [x for s in case.sets for x in ("--set", s)]
+    status = main(args) if "--jobs" not in args else _exit_status(args)
+    out = capfd.readouterr()
+    lines = [ln for ln in out.err.splitlines() if ln.strip()]
+    assert status == case.status, out.err
+    assert "Traceback" not in out.err and len(lines) == 1, out.err
+    assert lines[0].startswith("error: ") and case.expect in lines[0], lines[0]
+    assert every_file(tmp_path) == before, "something was left behind"
+    assert not any(p.name.endswith((".tmp", ".old")) for p in every_file(tmp_path))
+
+
+def _exit_status(args: list[str]) -> int:
+    # argparse exits through SystemExit
+    try:
+        return main(args)
+    except SystemExit as exc:
+        return int(exc.code or 0)
+
+
+def test_a_run_that_starts_sumo_after_a_fault_still_works(tmp_path: Path) -> None:
+    # SUMO refusing its options must not leave libsumo half-open for the next run in the process
+    (tmp_path / "scenario.toml").write_text(GRID_TOML)
+    assert main(["run", str(tmp_path), "--no-progress", "--set", 'sumo.extra_args=["--bogus"]']) == 1
+    assert (
+        main(["run", str(tmp_path), "--no-progress", "--duration", "20", "--output", str(tmp_path / "o")])
+        == 0
+    )
+    assert os.listdir(tmp_path / "o" / "case") and sys.platform
