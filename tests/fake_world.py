@@ -57,10 +57,25 @@ class FakeWorld(World):
                 out = []
                 for a in done:
                     target, departed, _ = self._trips.pop(a)
-                    out.append(Arrival(a, target, self.at[a], self._time, departed))
+                    cut = a in getattr(self, "interrupted", set())
+                    self.interrupted = getattr(self, "interrupted", set()) - {a}
+                    out.append(Arrival(a, target, self.at[a], self._time, departed, cut))
                     self.at[a] = target
                 return out
         return []
+
+    def remove(self, agent: int) -> None:  # noqa: D102
+        self._held = getattr(self, "_held", {})
+        if agent in self._trips:
+            target, departed, end = self._trips.pop(agent)
+            self._held[agent] = (target, departed, end - self._time)  # the rest of the trip
+
+    def restore(self, agent: int) -> None:  # noqa: D102
+        held = getattr(self, "_held", {})
+        if agent in held:
+            target, departed, rest = held.pop(agent)
+            self._trips[agent] = (target, departed, self._time + rest)
+            self.interrupted = getattr(self, "interrupted", set()) | {agent}
 
     def apply_speed_factors(self, factors: NDArray[np.float64]) -> None:  # noqa: D102
         self._stats.speed_edits += int(np.count_nonzero(factors != self._factors))

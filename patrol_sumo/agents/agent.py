@@ -34,17 +34,18 @@ class Agent:
         self.strategy.begin(self.idleness, vertex)
         return self._decide(t, vertex, vertex)
 
-    def arrive(self, vertex: int, from_vertex: int, t: float, trip_time: float) -> int:
+    def arrive(self, vertex: int, from_vertex: int, t: float, trip_time: float, measured: bool = True) -> int:
         """Handle an arrival and return the next target.
 
         Order as in the reference model (spec §0.1): read the inbox, record the visit, share and
-        learn from the measured trip time, then decide.
+        learn from the measured trip time, then decide. An interrupted trip (``measured=False``: a
+        breakdown on the way) teaches the belief nothing.
         """
         self._read_inbox(t)
         self.vertex = vertex
         self.strategy.arrived(self.idleness, vertex, t)
         self.idleness.visit(vertex, t)
-        if from_vertex != vertex:
+        if from_vertex != vertex and measured:
             edge = (from_vertex, vertex)
             if self.belief.shares_observations:
                 self.bus.broadcast(self.index, t, Observation(edge, trip_time, t))

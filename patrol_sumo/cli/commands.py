@@ -88,6 +88,9 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(f"  messages {s['messages_sent']} broadcast, {s['messages_delivered']} copies read{extra}")
     if s["teleports"] or s["collisions"]:
         print(f"  teleports {s['teleports']} (patrol {s['patrol_teleports']})   collisions {s['collisions']}")
+    if s.get("agents_lost") or sc.faults:
+        down = ", ".join(f"{t:.0f}" for t in s.get("agent_downtime", []))
+        print(f"  agents lost {s['agents_lost']} {s.get('lost_agents', [])}; downtime per agent (s): {down}")
     print(f"  wall time {result.manifest['wall_time_s']:.1f} s")
     print(f"results: {folder}")
     return 0

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -32,6 +32,8 @@ class CommsBus:
         loss: Probability in [0, 1] that a broadcast is lost.
         rng: Generator for the loss draws (needed when ``loss > 0``).
         positions: Where the agents are (needed when ``range_m`` is set).
+        blackouts: ``(start, end, agent)`` windows in which ``agent`` (``None``: everybody) sends
+            and hears nothing; a message sent in a window is not delivered to or from that agent.
     """
 
     def __init__(
@@ -43,6 +45,7 @@ class CommsBus:
         loss: float = 0.0,
         rng: np.random.Generator | None = None,
         positions: PositionsFn | None = None,
+        blackouts: Sequence[tuple[float, float, int | None]] = (),
     ) -> None:
         if latency < 0:
             raise ValueError("latency must be >= 0")
@@ -64,6 +67,8 @@ class CommsBus:
         self.lost = 0  #: broadcasts dropped by the loss draw
         self.out_of_range = 0  #: receiver copies not delivered because of the range
         self.delivered = 0  #: receiver copies read
+        self.blacked_out = 0  #: receiver copies not delivered because of a blackout
+        self._blackouts = tuple(blackouts)
 
     def broadcast(self, sender: int, t: float, payload: Any) -> None:
         """Send ``payload`` from ``sender`` at time ``t`` to the other agents that can hear it."""
@@ -73,13 +78,24 @@ class CommsBus:
             return
         msg = Message(sender, t, payload, delivered_at=t + self.latency)
         hears = self._in_range(sender)
+        dark = self._dark(t) if self._blackouts else None
         for receiver, inbox in enumerate(self._inboxes):
             if receiver == sender:
                 continue
-            if hears is None or hears[receiver]:
+            if dark is not None and (sender in dark or receiver in dark):
+                self.blacked_out += 1
+            elif hears is None or hears[receiver]:
                 inbox.append(msg)
             else:
                 self.out_of_range += 1
+
+    def _dark(self, t: float) -> set[int] | None:
+        """Who is blacked out at ``t`` (every agent for a team-wide blackout), or ``None``."""
+        out: set[int] = set()
+        for start, end, agent in self._blackouts:
+            if start <= t < end:
+                out |= set(range(len(self._inboxes))) if agent is None else {agent}
+        return out or None
 
     def _in_range(self, sender: int) -> NDArray[np.bool_] | None:
         if self.range_m is None or self._positions is None:

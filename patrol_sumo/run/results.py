@@ -97,6 +97,8 @@ class RunRecord:
         profile: The profile applied (manual changes included), if any.
         road_fit: The per-road fit applied, if any.
         noise_clipped: Fraction of noisy prior multipliers raised to the floor, if noise was on.
+        downtime: Seconds each agent was off patrol (broken down or lost).
+        lost: Agents that stopped patrolling for good (lost in SUMO, or broken down with no return).
     """
 
     scenario: Scenario
@@ -110,6 +112,8 @@ class RunRecord:
     profile: SpeedProfile | None
     road_fit: Any
     noise_clipped: float | None
+    downtime: tuple[float, ...] = ()
+    lost: tuple[int, ...] = ()
 
 
 def summarise(rec: RunRecord, visits: pd.DataFrame) -> dict[str, Any]:
@@ -150,6 +154,16 @@ def summarise(rec: RunRecord, visits: pd.DataFrame) -> dict[str, Any]:
         "collisions": stats.collisions,
         "patrol_reinserted": stats.patrol_reinserted,
         "speed_edits": stats.speed_edits,
+        **(
+            {
+                "agents_lost": len(rec.lost),
+                "lost_agents": list(rec.lost),
+                "agent_downtime": list(rec.downtime),
+                "messages_blacked_out": bus.blacked_out,
+            }
+            if sc.faults or rec.lost
+            else {"agents_lost": 0}
+        ),
     }
 
 

@@ -190,7 +190,8 @@ def make_agents(
             raise InputError([Problem(where, f"{kind}.params", f"expected {expected}")])
     agents = []
     for i, (rng, belief_rng) in enumerate(zip(seeds.agents(n), seeds.beliefs(n), strict=True)):
-        ctx = AgentContext(agent=i, team_size=n, neighbours=neighbours, positions=graph.positions, rng=rng)
+        timeout = sc.comms.intention_timeout if sc.comms.intention_timeout is not None else float("inf")
+        ctx = AgentContext(i, n, neighbours, graph.positions, rng, intention_timeout=timeout)
         belief = belief_cls(sc.belief.params, BeliefContext(i, prior, graph.is_symmetric, belief_rng, truth))
         agents.append(Agent(ctx, strategy_cls(sc.strategy.params, ctx), belief, bus))
     return agents

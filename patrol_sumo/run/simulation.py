@@ -163,6 +163,11 @@ class Simulation:
                 world if plan.traffic else None,
                 plan.truth_window,
             )
+            blackouts = [
+                (f.at, f.until if f.until is not None else math.inf, f.agent)
+                for f in sc.faults
+                if f.kind == "blackout"
+            ]
             self._bus = CommsBus(
                 n,
                 latency=sc.comms.latency,
@@ -170,6 +175,7 @@ class Simulation:
                 loss=sc.comms.loss,
                 rng=seeds.comms(),
                 positions=world.agent_positions,
+                blackouts=blackouts,
             )
             self._agents = make_agents(sc, graph, prior, seeds, n, self._bus, self._truth.at)
             self._recorder = WeightRecorder(sc.output.record_edges, self._truth.at)
@@ -188,6 +194,16 @@ class Simulation:
                 sc.duration,
             )
             self._next_edit = 0.0 if self._profile is not None else math.inf
+            # breakdowns: (time, agent, down?) in time order; a return before a start at equal times
+            self._events = sorted(
+                [(f.at, f.agent, True) for f in sc.faults if f.kind == "breakdown" and f.agent is not None]
+                + [(f.until, f.agent, False) for f in sc.faults
+                   if f.kind == "breakdown" and f.agent is not None and f.until is not None],
+                key=lambda e: (e[0], e[2]),
+            )  # fmt: skip
+            self._down: dict[int, float] = {}  # agent -> when it broke down
+            self._downtime = [0.0] * n
+            self._lost: dict[int, float] = {}
             try:
                 world.start(self.starts)
             except SumoStartError as exc:
@@ -253,9 +269,26 @@ class Simulation:
         self.close()
         return self.result()
 
+    def _faults_due(self, world: World) -> float:
+        """Apply the breakdowns and returns due now; the time of the next one."""
+        while self._events and self._events[0][0] <= world.time + 1e-9:
+            _, agent, down = self._events.pop(0)
+            if agent in self._lost:
+                continue
+            if down and agent not in self._down:
+                log.info("agent %d breaks down at t=%.1f", agent, world.time)
+                world.remove(agent)
+                self._down[agent] = world.time
+            elif not down and agent in self._down:
+                log.info("agent %d is back at t=%.1f", agent, world.time)
+                world.restore(agent)
+                self._downtime[agent] += world.time - self._down.pop(agent)
+        return self._events[0][0] if self._events else math.inf
+
     def _advance(self, until: float) -> list[Arrival]:
         world, profile = self._open_world(), self._profile
         step = self.scenario.sumo.step_length
+        next_fault = self._faults_due(world) if self._events else math.inf
         if profile is not None and world.time >= self._next_edit - 1e-9:
             # factors of second t hold for the step from t to t + 1
             if self._road_fit is not None:
@@ -265,12 +298,22 @@ class Simulation:
             else:
                 world.apply_speed_factors(profile.at(world.time))
             self._next_edit = profile.next_change(world.time, step)
-        arrivals = world.advance(until=min(until, self._next_edit))
+        arrivals = world.advance(until=min(until, self._next_edit, next_fault))
         for a in arrivals:
             agent = self._agents[a.agent]
             self._monitor.visit(a.vertex, a.time, a.agent, a.from_vertex, a.trip_time)
-            self._dispatch(a.agent, agent.arrive(a.vertex, a.from_vertex, a.time, a.trip_time))
+            target = agent.arrive(a.vertex, a.from_vertex, a.time, a.trip_time, measured=not a.interrupted)
+            self._dispatch(a.agent, target)
             self._recorder.record(agent, a.time)
+        lost = world.stats.lost
+        if len(lost) != len(self._lost):
+            for agent_index, t in lost.items():
+                if agent_index not in self._lost:
+                    log.warning(
+                        "agent %d can patrol no more from t=%.1f (its vehicle was lost)", agent_index, t
+                    )
+                    self._lost[agent_index] = t
+                    self._down.pop(agent_index, None)
         if self._progress is not None:
             self._progress(world.time)
         return arrivals
@@ -346,6 +389,8 @@ class Simulation:
             profile=self._profile,
             road_fit=self._road_fit,
             noise_clipped=self._noise_clipped,
+            downtime=tuple(self._downtime_until(horizon)),
+            lost=tuple(sorted(set(self._lost) | {a for a in self._down if not self._returns(a)})),
         )
         summary = summarise(record, visits)
         info = {
@@ -367,6 +412,20 @@ class Simulation:
         idleness = idleness_frame(self._monitor, horizon, sc.output.idleness_interval)
         frame = self._recorder.frame()
         return RunResult(sc, rid, self.starts, summary, visits, idleness, manifest, self._profile, frame)
+
+    def _downtime_until(self, horizon: float) -> list[float]:
+        """Seconds each agent was off patrol up to ``horizon`` (down now, or lost, counts to it)."""
+        out = list(self._downtime)
+        for a, since in self._down.items():
+            out[a] += max(horizon - since, 0.0)
+        for a, since in self._lost.items():
+            if a not in self._down:
+                out[a] += max(horizon - since, 0.0)
+        return out
+
+    def _returns(self, agent: int) -> bool:
+        """Whether a broken-down agent has a return still to come."""
+        return any(a == agent and not down for _, a, down in self._events)
 
     # --- wiring -------------------------------------------------------------------------------
     def _open_world(self, allow_closed: bool = False) -> World:

@@ -4,6 +4,7 @@ from patrol_sumo.scenario.loader import load_scenario
 from patrol_sumo.scenario.model import (
     CommsSettings,
     Component,
+    FaultSettings,
     OutputSettings,
     Scenario,
     SumoSettings,
@@ -16,6 +17,7 @@ __all__ = [
     "Catalog",
     "CommsSettings",
     "Component",
+    "FaultSettings",
     "OutputSettings",
     "Scenario",
     "SumoSettings",

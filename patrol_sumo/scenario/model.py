@@ -149,15 +149,43 @@ class CommsSettings:
         range: Largest sender-receiver distance (m, straight line between the vehicles at the send
             time) at which a message arrives; ``None`` (the TOML default, or ``inf``) is unlimited.
         loss: Probability that a broadcast is lost for every receiver (one seeded draw per broadcast).
+        intention_timeout: How long an announced intention (a teammate's next vertex or goal) counts
+            (s); unset: until replaced. Set it so that a silent teammate stops blocking vertices.
     """
 
     latency: Annotated[float, NON_NEGATIVE] = 0.0
     range: Annotated[float, Range(ge=0, finite=False)] | None = None
     loss: Annotated[float, Range(ge=0, le=1, what="a probability in [0, 1]")] = 0.0
+    intention_timeout: Annotated[float, POSITIVE] | None = None
 
     def __post_init__(self) -> None:
         if self.range is not None and math.isinf(self.range):
             object.__setattr__(self, "range", None)  # unlimited, as when left out
+
+
+@dataclass(frozen=True)
+class FaultSettings:
+    """One ``[[faults]]`` entry: an agent that breaks down, or comms that black out, for a while.
+
+    Attributes:
+        kind: ``"breakdown"``: the agent's vehicle stops and leaves the road network at ``at`` and
+            comes back where it stopped at ``until`` (never, if unset); ``"blackout"``: no
+            messages to or from ``agent`` (everybody, if unset) from ``at`` to ``until``.
+        at: When it starts (s).
+        until: When it ends (s); unset: never.
+        agent: The agent (required for a breakdown).
+    """
+
+    kind: Literal["breakdown", "blackout"]
+    at: Annotated[float, NON_NEGATIVE]
+    until: Annotated[float, POSITIVE] | None = None
+    agent: Annotated[int, NON_NEGATIVE] | None = None
+
+    def __post_init__(self) -> None:
+        if self.until is not None and self.until <= self.at:
+            raise ValueError(f"until: {self.until:g} is not after at ({self.at:g}): expected a later time")
+        if self.kind == "breakdown" and self.agent is None:
+            raise ValueError("agent: missing: a breakdown needs the agent that breaks down")
 
 
 @dataclass(frozen=True)
@@ -198,6 +226,7 @@ class Scenario:
         output: Output settings.
         prior: The agents' starting belief.
         dynamics: Where the run's dynamics come from.
+        faults: Breakdowns and comms blackouts (``[[faults]]``), in the file's order.
     """
 
     folder: Path
@@ -215,6 +244,7 @@ class Scenario:
     output: OutputSettings
     prior: PriorSettings = PriorSettings()
     dynamics: DynamicsSource = NoDynamics()
+    faults: tuple[FaultSettings, ...] = ()
 
     def __post_init__(self) -> None:
         # the parts are validated when they are read (from_dict); here only what ties them together,
@@ -236,6 +266,10 @@ class Scenario:
                         "expected the parameter dataclass (Scenario.from_dict reads a dict)",
                     )
                 )
+        for i, fault in enumerate(self.faults):
+            if fault.agent is not None and fault.agent >= self.team.size:
+                what = f"agent {fault.agent} is not in the team (agents are 0..{self.team.size - 1})"
+                problems.append(Problem(where, f"faults[{i}].agent", what))
         if problems:
             raise InputError(problems)
 

@@ -28,6 +28,7 @@ from patrol_sumo.params import Rules, build_params
 from patrol_sumo.scenario.model import (
     CommsSettings,
     Component,
+    FaultSettings,
     OutputSettings,
     PriorSettings,
     RunSettings,
@@ -55,6 +56,7 @@ SECTIONS = (
     "comms",
     "dynamics",
     "output",
+    "faults",
 )
 #: ``[belief]`` keys that describe the prior, not the belief's own parameters.
 PRIOR_KEYS = {"prior": "kind", "noise": "noise", "noise_floor": "noise_floor", "noise_redraw": "noise_redraw"}
@@ -173,13 +175,14 @@ def scenario_from_dict(
     )
     dynamics: DynamicsSource | None = r.tagged(r.table("dynamics"), "dynamics", "source", _Names(), "none")
     comms = r.section(CommsSettings, r.table("comms"), "comms")
+    faults = _faults(r, team)
     output = r.section(OutputSettings, r.table("output"), "output")
 
     if graph is not None and vehicle is not None and team is not None and output is not None:
         loaded = _check_graph(r, graph, vehicle, team, output)
         if loaded is not None and dynamics is not None and run is not None:
             _check_dynamics(r, dynamics, loaded, float(run.duration), run.seed)
-    parts = (run, graph, vehicle, sumo, team, strategy, belief, prior, comms, output)
+    parts = (run, graph, vehicle, sumo, team, strategy, belief, prior, comms, output, faults)
     if r.problems or any(p is None for p in parts) or dynamics is None:
         raise InputError(r.problems or [Problem(label, "", "invalid scenario")])
     return Scenario(
@@ -198,6 +201,7 @@ def scenario_from_dict(
         output=output,
         prior=prior,
         dynamics=dynamics if dynamics is not None else NoDynamics(),
+        faults=faults,  # type: ignore[arg-type]
     )
 
 
@@ -232,6 +236,23 @@ def _vehicle(r: _Reader, default_kind: str) -> VehicleSpec | None:
         k: float(v) for k, v in dataclasses.asdict(settings).items() if k != "type" and v is not None
     }
     return VehicleSpec.preset(kind, **overrides)
+
+
+def _faults(r: _Reader, team: TeamSettings | None) -> tuple[FaultSettings, ...] | None:
+    raw = r.data.get("faults", [])
+    if not isinstance(raw, list) or not all(isinstance(x, Mapping) for x in raw):
+        r.problems.append(Problem(r.file, "faults", "expected [[faults]] tables (kind, at, until, agent)"))
+        return None
+    out = []
+    for i, table in enumerate(raw):
+        fault = r.section(FaultSettings, table, f"faults[{i}]")
+        if fault is None:
+            continue
+        if team is not None and fault.agent is not None and fault.agent >= team.size:
+            what = f"agent {fault.agent} is not in the team (agents are 0..{team.size - 1})"
+            r.problems.append(Problem(r.file, f"faults[{i}].agent", what))
+        out.append(fault)
+    return tuple(out)
 
 
 def _team(r: _Reader, raw: dict[str, Any]) -> TeamSettings | None:

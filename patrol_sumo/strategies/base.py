@@ -51,6 +51,8 @@ class AgentContext:
         neighbours: Out-neighbours of every vertex, ascending.
         positions: Vertex positions in metres, ``(n, 2)``.
         rng: This agent's own random generator (seeded from the run seed).
+        intention_timeout: How long a teammate's announced intention counts (s; ``inf``: until
+            replaced), so that a silent teammate stops blocking vertices.
     """
 
     agent: int
@@ -58,6 +60,7 @@ class AgentContext:
     neighbours: tuple[tuple[int, ...], ...]
     positions: NDArray[np.float64]
     rng: np.random.Generator
+    intention_timeout: float = float("inf")
 
     @property
     def n(self) -> int:

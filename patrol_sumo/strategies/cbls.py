@@ -68,7 +68,7 @@ class CblsStrategy(Strategy):
     def __init__(self, params: CblsParams, context: AgentContext) -> None:
         super().__init__(params, context)
         n = context.n
-        self.targets = TargetBook(context.team_size, context.agent)
+        self.targets = TargetBook(context.team_size, context.agent, context.intention_timeout)
         self.count = np.zeros(n)
         self.mean_idleness = np.zeros(n)
         self.arcs = np.zeros((n, n))
@@ -99,7 +99,7 @@ class CblsStrategy(Strategy):
             t = message.delivered_at
             self._record_visit(p.vertex, float(t - idleness.last_visit[p.vertex]))
             idleness.visit(p.vertex, t)
-            self.targets.announce(message.sender, p.next)
+            self.targets.announce(message.sender, p.next, message.sent_at)
 
     def current_mean(self, idle: NDArray[np.float64]) -> NDArray[np.float64]:
         """``curavg_v = (avgI_v · cnt_v + Î_v) / (cnt_v + 1)``."""
@@ -136,7 +136,7 @@ class CblsStrategy(Strategy):
     def decide(self, view: DecisionView) -> Decision:  # noqa: D102
         u, idle = view.vertex, view.idleness.at(view.time)
         self.learn(idle)
-        taken = self.targets.count(self.context.n) > 0
+        taken = self.targets.count(self.context.n, view.time) > 0
         candidates = [j for j in view.neighbours if not taken[j]] or list(view.neighbours)
         if len(candidates) == 1:
             self.last = _Choice(u, candidates, 1.0)

@@ -67,7 +67,7 @@ class DtaGreedyStrategy(Strategy):
 
     def __init__(self, params: DtaGreedyParams, context: AgentContext) -> None:
         super().__init__(params, context)
-        self.targets = TargetBook(context.team_size, context.agent)
+        self.targets = TargetBook(context.team_size, context.agent, context.intention_timeout)
         self.paths = ShortestPaths()
         self.route: list[int] = []
         self.from_origin = np.zeros(context.n)
@@ -83,7 +83,7 @@ class DtaGreedyStrategy(Strategy):
         if isinstance(p, IdleTable):
             pool_idleness(idleness, message)
         elif isinstance(p, GoingTo):
-            self.targets.announce(message.sender, p.target)
+            self.targets.announce(message.sender, p.target, message.sent_at)
             if self.route and self.route[-1] == p.target:
                 self.route = []  # someone else took my goal
 
@@ -94,7 +94,7 @@ class DtaGreedyStrategy(Strategy):
         utility = dta_utility(
             view.idleness.at(view.time), self.paths.distances(view.weights, u), self.from_origin, self.params
         )
-        taken = self.targets.count(self.context.n) > 0
+        taken = self.targets.count(self.context.n, view.time) > 0
         candidates = [v for v in range(self.context.n) if v != u and not taken[v]]
         candidates = candidates or [v for v in range(self.context.n) if v != u]
         goal = candidates[int(np.argmax(utility[candidates]))]

@@ -80,7 +80,8 @@ class ExpectedReactiveStrategy(Strategy):
         super().__init__(params, context)
         # announced future arrival times of other agents, per vertex; sorted, equal times merged
         self.queue: list[list[float]] = [[] for _ in range(context.n)]
-        self.intent = TargetBook(context.team_size, context.agent)  # recorded, unused by decisions
+        # recorded, unused by decisions
+        self.intent = TargetBook(context.team_size, context.agent, context.intention_timeout)
 
     def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: D102
         p = message.payload
@@ -93,7 +94,7 @@ class ExpectedReactiveStrategy(Strategy):
             i = bisect.bisect_left(q, p.time)
             if i == len(q) or q[i] != p.time:
                 q.insert(i, p.time)
-            self.intent.announce(message.sender, p.vertex)
+            self.intent.announce(message.sender, p.vertex, message.sent_at)
 
     def utilities(self, view: DecisionView) -> np.ndarray:
         """``U_j`` for each neighbour (after pruning announcements older than now)."""

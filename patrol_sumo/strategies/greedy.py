@@ -40,18 +40,18 @@ class GreedyRatioStrategy(Strategy):
 
     def __init__(self, params: object, context: AgentContext) -> None:
         super().__init__(params, context)
-        self.targets = TargetBook(context.team_size, context.agent)
+        self.targets = TargetBook(context.team_size, context.agent, context.intention_timeout)
 
     def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: D102
         p = message.payload
         if isinstance(p, Arrive):
             if message.sent_at > idleness.last_visit[p.vertex]:
                 idleness.visit(p.vertex, message.sent_at)
-            self.targets.announce(message.sender, p.next)
+            self.targets.announce(message.sender, p.next, message.sent_at)
 
     def decide(self, view: DecisionView) -> Decision:  # noqa: D102
         idle = view.idleness.at(view.time)
-        targeted = self.targets.count(self.context.n)
+        targeted = self.targets.count(self.context.n, view.time)
         nbrs = [j for j in view.neighbours if targeted[j] == 0] or list(view.neighbours)
         ratios = [idle[j] / view.weights[view.vertex, j] for j in nbrs]
         target = nbrs[int(np.argmax(ratios))]

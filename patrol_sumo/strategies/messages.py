@@ -51,25 +51,36 @@ def pool_idleness(estimate: IdlenessEstimate, message: Message) -> None:
 
 
 class TargetBook:
-    """The last announced target of every other agent (-1 = none yet).
+    """The last announced target of every other agent (-1 = none yet), forgotten after a timeout.
 
     Args:
         team_size: Number of agents.
         me: This agent's index (never recorded).
+        timeout: How long an announcement counts (s); ``inf``: until the sender announces again.
     """
 
-    def __init__(self, team_size: int, me: int) -> None:
+    def __init__(self, team_size: int, me: int, timeout: float = float("inf")) -> None:
         self.me = me
+        self.timeout = timeout
         self.targets = np.full(team_size, -1, dtype=int)
+        self.times = np.full(team_size, -np.inf)
 
-    def announce(self, sender: int, target: int) -> None:
-        """Record that ``sender`` heads for ``target``."""
+    def announce(self, sender: int, target: int, t: float = 0.0) -> None:
+        """Record that ``sender`` heads for ``target`` (said at time ``t``)."""
         if sender != self.me:
             self.targets[sender] = target
+            self.times[sender] = t
 
-    def count(self, n: int) -> NDArray[np.int64]:
-        """How many other agents target each of the ``n`` vertices."""
-        known = self.targets[self.targets >= 0]
+    def current(self, now: float) -> NDArray[np.int64]:
+        """Every agent's target still in force at ``now`` (-1 for none, or too old)."""
+        if self.timeout == float("inf"):
+            return self.targets
+        return np.where(now - self.times <= self.timeout, self.targets, -1)
+
+    def count(self, n: int, now: float = 0.0) -> NDArray[np.int64]:
+        """How many other agents target each of the ``n`` vertices (announcements in force at ``now``)."""
+        targets = self.current(now)
+        known = targets[targets >= 0]
         return np.bincount(known, minlength=n)
 
 

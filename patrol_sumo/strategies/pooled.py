@@ -52,7 +52,7 @@ class PooledTableStrategy(Strategy):
 
     def __init__(self, params: object, context: AgentContext) -> None:
         super().__init__(params, context)
-        self.targets = TargetBook(context.team_size, context.agent)
+        self.targets = TargetBook(context.team_size, context.agent, context.intention_timeout)
         self.paths = ShortestPaths()
 
     def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: D102
@@ -60,7 +60,7 @@ class PooledTableStrategy(Strategy):
         if isinstance(p, IdleTable):
             pool_idleness(idleness, message)
         elif isinstance(p, GoingTo):
-            self.targets.announce(message.sender, p.target)
+            self.targets.announce(message.sender, p.target, message.sent_at)
 
     @abstractmethod
     def priorities(self, view: DecisionView) -> NDArray[np.float64]:
@@ -74,5 +74,5 @@ class PooledTableStrategy(Strategy):
 
     def decide(self, view: DecisionView) -> Decision:  # noqa: D102
         y = self.priorities(view)
-        target = coordinate(y, view.neighbours, self.targets.count(self.context.n))
+        target = coordinate(y, view.neighbours, self.targets.count(self.context.n, view.time))
         return Decision(target, [IdleTable.of(view.idleness, view.time), GoingTo(target)])

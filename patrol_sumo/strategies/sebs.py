@@ -18,7 +18,7 @@ from patrol_sumo.strategies.base import (
     IdlenessEstimate,
     Strategy,
 )
-from patrol_sumo.strategies.messages import Arrive
+from patrol_sumo.strategies.messages import Arrive, TargetBook
 
 Variant = Literal["magesim", "patrolling_sim"]
 
@@ -67,7 +67,8 @@ class SebsStrategy(Strategy):
 
     def __init__(self, params: SebsParams, context: AgentContext) -> None:
         super().__init__(params, context)
-        self.intent = np.full(context.team_size, -1, dtype=int)  # last announced next vertex; -1 unknown
+        # the last announced next vertex of each teammate (-1 unknown), forgotten after the timeout
+        self.intent = TargetBook(context.team_size, context.agent, context.intention_timeout)
 
     def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: D102
         p = message.payload
@@ -77,12 +78,12 @@ class SebsStrategy(Strategy):
         seen = message.sent_at if self.params.variant == "magesim" else message.delivered_at
         if seen > idleness.last_visit[p.vertex]:
             idleness.visit(p.vertex, seen)
-        self.intent[message.sender] = p.next
+        self.intent.announce(message.sender, p.next, message.sent_at)
 
     def scores(self, view: DecisionView) -> np.ndarray:
         """``S_j = P(g_j) · F(c_j)`` for each neighbour j of the current vertex."""
         idle = view.idleness.at(view.time)
-        others = np.delete(self.intent, self.context.agent)
+        others = np.delete(self.intent.current(view.time), self.context.agent)
         out = np.empty(len(view.neighbours))
         for k, j in enumerate(view.neighbours):
             gain = idle[j] / view.weights[view.vertex, j]

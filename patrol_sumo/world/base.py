@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from types import TracebackType
 from typing import Self
 
@@ -22,6 +22,7 @@ class Arrival:
         from_vertex: The vertex the trip started from.
         time: Simulation time of the arrival (s).
         departed_at: Simulation time of the dispatch that started the trip (s).
+        interrupted: The trip was broken off (a breakdown) and resumed: its time is no measurement.
     """
 
     agent: int
@@ -29,6 +30,7 @@ class Arrival:
     from_vertex: int
     time: float
     departed_at: float
+    interrupted: bool = False
 
     @property
     def trip_time(self) -> float:
@@ -45,6 +47,7 @@ class WorldStats:
         patrol_teleports: Teleports of patrol vehicles (each is also logged as a warning).
         collisions: Vehicles involved in collisions (a collision of two vehicles counts 2).
         patrol_reinserted: Patrol vehicles that left the network and were put back.
+        lost: Agents whose vehicle left the network and could not be put back, with the time.
         steps: Simulation steps taken.
         speed_edits: SUMO edge speed changes applied for the dynamics.
     """
@@ -55,6 +58,7 @@ class WorldStats:
     patrol_reinserted: int = 0
     steps: int = 0
     speed_edits: int = 0
+    lost: dict[int, float] = field(default_factory=dict)
 
 
 class World(ABC):
@@ -80,6 +84,14 @@ class World(ABC):
         Returns:
             The arrivals of the last step, ordered by agent index (empty if ``until`` was reached).
         """
+
+    @abstractmethod
+    def remove(self, agent: int) -> None:
+        """Take ``agent``'s vehicle off the network where it is (a breakdown); its trip is held."""
+
+    @abstractmethod
+    def restore(self, agent: int) -> None:
+        """Put a removed vehicle back where it was; it goes on to its target (an interrupted trip)."""
 
     @abstractmethod
     def apply_speed_factors(self, factors: NDArray[np.float64]) -> None:

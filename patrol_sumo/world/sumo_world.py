@@ -7,6 +7,7 @@ collisions and vehicles that left the network), never from polling vehicles.
 
 from __future__ import annotations
 
+import contextlib
 import logging
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -131,6 +132,14 @@ class _Vehicle:
     edge: str = ""
     dispatched_at: float = 0.0
     trip: Trip | None = field(default=None, repr=False)
+    down: tuple[tuple[str, ...], float] | None = None  # removed: (rest of its route, lane position)
+    interrupted: bool = False  # the trip under way was broken off and resumed
+    back_at: float | None = None  # re-inserted at this time; must be on the road within a few steps
+    lost: bool = False
+
+
+#: How long a re-inserted patrol vehicle may wait to get back on the road before it counts as lost (s).
+REINSERT_PATIENCE = 120.0
 
 
 class SumoWorld(World):
@@ -156,6 +165,7 @@ class SumoWorld(World):
         self._positions: tuple[float, NDArray[np.float64]] | None = None  # (time, positions) cache
         self._edges: _EdgeMap | None = None
         self._edge_times: tuple[float, NDArray[np.float64]] | None = None
+        self._pending = False  # vehicles were put back and are not yet seen on the road
 
     # --- lifecycle -----------------------------------------------------------------------
     def command(self) -> list[str]:
@@ -300,6 +310,8 @@ class SumoWorld(World):
             gone = res[tc.VAR_ARRIVED_VEHICLES_IDS]
             if gone:
                 self._on_left_network([vid for vid in gone if vid in by_id])
+            if self._pending:
+                self._check_back()
             if stopped:
                 arrivals = [self._arrive(by_id[vid]) for vid in stopped if vid in by_id]
                 if arrivals:
@@ -311,8 +323,8 @@ class SumoWorld(World):
         veh = self._vehicles[agent]
         if veh.target is None or veh.trip is None:
             raise SimulationError(f"agent {agent} stopped without a target")
-        arrival = Arrival(agent, veh.target, veh.at, self._time, veh.dispatched_at)
-        veh.at, veh.edge, veh.target = veh.target, veh.trip.stop_edge, None
+        arrival = Arrival(agent, veh.target, veh.at, self._time, veh.dispatched_at, veh.interrupted)
+        veh.at, veh.edge, veh.target, veh.interrupted = veh.target, veh.trip.stop_edge, None, False
         return arrival
 
     def _on_teleports(self, vids: Sequence[str]) -> None:
@@ -326,10 +338,16 @@ class SumoWorld(World):
         """Put back patrol vehicles that left the network (a teleport can skip a stop)."""
         api = self._api
         for vid in vids:
-            veh = self._vehicles[self._by_id[vid]]
-            if veh.trip is None:
+            agent = self._by_id[vid]
+            veh = self._vehicles[agent]
+            if veh.trip is None or veh.down is not None or veh.lost:
+                continue
+            if veh.back_at is not None:  # it was put back and left again: give up on it
+                self._lose(agent, "left the network again after being put back")
                 continue
             self._stats.patrol_reinserted += 1
+            veh.back_at = self._time
+            self._pending = True
             log.warning(
                 "patrol vehicle %s left the network at t=%.1f; re-inserting it before its stop",
                 vid,
@@ -354,6 +372,92 @@ class SumoWorld(World):
                 duration=self.vehicle.dwell,
                 flags=1 if self.layout.parking else 0,
             )
+
+    def _check_back(self) -> None:
+        """A re-inserted vehicle must be on the road within 120 s (SUMO may refuse to insert it for good).
+
+        A jam delays an insertion by a few seconds; a vaporizer or a closed road never lets it in.
+        """
+        v = self._api.vehicle
+        waiting = False
+        for agent, veh in enumerate(self._vehicles):
+            if veh.back_at is None or veh.lost or veh.down is not None:
+                continue
+            try:
+                on_road = v.getRoadID(veh.vid) != ""
+            except Exception:  # not known (yet): still in the insertion queue
+                on_road = False
+            if on_road:
+                veh.back_at = None
+            elif self._time - veh.back_at > REINSERT_PATIENCE:
+                self._lose(agent, "could not be put back on the road", since=veh.back_at)
+            else:
+                waiting = True
+        self._pending = waiting
+
+    def _lose(self, agent: int, why: str, since: float | None = None) -> None:
+        """Give up on ``agent``'s vehicle; it is off patrol from ``since`` (default: now)."""
+        veh = self._vehicles[agent]
+        veh.lost, veh.target, veh.trip, veh.back_at = True, None, None, None
+        self._stats.lost[agent] = self._time if since is None else since
+        log.warning("patrol vehicle %s %s at t=%.1f: agent %d is lost", veh.vid, why, self._time, agent)
+        with contextlib.suppress(Exception):  # it may be in SUMO's insertion queue, or gone
+            self._api.vehicle.remove(veh.vid)
+
+    def remove(self, agent: int) -> None:  # noqa: D102
+        veh = self._vehicles[agent]
+        if veh.down is not None or veh.lost:
+            return
+        v = self._api.vehicle
+        if veh.trip is None:  # never sent anywhere: it breaks down at its start vertex
+            veh.down = ((), 0.0)
+            return
+        try:
+            road = v.getRoadID(veh.vid)
+        except Exception:  # added but not inserted yet
+            road = ""
+        if road == "":
+            veh.down = (veh.trip.edges, veh.trip.depart_pos)
+        else:
+            edges = list(v.getRoute(veh.vid))
+            index = v.getRouteIndex(veh.vid)
+            on_junction = road.startswith(":")  # resume at the start of the next road
+            pos = 0.0 if on_junction else float(v.getLanePosition(veh.vid))
+            veh.down = (tuple(edges[max(index + on_junction, 0) :]), pos)
+        with contextlib.suppress(Exception):
+            v.remove(veh.vid)
+
+    def restore(self, agent: int) -> None:  # noqa: D102
+        veh = self._vehicles[agent]
+        if veh.down is None or veh.lost:
+            return
+        rest, pos = veh.down
+        veh.down = None
+        if not rest or veh.trip is None:  # it never left its start vertex
+            return
+        api = self._api
+        veh.interrupted = True
+        route_id = f"{veh.vid}_resume{self._stats.steps}"
+        api.route.add(route_id, list(rest))
+        api.vehicle.add(
+            veh.vid,
+            route_id,
+            typeID=VTYPE,
+            depart="now",
+            departPos=f"{pos:.3f}",
+            departSpeed="0",
+            departLane="0",
+        )
+        api.vehicle.setStop(
+            veh.vid,
+            veh.trip.stop_edge,
+            pos=veh.trip.stop_pos,
+            laneIndex=0,
+            duration=self.vehicle.dwell,
+            flags=1 if self.layout.parking else 0,
+        )
+        veh.back_at = self._time
+        self._pending = True
 
     # --- dynamics ------------------------------------------------------------------------
     def _edge_map(self) -> _EdgeMap:
