@@ -77,6 +77,27 @@ def replay(name: str, expect: str, table: str) -> Case:
     return v(name, expect, "dynamics.source=replay", "dynamics.file=times.csv", files={"times.csv": table})
 
 
+def tt_rows(edit: Callable[[list[list[str]]], None] | None = None) -> str:
+    """A complete travel-time table for the 3x3 grid (2 slots), changed by ``edit``."""
+    rows = [[str(u), str(w), str(k), str(600 * k), f"2027-03-02T0{k}:00:00Z", "9", "8", "6"]
+            for k in (0, 1) for u, w in grid_edges()]  # fmt: skip
+    if edit is not None:
+        edit(rows)
+    head = "origin,destination,slot,time_s,departure_time,duration_s,static_duration_s,distance_m\n"
+    return head + "\n".join(",".join(r) for r in rows) + "\n"
+
+
+def _set(row: int, col: int, value: str) -> Callable[[list[list[str]]], None]:
+    def edit(rows: list[list[str]]) -> None:
+        rows[row][col] = value
+
+    return edit
+
+
+def tt(name: str, expect: str, table: str) -> Case:
+    return v(name, expect, "dynamics.source=travel-times", "dynamics.file=tt.csv", files={"tt.csv": table})
+
+
 def pois(name: str, expect: str, text: str | bytes) -> Case:
     body = '[graph]\nsource = "pois"\npois = "pois.csv"\n[vehicle]\ntype = "car"\n'
     return Case(name, ("validate", "{dir}"), expect, {"scenario.toml": body, "pois.csv": text})
@@ -315,6 +336,28 @@ CASES: list[Case] = [
         "dynamics.file=tt.csv",
         files={"tt.csv": "a,b\n1,2\n"},
     ),  # fmt: skip
+    tt(
+        "tt-names",
+        "tt.csv: origin: row 2: expected an id (an integer >= 0), got 'A'",
+        tt_rows(_set(0, 0, "A")),
+    ),
+    tt("tt-nan", "tt.csv: duration_s: row 3: expected a positive finite number", tt_rows(_set(1, 5, "nan"))),
+    tt(
+        "tt-start",
+        "tt.csv: time_s: slot times must start at 0",
+        tt_rows(lambda rows: [r.__setitem__(3, str(int(r[3]) + 5)) for r in rows]),
+    ),
+    tt(
+        "tt-duplicate",
+        "tt.csv: slot: an edge has two rows for the same slot",
+        tt_rows(lambda rows: rows.append(list(rows[0]))),
+    ),
+    tt(
+        "tt-not-edge",
+        "tt.csv: origin,destination: not patrol edges of the graph: [(0, 8)]",
+        tt_rows(lambda rows: rows.append(["0", "8", "0", "0", "x", "9", "8", "6"])),
+    ),  # fmt: skip
+    tt("tt-missing-slot", "tt.csv: slot: 1 edge-slots missing", tt_rows(lambda rows: rows.pop())),
     # --- sweeps -------------------------------------------------------------------------------
     sweep(
         "sweep-fixed-3",

@@ -110,3 +110,16 @@ def test_bad_faults_are_named(fault: dict[str, object], expect: str) -> None:
         match=expect.replace("(", r"\(").replace(")", r"\)").replace("[", r"\[").replace("]", r"\]"),
     ):
         load_scenario(GRID, catalog(), {"faults": [fault]})
+
+
+def test_sumo_dying_mid_run_names_the_time() -> None:
+    from patrol_sumo import Simulation
+    from patrol_sumo.errors import SimulationError
+
+    sc = load_scenario(GRID, catalog(), {"scenario.duration": 500.0})
+    with Simulation(sc, backend="traci") as sim:
+        sim.run_until(100.0)
+        sim._world._conn._proc.kill()  # type: ignore[union-attr]  # SUMO goes away under the run
+        sim._world._conn._proc.wait()  # type: ignore[union-attr]
+        with pytest.raises(SimulationError, match=r"SUMO stopped at t = 100 s"):
+            sim.run_until(200.0)

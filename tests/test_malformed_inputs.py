@@ -70,3 +70,50 @@ def test_a_run_that_starts_sumo_after_a_fault_still_works(tmp_path: Path) -> Non
         == 0
     )
     assert os.listdir(tmp_path / "o" / "case") and sys.platform
+
+
+def test_results_are_readable_by_others(tmp_path: Path) -> None:
+    (tmp_path / "scenario.toml").write_text(GRID_TOML)
+    old = os.umask(0o022)
+    try:
+        assert (
+            main(["run", str(tmp_path), "--no-progress", "--duration", "20", "--output", str(tmp_path / "o")])
+            == 0
+        )
+    finally:
+        os.umask(old)
+    run = next((tmp_path / "o" / "case").iterdir())
+    assert run.stat().st_mode & 0o777 == 0o755
+    assert {f.stat().st_mode & 0o777 for f in run.iterdir()} == {0o644}
+
+
+@pytest.mark.parametrize(
+    ("code", "said"),
+    [
+        (28, "no space left on the device"),
+        (30, "read-only file system"),
+        (13, "permission denied (read-only?)"),
+    ],
+)
+def test_a_full_or_read_only_disk_is_one_line_with_exit_1(
+    code: int, said: str, tmp_path: Path, capfd: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # root ignores permissions and no test may fill a disk: the OS error is raised where results are written
+    import errno
+
+    import patrol_sumo.run.results as results
+
+    assert code in (errno.ENOSPC, errno.EROFS, errno.EACCES)
+    (tmp_path / "scenario.toml").write_text(GRID_TOML)
+    target = tmp_path / "o"
+
+    def refuse(path: Path):  # type: ignore[no-untyped-def]
+        raise OSError(code, os.strerror(code), str(path))
+
+    monkeypatch.setattr(results, "atomic_directory", refuse)
+    assert main(["run", str(tmp_path), "--no-progress", "--duration", "20", "--output", str(target)]) == 1
+    err = capfd.readouterr().err.strip().splitlines()
+    assert (
+        len(err) == 1 and err[0] == f"error: {target / 'case'}/{err[0].split('/')[-1].split(':')[0]}: {said}"
+    )
+    assert not target.exists() or not any(target.rglob("*.json"))

@@ -49,8 +49,15 @@ class TravelTimeTable:
 
     def __post_init__(self) -> None:
         keys = [c for c in ("slot", "origin", "destination") if c in self.frame.columns]
+        # the file's line of each row (header = line 1), for messages after sorting
+        self._lines = np.arange(len(self.frame)) + 2
         if keys:
-            self.frame = self.frame.sort_values(keys, kind="stable").reset_index(drop=True)
+            try:
+                order = self.frame.sort_values(keys, kind="stable").index.to_numpy()
+            except TypeError:  # ids mixed with names: validate() says which row
+                return
+            self.frame = self.frame.loc[order].reset_index(drop=True)
+            self._lines = order + 2
 
     @property
     def edges(self) -> list[tuple[int, int]]:
@@ -83,9 +90,36 @@ class TravelTimeTable:
             bad = ~np.isfinite(v) | (v <= 0)
             if bad.any():
                 i = int(np.flatnonzero(bad)[0])
-                msg = f"row {i + 2}: expected a positive finite number of seconds, got {df[col].iloc[i]!r}"
+                got = df[col].iloc[i]
+                msg = f"row {self._lines[i]}: expected a positive finite number of seconds, got {got!r}"
                 raise InputError([Problem(file, col, msg)])
+        for col in ("origin", "destination", "slot", "time_s"):
+            v = pd.to_numeric(df[col], errors="coerce").to_numpy(dtype=float)
+            bad = ~np.isfinite(v) | (v < 0) | ((v % 1 != 0) if col != "time_s" else np.zeros(len(v), bool))
+            if bad.any():
+                i = int(np.flatnonzero(bad)[0])
+                what = "seconds >= 0" if col == "time_s" else "an id (an integer >= 0)"
+                got = df[col].iloc[i]
+                raise InputError([Problem(file, col, f"row {self._lines[i]}: expected {what}, got {got!r}")])
+        times = df.groupby(df["slot"].astype(int))["time_s"].agg(["min", "max"])
+        if (times["min"] != times["max"]).any():
+            raise InputError([Problem(file, "time_s", "a slot has rows with different start times")])
+        start = times["min"].to_numpy(dtype=float)
+        if start[0] != 0 or (np.diff(start) <= 0).any():
+            raise InputError(
+                [
+                    Problem(
+                        file, "time_s", f"slot times must start at 0 and increase, got {start[:3].tolist()}…"
+                    )
+                ]
+            )
         k = int(df["slot"].max()) + 1
+        if edges is not None:
+            unknown = sorted(set(self.edges) - set(edges))
+            if unknown:
+                raise InputError(
+                    [Problem(file, "origin,destination", f"not patrol edges of the graph: {unknown[:5]}")]
+                )
         have = set(
             zip(df["origin"].astype(int), df["destination"].astype(int), df["slot"].astype(int), strict=True)
         )
