@@ -43,7 +43,8 @@ def _run(run: Any) -> dict[str, Any]:
     """Re-run one prepared run (in a worker process) and return its summary."""
     from patrol_sumo.sweep.work import execute
 
-    return dict(execute(run).summary)
+    result = execute(run)  # no write_to: the result comes back
+    return dict(result.summary)  # type: ignore[union-attr]
 
 
 def _same(ours: Any, stored: str) -> bool:

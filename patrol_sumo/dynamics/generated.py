@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Annotated, Any, ClassVar
@@ -9,7 +10,7 @@ from typing import Annotated, Any, ClassVar
 import numpy as np
 
 from patrol_sumo.dynamics import synthetic
-from patrol_sumo.dynamics.base import DYNAMICS, BuildContext, DynamicsPlan, DynamicsSource, undirected_edges
+from patrol_sumo.dynamics.base import DYNAMICS, BuildContext, DynamicsPlan, DynamicsSource
 from patrol_sumo.dynamics.profile import SpeedProfile
 from patrol_sumo.errors import InputError, Problem
 from patrol_sumo.params import NON_NEGATIVE, POSITIVE, Described
@@ -39,17 +40,24 @@ class _Synthetic(DynamicsSource):
 
     def build(self, ctx: BuildContext) -> DynamicsPlan:  # noqa: D102
         steps = max(int(math.ceil(ctx.duration / self.resolution)), 1)
-        pairs = undirected_edges(ctx.graph)
         seed = ctx.seed if self.seed is None else self.seed
-        # one stream per undirected edge, keyed by the edge, so edges are independent
-        rows: dict[tuple[int, int], np.ndarray] = {}
-        for u, v in pairs:
-            rng = np.random.default_rng(np.random.SeedSequence([seed, u, v]))
-            rows[(u, v)] = type(self).generator(steps, self.resolution, rng, self.params())
-        edges = ctx.graph.edges
-        factors = np.array([rows[(min(u, v), max(u, v))] for u, v in edges])
-        times = np.arange(steps, dtype=float) * self.resolution
-        return DynamicsPlan(SpeedProfile(edges, times, factors, "hold", self.kind))
+        return DynamicsPlan(_synthetic_profile(self, seed, steps, ctx.graph.edges))
+
+
+@functools.lru_cache(maxsize=8)
+def _synthetic_profile(
+    source: _Synthetic, seed: int, steps: int, edges: tuple[tuple[int, int], ...]
+) -> SpeedProfile:
+    """One profile instance, drawn once per process: a sweep's runs that share it reuse it (read-only)."""
+    pairs = sorted({(min(u, v), max(u, v)) for u, v in edges})
+    # one stream per undirected edge, keyed by the edge, so edges are independent
+    rows: dict[tuple[int, int], np.ndarray] = {}
+    for u, v in pairs:
+        rng = np.random.default_rng(np.random.SeedSequence([seed, u, v]))
+        rows[(u, v)] = type(source).generator(steps, source.resolution, rng, source.params())
+    factors = np.array([rows[(min(u, v), max(u, v))] for u, v in edges])
+    times = np.arange(steps, dtype=float) * source.resolution
+    return SpeedProfile(edges, times, factors, "hold", source.kind)
 
 
 @DYNAMICS.register("blockages")

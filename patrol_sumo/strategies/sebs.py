@@ -51,7 +51,10 @@ def intention_factor(count: int, team_size: int, variant: Variant = "magesim") -
     """``F(c) = 2^(R-c) / (2^R - 1)``; the patrolling_sim variant has ``F(0) = 1``."""
     if count == 0 and variant == "patrolling_sim":
         return 1.0
-    return float(2.0 ** (team_size - count) / (2.0**team_size - 1.0))
+    if team_size < 1000:
+        return float(2.0 ** (team_size - count) / (2.0**team_size - 1.0))
+    # 2**R overflows a float from R = 1024: the same value as 2**-c / (1 - 2**-R), which is 2**-c here
+    return float(2.0 ** (-count) / (1.0 - 2.0 ** (-team_size)))
 
 
 @STRATEGIES.register("sebs")

@@ -17,15 +17,16 @@ from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass
 from multiprocessing.connection import Connection, wait
+from pathlib import Path
 from typing import Any
 
 from patrol_sumo.run.runner import RunResult
-from patrol_sumo.sweep.work import PreparedRun, execute
+from patrol_sumo.sweep.work import PreparedRun, RunWritten, execute
 
 log = logging.getLogger("patrol_sumo.sweep")
 
 #: Called in the driver for every run: the run, its result (``None`` if it failed), the error.
-OnDone = Callable[[PreparedRun, RunResult | None, str | None], None]
+OnDone = Callable[[PreparedRun, RunResult | RunWritten | None, str | None], None]
 
 
 class Executor(ABC):
@@ -43,6 +44,8 @@ class Executor(ABC):
         self.jobs = jobs
         self.timeout = timeout
         self.plugins = plugins
+        #: Where workers write finished runs themselves (set by the sweep runner); ``None``: the driver does.
+        self.write_to: Path | None = None
 
     @abstractmethod
     def run(self, runs: list[PreparedRun], on_done: OnDone) -> None:
@@ -55,7 +58,7 @@ def _describe(exc: BaseException) -> str:
     return f"{type(exc).__name__}: {exc}{where}"
 
 
-def _worker_main(conn: Connection, plugins: tuple[str, ...]) -> None:
+def _worker_main(conn: Connection, plugins: tuple[str, ...], write_to: Path | None = None) -> None:
     logging.getLogger().setLevel(logging.ERROR)  # the driver owns the terminal (progress bar)
     while True:
         try:
@@ -65,7 +68,7 @@ def _worker_main(conn: Connection, plugins: tuple[str, ...]) -> None:
         if run is None:
             return
         try:
-            result = execute(run, plugins)
+            result = execute(run, plugins, write_to)
             reply: tuple[str, Any] = ("ok", result)
         except Exception as exc:  # noqa: BLE001 (a failing run must not end the worker)
             reply = ("failed", _describe(exc))
@@ -88,7 +91,7 @@ class LocalExecutor(Executor):
 
     def _spawn(self, ctx: Any) -> _Worker:
         parent, child = ctx.Pipe()
-        proc = ctx.Process(target=_worker_main, args=(child, self.plugins), daemon=True)
+        proc = ctx.Process(target=_worker_main, args=(child, self.plugins, self.write_to), daemon=True)
         proc.start()
         child.close()
         return _Worker(proc, parent)

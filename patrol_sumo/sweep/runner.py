@@ -19,9 +19,9 @@ from patrol_sumo.atomic import atomic_path, write_text_atomic
 from patrol_sumo.run.manifest import environment_manifest
 from patrol_sumo.run.results import write_run
 from patrol_sumo.run.runner import RunResult
-from patrol_sumo.sweep.executors import Executor
+from patrol_sumo.sweep.executors import Executor, LocalExecutor
 from patrol_sumo.sweep.spec import SweepSpec, column_of
-from patrol_sumo.sweep.work import PreparedRun, prepare, results_folder
+from patrol_sumo.sweep.work import PreparedRun, RunWritten, prepare, results_folder
 
 log = logging.getLogger("patrol_sumo.sweep")
 
@@ -95,10 +95,11 @@ def run_sweep(
     log.info("sweep %s: %d runs, %d finished before, %d to do", spec.name, len(runs), skipped, len(todo))
     counts = {"ok": 0, "failed": 0}
 
-    def on_done(run: PreparedRun, result: RunResult | None, error: str | None) -> None:
+    def on_done(run: PreparedRun, result: RunResult | RunWritten | None, error: str | None) -> None:
         record = fail_dir / f"{run.name}--{run.run_id}.json"
         if result is not None:
-            write_run(result, runs_dir)
+            if not isinstance(result, RunWritten):  # a worker that cannot reach our disk sent it
+                write_run(result, runs_dir)
             record.unlink(missing_ok=True)
             counts["ok"] += 1
         else:
@@ -114,6 +115,8 @@ def run_sweep(
             progress(counts["ok"], counts["failed"], len(todo))
 
     if todo:
+        if isinstance(executor, LocalExecutor):  # workers on this machine write their own folders
+            executor.write_to = runs_dir
         executor.run(todo, on_done)
     write_dataset(runs, runs_dir, fail_dir, folder)
     wall = time.perf_counter() - t0

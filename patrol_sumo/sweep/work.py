@@ -86,11 +86,33 @@ def _with_starts(task: Task, cat: Any) -> Task:
     return resolve_start_set(task, graph.name, graph.n, sc.team.size)
 
 
-def execute(run: PreparedRun, plugins: tuple[str, ...] = ()) -> RunResult:
-    """Run one prepared run (in a worker process)."""
+@dataclass(frozen=True)
+class RunWritten:
+    """A run a worker finished and wrote itself (the driver then only counts it).
+
+    Attributes:
+        folder: Its results folder.
+    """
+
+    folder: Path
+
+
+def execute(
+    run: PreparedRun, plugins: tuple[str, ...] = (), write_to: Path | None = None
+) -> RunResult | RunWritten:
+    """Run one prepared run (in a worker process); with ``write_to``, write its folder there too.
+
+    Writing in the worker spares the driver (one process for the whole sweep) the results of every
+    run, and the pipe their tables; the folder is written atomically, as the driver would.
+    """
     import_plugins(plugins)
     sc = load_scenario(run.task.folder, catalog(), run.overrides)
-    return run_scenario(sc)
+    result = run_scenario(sc)
+    if write_to is None:
+        return result
+    from patrol_sumo.run.results import write_run
+
+    return RunWritten(write_run(result, write_to))
 
 
 def results_folder(root: Path, run: PreparedRun) -> Path:
