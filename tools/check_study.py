@@ -47,6 +47,16 @@ def _run(run: Any) -> dict[str, Any]:
     return dict(result.summary)  # type: ignore[union-attr]
 
 
+def _parsed(text: str) -> Any:
+    """A dataset cell read back as the number it holds (text otherwise; empty as ``None``)."""
+    if text == "":
+        return None
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
 def _same(ours: Any, stored: str) -> bool:
     """Whether a re-run summary value equals the dataset's text for it (CSV: empty for none)."""
     if ours is None or (isinstance(ours, float) and math.isnan(ours)):
@@ -68,6 +78,11 @@ def main(argv: list[str] | None = None) -> int:
     which = ap.add_mutually_exclusive_group(required=True)
     which.add_argument("--sample", type=int, help="re-run this many runs drawn at random")
     which.add_argument("--all", action="store_true", help="re-run every run")
+    which.add_argument(
+        "--dataset",
+        type=Path,
+        help="compare a finished sweep's runs.parquet instead of re-running (every row)",
+    )
     ap.add_argument("--seed", type=int, default=1, help="seed of the sample draw")
     ap.add_argument("--jobs", type=int, default=1, help="worker processes")
     args = ap.parse_args(argv)
@@ -86,8 +101,19 @@ def main(argv: list[str] | None = None) -> int:
     if unmatched:
         print(f"error: {args.runs_csv}: {len(unmatched)} runs have no single matching row", file=sys.stderr)
         return 2
-    with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-        summaries = list(pool.map(_run, [runs[i] for i in indices]))
+    if args.dataset is not None:
+        done = pd.read_parquet(args.dataset)
+        done = done.astype(str).replace({"None": "", "nan": ""})
+        summaries = []
+        for i in indices:
+            row = _row_of(done, runs[i].task.part, runs[i].name, runs[i].task.factors)
+            if row is None:
+                print(f"error: {args.dataset}: no row for run {runs[i].key}", file=sys.stderr)
+                return 2
+            summaries.append({k: _parsed(v) for k, v in row.items()})
+    else:
+        with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+            summaries = list(pool.map(_run, [runs[i] for i in indices]))
     bad = 0
     for i, summary in zip(indices, summaries, strict=True):
         r, row = runs[i], rows[i]
