@@ -32,9 +32,9 @@ class MinimalNetworkStrategy(PooledTableStrategy):
 
     def priorities(self, view: DecisionView) -> NDArray[np.float64]:  # noqa: D102
         torch = self._torch
-        with torch.no_grad():
+        with torch.inference_mode():  # cheaper than no_grad; forward() skips the module-call hooks
             x = torch.from_numpy(self.features(view))
-            return np.asarray(self.network(x).numpy(), dtype=float)
+            return np.asarray(self.network.forward(x).numpy(), dtype=float)
 
 
 @STRATEGIES.register("suns")
@@ -66,7 +66,7 @@ class SunsStrategy(PooledTableStrategy):
 
     def priorities(self, view: DecisionView) -> NDArray[np.float64]:  # noqa: D102
         torch = self._torch
-        with torch.no_grad():
+        with torch.inference_mode():
             x = torch.from_numpy(self.features(view))
             y = self.network.output(*self.network.branches_on(x, self.edges(view.weights)))
             return np.asarray(y.numpy(), dtype=float)
