@@ -90,7 +90,10 @@ class MatrixBelief(Belief):
 
     def __init__(self, params: Any, context: BeliefContext) -> None:
         super().__init__(params, context)
-        self._weights = _frozen(context.prior.copy())  # a private copy: nothing aliases the prior
+        prior = context.prior
+        # the team shares one read-only prior (an n x n matrix per agent is what large teams ran out
+        # of); a belief that changes makes its own copy first (copy on write), so nobody else sees it
+        self._weights = prior if not prior.flags.writeable else _frozen(prior.copy())
         self.edge_mask = context.prior > 0
 
     def weights(self, t: float) -> NDArray[np.float64]:  # noqa: D102
