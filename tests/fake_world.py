@@ -36,6 +36,8 @@ class FakeWorld(World):
         self._row = {e: i for i, e in enumerate(self.graph.edges)}
         self.at: list[int] = []
         self._trips: dict[int, tuple[int, float, float]] = {}  # agent -> (target, departed, arrives)
+        self._held: dict[int, tuple[int, float, float]] = {}  # broken down: (target, departed, rest of trip)
+        self._interrupted: set[int] = set()  # trips broken off and resumed
         self.closed = False
 
     def start(self, starts: Sequence[int]) -> None:  # noqa: D102
@@ -57,25 +59,23 @@ class FakeWorld(World):
                 out = []
                 for a in done:
                     target, departed, _ = self._trips.pop(a)
-                    cut = a in getattr(self, "interrupted", set())
-                    self.interrupted = getattr(self, "interrupted", set()) - {a}
+                    cut = a in self._interrupted
+                    self._interrupted.discard(a)
                     out.append(Arrival(a, target, self.at[a], self._time, departed, cut))
                     self.at[a] = target
                 return out
         return []
 
     def remove(self, agent: int) -> None:  # noqa: D102
-        self._held = getattr(self, "_held", {})
         if agent in self._trips:
             target, departed, end = self._trips.pop(agent)
             self._held[agent] = (target, departed, end - self._time)  # the rest of the trip
 
     def restore(self, agent: int) -> None:  # noqa: D102
-        held = getattr(self, "_held", {})
-        if agent in held:
-            target, departed, rest = held.pop(agent)
+        if agent in self._held:
+            target, departed, rest = self._held.pop(agent)
             self._trips[agent] = (target, departed, self._time + rest)
-            self.interrupted = getattr(self, "interrupted", set()) | {agent}
+            self._interrupted.add(agent)
 
     def apply_speed_factors(self, factors: NDArray[np.float64]) -> None:  # noqa: D102
         self._stats.speed_edits += int(np.count_nonzero(factors != self._factors))

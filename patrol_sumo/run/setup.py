@@ -31,6 +31,7 @@ from patrol_sumo.graph.sumo_net import RoadStyle, build_sumo_net
 from patrol_sumo.run.seeds import RunSeeds
 from patrol_sumo.scenario import Catalog, Scenario
 from patrol_sumo.strategies import STRATEGIES, AgentContext
+from patrol_sumo.world.connection import SumoStartError
 from patrol_sumo.world.layout import JunctionLayout, Layout, RoadLayout
 from patrol_sumo.world.sumo_world import SumoOptions
 
@@ -189,24 +190,24 @@ def make_agents(
             expected = f"{cls.Params.__name__} of {kind} {part.name!r}, got {type(part.params).__name__}"
             raise InputError([Problem(where, f"{kind}.params", f"expected {expected}")])
     agents = []
+    timeout = sc.comms.intention_timeout if sc.comms.intention_timeout is not None else float("inf")
     for i, (rng, belief_rng) in enumerate(zip(seeds.agents(n), seeds.beliefs(n), strict=True)):
-        timeout = sc.comms.intention_timeout if sc.comms.intention_timeout is not None else float("inf")
         ctx = AgentContext(i, n, neighbours, graph.positions, rng, intention_timeout=timeout)
         belief = belief_cls(sc.belief.params, BeliefContext(i, prior, graph.is_symmetric, belief_rng, truth))
         agents.append(Agent(ctx, strategy_cls(sc.strategy.params, ctx), belief, bus))
     return agents
 
 
-def sumo_start_message(scenario: Scenario, exc: Any) -> str:
+def sumo_start_message(scenario: Scenario, exc: SumoStartError) -> str:
     """``FILE: KEY: SUMO did not start: …``, naming what SUMO rejected where it can be told.
 
     SUMO's complaint about its command line points at ``sumo.extra_args``; one naming a file, a
     route or a vehicle points at the route or additional file it came from.
     """
     where = str(scenario.folder / "scenario.toml")
-    said = f"{getattr(exc, 'said', '')} {getattr(exc, 'reason', exc)}"
-    lines = [ln.strip() for ln in str(getattr(exc, "said", "")).splitlines() if ln.strip()]
-    detail = " ".join(lines[:2]) or str(getattr(exc, "reason", exc))
+    said = f"{exc.said} {exc.reason}"
+    lines = [ln.strip() for ln in exc.said.splitlines() if ln.strip()]
+    detail = " ".join(lines[:2]) or exc.reason
     sumo = scenario.sumo
     route_files = [*sumo.route_files, *getattr(scenario.dynamics, "route_files", ())]
     for key, files in (("sumo.route_files", sumo.route_files), ("sumo.additional", sumo.additional)):

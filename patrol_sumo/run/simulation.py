@@ -150,7 +150,7 @@ class Simulation:
         world = self._world_factory(layout, sc.vehicle, self._options)
         self._world = world
         try:
-            self._layout, self.graph = layout, graph
+            self.graph = graph
             step = sc.sumo.step_length
             free_flow = edge_matrix(graph, layout.free_flow_times(sc.vehicle, step))
             prior, self._noise_clipped = starting_prior(sc, free_flow, graph, seeds)
@@ -203,7 +203,6 @@ class Simulation:
             )  # fmt: skip
             self._down: dict[int, float] = {}  # agent -> when it broke down
             self._downtime = [0.0] * n
-            self._lost: dict[int, float] = {}
             try:
                 world.start(self.starts)
             except SumoStartError as exc:
@@ -273,7 +272,7 @@ class Simulation:
         """Apply the breakdowns and returns due now; the time of the next one."""
         while self._events and self._events[0][0] <= world.time + 1e-9:
             _, agent, down = self._events.pop(0)
-            if agent in self._lost:
+            if agent in world.stats.lost:
                 continue
             if down and agent not in self._down:
                 log.info("agent %d breaks down at t=%.1f", agent, world.time)
@@ -305,15 +304,6 @@ class Simulation:
             target = agent.arrive(a.vertex, a.from_vertex, a.time, a.trip_time, measured=not a.interrupted)
             self._dispatch(a.agent, target)
             self._recorder.record(agent, a.time)
-        lost = world.stats.lost
-        if len(lost) != len(self._lost):
-            for agent_index, t in lost.items():
-                if agent_index not in self._lost:
-                    log.warning(
-                        "agent %d can patrol no more from t=%.1f (its vehicle was lost)", agent_index, t
-                    )
-                    self._lost[agent_index] = t
-                    self._down.pop(agent_index, None)
         if self._progress is not None:
             self._progress(world.time)
         return arrivals
@@ -389,8 +379,8 @@ class Simulation:
             profile=self._profile,
             road_fit=self._road_fit,
             noise_clipped=self._noise_clipped,
-            downtime=tuple(self._downtime_until(horizon)),
-            lost=tuple(sorted(set(self._lost) | {a for a in self._down if not self._returns(a)})),
+            downtime=tuple(self._downtime_until(horizon, stats.lost)),
+            lost=tuple(sorted(set(stats.lost) | {a for a in self._down if not self._returns(a)})),
         )
         summary = summarise(record, visits)
         info = {
@@ -413,14 +403,14 @@ class Simulation:
         frame = self._recorder.frame()
         return RunResult(sc, rid, self.starts, summary, visits, idleness, manifest, self._profile, frame)
 
-    def _downtime_until(self, horizon: float) -> list[float]:
-        """Seconds each agent was off patrol up to ``horizon`` (down now, or lost, counts to it)."""
+    def _downtime_until(self, horizon: float, lost: dict[int, float]) -> list[float]:
+        """Seconds each agent was off patrol up to ``horizon`` (down now, or lost, counts to it).
+
+        An agent is never both: the world loses only vehicles that are on the road.
+        """
         out = list(self._downtime)
-        for a, since in self._down.items():
+        for a, since in (*self._down.items(), *lost.items()):
             out[a] += max(horizon - since, 0.0)
-        for a, since in self._lost.items():
-            if a not in self._down:
-                out[a] += max(horizon - since, 0.0)
         return out
 
     def _returns(self, agent: int) -> bool:

@@ -188,6 +188,14 @@ class FaultSettings:
             raise ValueError("agent: missing: a breakdown needs the agent that breaks down")
 
 
+def fault_agent_problem(index: int, fault: FaultSettings, team_size: int, file: str) -> Problem | None:
+    """The problem with ``faults[index]`` naming an agent the team does not have, if it does."""
+    if fault.agent is None or fault.agent < team_size:
+        return None
+    what = f"agent {fault.agent} is not in the team (agents are 0..{team_size - 1})"
+    return Problem(file, f"faults[{index}].agent", what)
+
+
 @dataclass(frozen=True)
 class OutputSettings:
     """What a run writes.
@@ -255,8 +263,6 @@ class Scenario:
             problems.append(
                 Problem(where, "scenario.duration", f"expected a positive number, got {self.duration!r}")
             )
-        if self.team.starts is not None and len(self.team.starts) != self.team.size:
-            problems.append(Problem(where, "team.starts", "expected one start per agent (team.size)"))
         for kind, part in (("strategy", self.strategy), ("belief", self.belief)):
             if isinstance(part.params, Mapping):
                 problems.append(
@@ -266,10 +272,9 @@ class Scenario:
                         "expected the parameter dataclass (Scenario.from_dict reads a dict)",
                     )
                 )
-        for i, fault in enumerate(self.faults):
-            if fault.agent is not None and fault.agent >= self.team.size:
-                what = f"agent {fault.agent} is not in the team (agents are 0..{self.team.size - 1})"
-                problems.append(Problem(where, f"faults[{i}].agent", what))
+        problems += [
+            p for i, f in enumerate(self.faults) if (p := fault_agent_problem(i, f, self.team.size, where))
+        ]
         if problems:
             raise InputError(problems)
 

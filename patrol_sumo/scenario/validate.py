@@ -36,6 +36,7 @@ from patrol_sumo.scenario.model import (
     SumoSettings,
     TeamSettings,
     VehicleSettings,
+    fault_agent_problem,
 )
 from patrol_sumo.world.vehicles import VehicleSpec
 
@@ -96,7 +97,7 @@ class _Reader:
         """A table whose ``tag`` key picks the dataclass that reads the rest (graph, dynamics)."""
         name = raw.get(tag, default)
         if name not in kinds:
-            shown = ", ".join(sorted(kinds) if not isinstance(kinds, dict) else kinds)
+            shown = ", ".join(kinds)
             self.problems.append(Problem(self.file, f"{key}.{tag}", f"expected one of {shown}, got {name!r}"))
             return None
         unknown = "key" if key == "graph" else "parameter"
@@ -161,8 +162,7 @@ def scenario_from_dict(
     road = isinstance(graph, SumoNetSource | PoiGraphSource | GeoJsonRoadsSource)
     vehicle = _vehicle(r, "car" if road else "robot")
     sumo = r.section(SumoSettings, r.table("sumo"), "sumo")
-    team_raw = r.table("team")
-    team = _team(r, team_raw)
+    team = r.section(TeamSettings, r.table("team"), "team")  # its own check: one start per agent
     strategy = r.component(r.table("strategy"), "strategy", catalog, set())
     belief_raw = r.table("belief")
     belief = r.component(belief_raw, "belief", catalog, set(PRIOR_KEYS))
@@ -173,7 +173,9 @@ def scenario_from_dict(
         aliases={"prior": "kind"},
         extra_keys=frozenset({"name", "params"}),
     )
-    dynamics: DynamicsSource | None = r.tagged(r.table("dynamics"), "dynamics", "source", _Names(), "none")
+    dynamics: DynamicsSource | None = r.tagged(
+        r.table("dynamics"), "dynamics", "source", dict(DYNAMICS), "none"
+    )
     comms = r.section(CommsSettings, r.table("comms"), "comms")
     faults = _faults(r, team)
     output = r.section(OutputSettings, r.table("output"), "output")
@@ -194,7 +196,7 @@ def scenario_from_dict(
         graph=graph,  # type: ignore[arg-type]
         vehicle=vehicle,  # type: ignore[arg-type]
         sumo=sumo,
-        team=team,  # type: ignore[arg-type]
+        team=team,
         strategy=strategy,  # type: ignore[arg-type]
         belief=belief,  # type: ignore[arg-type]
         comms=comms,
@@ -203,22 +205,6 @@ def scenario_from_dict(
         dynamics=dynamics if dynamics is not None else NoDynamics(),
         faults=faults,  # type: ignore[arg-type]
     )
-
-
-class _Names(Mapping[str, type[Any]]):
-    """The dynamics registry as a mapping (it loads plug-ins on first use)."""
-
-    def __getitem__(self, name: str) -> type[Any]:
-        return DYNAMICS.get(name)
-
-    def __contains__(self, name: object) -> bool:
-        return name in DYNAMICS
-
-    def __iter__(self) -> Any:
-        return iter(DYNAMICS.names())
-
-    def __len__(self) -> int:
-        return len(DYNAMICS.names())
 
 
 def _vehicle(r: _Reader, default_kind: str) -> VehicleSpec | None:
@@ -248,26 +234,10 @@ def _faults(r: _Reader, team: TeamSettings | None) -> tuple[FaultSettings, ...] 
         fault = r.section(FaultSettings, table, f"faults[{i}]")
         if fault is None:
             continue
-        if team is not None and fault.agent is not None and fault.agent >= team.size:
-            what = f"agent {fault.agent} is not in the team (agents are 0..{team.size - 1})"
-            r.problems.append(Problem(r.file, f"faults[{i}].agent", what))
+        problem = fault_agent_problem(i, fault, team.size, r.file) if team is not None else None
+        r.problems += [problem] if problem is not None else []
         out.append(fault)
     return tuple(out)
-
-
-def _team(r: _Reader, raw: dict[str, Any]) -> TeamSettings | None:
-    starts, size = raw.get("starts"), raw.get("size", 1)
-    if isinstance(starts, list | tuple) and isinstance(size, int) and len(starts) != size:
-        r.problems.append(
-            Problem(
-                r.file,
-                "team.starts",
-                f"has {len(starts)} entries but team.size is {size}: expected one start per agent",
-            )
-        )
-        return None
-    team: TeamSettings | None = r.section(TeamSettings, raw, "team")
-    return team
 
 
 def _check_dynamics(r: _Reader, source: DynamicsSource, graph: Any, duration: float, seed: int) -> None:

@@ -254,27 +254,36 @@ class SumoWorld(World):
         veh = self._vehicles[agent]
         if vertex == veh.at:
             raise ValueError(f"agent {agent} is already at vertex {vertex}")
-        api = self._api
-        v = api.vehicle
+        v = self._api.vehicle
         if veh.edge == "":  # not inserted yet: it appears at its start vertex
             trip = self.layout.first_trip(veh.at, vertex)
-            route_id = f"{veh.vid}_start"
-            api.route.add(route_id, list(trip.edges))
-            v.add(
-                veh.vid,
-                route_id,
-                typeID=VTYPE,
-                depart="now",
-                departPos=f"{trip.depart_pos:.3f}",
-                departSpeed="0",
-                departLane="0",
-            )
+            self._insert(veh, f"{veh.vid}_start", trip.edges, f"{trip.depart_pos:.3f}")
             if self.options.gui:
                 v.setColor(veh.vid, (*_PALETTE[agent % len(_PALETTE)], 255))
         else:
             trip = self.layout.trip(veh.edge, veh.at, vertex)
             v.setRoute(veh.vid, list(trip.edges))
-        v.setStop(
+        self._stop_at(veh, trip)
+        veh.target = vertex
+        veh.trip = trip
+        veh.dispatched_at = self._time
+
+    def _insert(self, veh: _Vehicle, route_id: str, edges: Sequence[str], depart_pos: str) -> None:
+        """Add ``veh`` to the network now, at rest on ``edges[0]`` at ``depart_pos``."""
+        self._api.route.add(route_id, list(edges))
+        self._api.vehicle.add(
+            veh.vid,
+            route_id,
+            typeID=VTYPE,
+            depart="now",
+            departPos=depart_pos,
+            departSpeed="0",
+            departLane="0",
+        )
+
+    def _stop_at(self, veh: _Vehicle, trip: Trip) -> None:
+        """Give ``veh`` its pending stop at the end of ``trip`` (so it never runs off its route)."""
+        self._api.vehicle.setStop(
             veh.vid,
             trip.stop_edge,
             pos=trip.stop_pos,
@@ -282,9 +291,6 @@ class SumoWorld(World):
             duration=self.vehicle.dwell,
             flags=1 if self.layout.parking else 0,
         )
-        veh.target = vertex
-        veh.trip = trip
-        veh.dispatched_at = self._time
 
     def advance(self, until: float) -> list[Arrival]:  # noqa: D102
         api = self._api
@@ -336,7 +342,6 @@ class SumoWorld(World):
 
     def _on_left_network(self, vids: Sequence[str]) -> None:
         """Put back patrol vehicles that left the network (a teleport can skip a stop)."""
-        api = self._api
         for vid in vids:
             agent = self._by_id[vid]
             veh = self._vehicles[agent]
@@ -353,25 +358,8 @@ class SumoWorld(World):
                 vid,
                 self._time,
             )
-            route_id = f"{vid}_back{self._stats.patrol_reinserted}"
-            api.route.add(route_id, [veh.trip.stop_edge])
-            api.vehicle.add(
-                vid,
-                route_id,
-                typeID=VTYPE,
-                depart="now",
-                departPos="0",
-                departSpeed="0",
-                departLane="0",
-            )
-            api.vehicle.setStop(
-                vid,
-                veh.trip.stop_edge,
-                pos=veh.trip.stop_pos,
-                laneIndex=0,
-                duration=self.vehicle.dwell,
-                flags=1 if self.layout.parking else 0,
-            )
+            self._insert(veh, f"{vid}_back{self._stats.patrol_reinserted}", (veh.trip.stop_edge,), "0")
+            self._stop_at(veh, veh.trip)
 
     def _check_back(self) -> None:
         """A re-inserted vehicle must be on the road within 120 s (SUMO may refuse to insert it for good).
@@ -435,27 +423,9 @@ class SumoWorld(World):
         veh.down = None
         if not rest or veh.trip is None:  # it never left its start vertex
             return
-        api = self._api
         veh.interrupted = True
-        route_id = f"{veh.vid}_resume{self._stats.steps}"
-        api.route.add(route_id, list(rest))
-        api.vehicle.add(
-            veh.vid,
-            route_id,
-            typeID=VTYPE,
-            depart="now",
-            departPos=f"{pos:.3f}",
-            departSpeed="0",
-            departLane="0",
-        )
-        api.vehicle.setStop(
-            veh.vid,
-            veh.trip.stop_edge,
-            pos=veh.trip.stop_pos,
-            laneIndex=0,
-            duration=self.vehicle.dwell,
-            flags=1 if self.layout.parking else 0,
-        )
+        self._insert(veh, f"{veh.vid}_resume{self._stats.steps}", rest, f"{pos:.3f}")
+        self._stop_at(veh, veh.trip)
         veh.back_at = self._time
         self._pending = True
 
