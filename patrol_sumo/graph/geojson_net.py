@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import logging
+import math
 import re
 from collections import Counter
 from pathlib import Path
@@ -92,6 +93,17 @@ def geojson_plain_xml(
             )
     edg.append("</edges>")
     return "\n".join(nod) + "\n", "\n".join(edg) + "\n"
+
+
+def poi_box(pois: Path, margin: float) -> tuple[float, float, float, float]:
+    """``(lon0, lat0, lon1, lat1)``: the POIs' bounding box grown by ``margin`` metres on every side."""
+    from patrol_sumo.graph.road_net import read_poi_csv
+
+    _, lon_lat, _ = read_poi_csv(pois)
+    lons, lats = [p[0] for p in lon_lat], [p[1] for p in lon_lat]
+    dlat = margin / 111_320.0
+    dlon = dlat / max(math.cos(math.radians(sum(lats) / len(lats))), 0.1)
+    return (min(lons) - dlon, min(lats) - dlat, max(lons) + dlon, max(lats) + dlat)
 
 
 def build_geojson_net(

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import functools
-import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Any, Literal
@@ -162,15 +161,9 @@ class GeoJsonRoadsSource:
 
     def load(self, speed: float) -> LoadedGraph:
         """Build (or reuse) the network, snap the POIs and route the patrol edges."""
-        from patrol_sumo.graph.geojson_net import build_geojson_net
-        from patrol_sumo.graph.road_net import read_poi_csv
+        from patrol_sumo.graph.geojson_net import build_geojson_net, poi_box
 
-        _, lon_lat, _ = read_poi_csv(self.pois)
-        lons, lats = [p[0] for p in lon_lat], [p[1] for p in lon_lat]
-        dlat = self.margin / 111_320.0
-        dlon = dlat / max(math.cos(math.radians(sum(lats) / len(lats))), 0.1)
-        bbox = (min(lons) - dlon, min(lats) - dlat, max(lons) + dlon, max(lats) + dlat)
-        net = build_geojson_net(self.geojson, bbox)
+        net = build_geojson_net(self.geojson, poi_box(self.pois, self.margin))
         road = load_road_network(net, self.pois, self.edges, max_speed=speed, snap_radius=self.snap_radius)
         return LoadedGraph(road.graph, road)
 

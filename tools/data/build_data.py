@@ -17,7 +17,6 @@ import argparse
 import csv
 import gzip
 import io
-import math
 import re
 import sys
 import tempfile
@@ -95,15 +94,10 @@ def _deterministic_gzip(data: bytes, name: str) -> bytes:
 
 def _bristol_roads(shared: Path) -> dict[str, bytes]:
     """The arterial roads around the residences as a SUMO network (our GeoJSON converter + netconvert)."""
-    from patrol_sumo.graph.geojson_net import build_geojson_net
-    from patrol_sumo.graph.road_net import read_poi_csv
+    from patrol_sumo.graph.geojson_net import build_geojson_net, poi_box
 
     pois = shared / "data" / "bristol" / "pois.csv"  # the residences, shipped as scenarios/bristol/pois.csv
-    _, lon_lat, _ = read_poi_csv(pois)
-    lons, lats = [p[0] for p in lon_lat], [p[1] for p in lon_lat]
-    dlat = BRISTOL_MARGIN_M / 111_320.0
-    dlon = dlat / max(math.cos(math.radians(sum(lats) / len(lats))), 0.1)
-    bbox = (min(lons) - dlon, min(lats) - dlat, max(lons) + dlon, max(lats) + dlat)
+    bbox = poi_box(pois, BRISTOL_MARGIN_M)  # the box the geojson graph source cuts
     with tempfile.TemporaryDirectory() as cache:
         net = build_geojson_net(
             shared / "data" / "bristol" / "spdatalarge_bristol_ways.geojson", bbox, Path(cache)
