@@ -165,6 +165,7 @@ class SumoWorld(World):
         self._positions: tuple[float, NDArray[np.float64]] | None = None  # (time, positions) cache
         self._edges: _EdgeMap | None = None
         self._edge_times: tuple[float, NDArray[np.float64]] | None = None
+        self._routes: dict[tuple[str, ...], str] = {}
         self._pending = False  # vehicles were put back and are not yet seen on the road
 
     # --- lifecycle -----------------------------------------------------------------------
@@ -262,11 +263,18 @@ class SumoWorld(World):
                 v.setColor(veh.vid, (*_PALETTE[agent % len(_PALETTE)], 255))
         else:
             trip = self.layout.trip(veh.edge, veh.at, vertex)
-            v.setRoute(veh.vid, list(trip.edges))
+            v.setRouteID(veh.vid, self._route_id(trip.edges))
         self._stop_at(veh, trip)
         veh.target = vertex
         veh.trip = trip
         veh.dispatched_at = self._time
+
+    def _route_id(self, edges: tuple[str, ...]) -> str:
+        rid = self._routes.get(edges)
+        if rid is None:
+            rid = self._routes[edges] = f"trip{len(self._routes)}"
+            self._api.route.add(rid, list(edges))
+        return rid
 
     def _insert(self, veh: _Vehicle, route_id: str, edges: Sequence[str], depart_pos: str) -> None:
         """Add ``veh`` to the network now, at rest on ``edges[0]`` at ``depart_pos``."""
