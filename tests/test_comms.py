@@ -109,3 +109,62 @@ def test_scenario_comms_settings_are_validated(tmp_path: Path) -> None:
     ok = write_scenario(tmp_path / "ok", body.replace("range = -3", "range = inf").replace("1.5", "0.25"))
     sc = load_scenario(ok, catalog())
     assert sc.comms.range is None and sc.comms.loss == 0.25
+
+
+@pytest.mark.parametrize("n_messages", [5, 400])  # the bus's list path and its array path
+def test_inbox_is_the_messages_in_order_without_own_or_unheard(n_messages: int) -> None:
+    rng = np.random.default_rng(3)
+    where = rng.uniform(0, 100, size=(6, 2))
+    bus = CommsBus(6, latency=1.0, range_m=60.0, positions=lambda: where)
+    sent = []
+    for k in range(n_messages):
+        sender = int(rng.integers(6))
+        bus.broadcast(sender, float(k // 3), ("payload", k))
+        sent.append((sender, k))
+    t = float(n_messages // 3) - 1.0  # the last few are still on their way
+    dist = np.hypot(*(where - where[2]).T)
+    expected = [
+        ("payload", k) for sender, k in sent if sender != 2 and dist[sender] <= 60.0 and k // 3 + 1.0 <= t
+    ]
+    inbox = bus.collect(2, t)
+    assert [m.payload for m in inbox.messages] == expected and len(inbox) == len(expected)
+    assert bus.collect(2, t).messages == []  # read once
+    later = bus.collect(2, 1e9).messages
+    assert all(m.sent_at >= t - 1.0 for m in later) and len(later) > 0
+
+
+def test_array_receipt_equals_one_by_one() -> None:
+    """SEBS merges a large inbox with arrays: the same idleness and intentions as receive() per message."""
+    from patrol_sumo.strategies import AgentContext, IdlenessEstimate
+    from patrol_sumo.strategies.sebs import Arrive, SebsParams, SebsStrategy
+
+    rng = np.random.default_rng(11)
+    n, team = 12, 80
+    nbrs = tuple(tuple(j for j in range(n) if j != i) for i in range(n))
+    for variant in ("magesim", "patrolling_sim"):
+        bus = CommsBus(team, latency=1.0)
+        for k in range(600):  # senders repeat, so only each one's last intention may count
+            bus.broadcast(int(rng.integers(1, team)), k / 10, Arrive(int(rng.integers(n)), int(rng.integers(n))))
+        ctx = AgentContext(0, team, nbrs, np.zeros((n, 2)), np.random.default_rng(0))
+        one, merged = (SebsStrategy(SebsParams(variant=variant), ctx) for _ in range(2))  # type: ignore[arg-type]
+        est_one, est_merged = IdlenessEstimate(n), IdlenessEstimate(n)
+        inbox = bus.collect(0, 60.0)
+        assert len(inbox) > 32  # the array path
+        for m in inbox.messages:
+            one.receive(m, est_one)
+        merged.receive_inbox(inbox, est_merged)
+        assert np.array_equal(est_one.last_visit, est_merged.last_visit)
+        assert np.array_equal(one.intent.targets, merged.intent.targets)
+        assert np.array_equal(one.intent.times, merged.intent.times)
+        assert (merged.intent.targets >= 0).sum() > 40
+
+
+def test_log_forgets_what_everybody_read() -> None:
+    bus = CommsBus(3)
+    got = [0, 0, 0]
+    for k in range(10_000):
+        bus.broadcast(k % 3, float(k), k)
+        for r in range(3):
+            got[r] += sum(1 for m in bus.collect(r, float(k)).messages if m.payload == k)
+    assert got == [6666, 6667, 6667]  # everybody heard everything but its own
+    assert len(bus._log.messages) <= 4096 and bus.delivered == 20_000

@@ -53,11 +53,13 @@ class Agent:
         return self._decide(t, vertex, from_vertex)
 
     def _read_inbox(self, t: float) -> None:
-        for msg in self.bus.receive(self.index, t):
-            if isinstance(msg.payload, Observation):
-                self.belief.observe(msg.payload.edge, msg.payload.weight, msg.delivered_at, own=False)
-            else:
-                self.strategy.receive(msg, self.idleness)
+        inbox = self.bus.collect(self.index, t)
+        if not len(inbox):
+            return
+        # beliefs and strategies keep separate state, so each may take its messages on its own
+        for msg in inbox.of(Observation).messages:
+            self.belief.observe(msg.payload.edge, msg.payload.weight, msg.delivered_at, own=False)
+        self.strategy.receive_inbox(inbox.excluding(Observation), self.idleness)
 
     def _decide(self, t: float, vertex: int, previous: int) -> int:
         view = DecisionView(

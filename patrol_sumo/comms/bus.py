@@ -1,9 +1,16 @@
-"""The message bus between agents: broadcast to the others in range, delivered after a latency."""
+"""The message bus between agents: broadcast to the others in range, delivered after a latency.
+
+Every broadcast is written once to a shared log; each receiver keeps a cursor into it and reads
+the messages delivered since its last read as an :class:`Inbox`. Payload types that name
+``columns`` also get one numeric column per field in the log, so a strategy can merge a whole inbox
+with array operations instead of one Python call per message (a team of 1,000 reads about a
+thousand messages per decision).
+"""
 
 from __future__ import annotations
 
+import bisect
 import math
-from collections import deque
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -14,6 +21,144 @@ from patrol_sumo.comms.message import Message
 
 #: Where every agent is now, ``(n_agents, 2)`` in metres.
 PositionsFn = Callable[[], NDArray[np.float64]]
+
+
+#: Inboxes up to this size are filtered in Python; larger ones with arrays.
+_SMALL = 48
+
+
+class _Log:
+    """The messages of a run, with a column per header field and per numeric payload field.
+
+    Columns are Python lists (cheap appends) mirrored into arrays when a large read needs them.
+    """
+
+    HEADER = ("kind", "sender", "sent_at", "delivered_at")
+
+    def __init__(self) -> None:
+        self.messages: list[Message] = []
+        self.base = 0  # log index of messages[0] (earlier ones were read by everybody and dropped)
+        self.kinds: dict[type, int] = {}
+        self.lists: dict[str, list[Any]] = {name: [] for name in self.HEADER}
+        self.hidden: dict[int, NDArray[np.bool_]] = {}  # log index -> receivers that must not read it
+        self._arrays: dict[str, NDArray[Any]] = {}
+        self._kind, self._sender = self.lists["kind"], self.lists["sender"]
+        self._sent_at, self._delivered_at = self.lists["sent_at"], self.lists["delivered_at"]
+        self._own_fields: dict[int, list[tuple[str, list[Any]]]] = {}  # per kind: its payload fields
+        self._other_fields: dict[int, list[list[Any]]] = {}  # per kind: the other kinds' field columns
+
+    def append(self, msg: Message) -> int:
+        payload_type = type(msg.payload)
+        kind = self.kinds.get(payload_type)
+        if kind is None:
+            kind = self._new_kind(payload_type)
+        index = self.base + len(self.messages)
+        self.messages.append(msg)
+        self._kind.append(kind)
+        self._sender.append(msg.sender)
+        self._sent_at.append(msg.sent_at)
+        self._delivered_at.append(msg.delivered_at)
+        for name, values in self._own_fields[kind]:
+            values.append(getattr(msg.payload, name))
+        for values in self._other_fields[kind]:
+            values.append(math.nan)
+        return index
+
+    def _new_kind(self, payload_type: type) -> int:
+        kind = self.kinds[payload_type] = len(self.kinds)
+        own = []
+        for name in getattr(payload_type, "columns", ()):  # a payload field: NaN in other kinds' rows
+            values = self.lists[f"{kind}.{name}"] = [math.nan] * len(self.messages)
+            own.append((name, values))
+            for other in self._other_fields.values():
+                other.append(values)
+        self._own_fields[kind] = own
+        self._other_fields[kind] = [
+            values for key, values in self.lists.items() if key not in self.HEADER and not key.startswith(f"{kind}.")
+        ]
+        return kind
+
+    def array(self, name: str) -> NDArray[Any]:
+        """The whole column ``name`` as an array (extended from its list as the log grows)."""
+        values = self.lists[name]
+        arr = self._arrays.get(name)
+        if arr is None or len(arr) < len(values):
+            done = 0 if arr is None else len(arr)
+            tail = np.array(values[done:], dtype=np.int64 if name in ("kind", "sender") else np.float64)
+            arr = tail if arr is None else np.concatenate([arr, tail])
+            self._arrays[name] = arr
+        return arr
+
+    def trim(self, upto: int) -> None:
+        """Drop messages before log index ``upto`` (everybody has read them)."""
+        k = upto - self.base
+        if k <= 0:
+            return
+        del self.messages[:k]
+        for values in self.lists.values():
+            del values[:k]
+        self._arrays.clear()
+        self.hidden = {i: h for i, h in self.hidden.items() if i >= upto}
+        self.base = upto
+
+
+class Inbox:
+    """The messages one receiver reads at once, oldest first.
+
+    Args:
+        log: The bus's log.
+        rows: Positions of the messages in the log's current lists.
+    """
+
+    def __init__(self, log: _Log, rows: NDArray[np.int64] | list[int]) -> None:
+        self._log = log
+        self._rows = rows
+
+    def __len__(self) -> int:
+        return len(self._rows)
+
+    def _positions(self) -> NDArray[np.int64]:
+        if isinstance(self._rows, list):
+            self._rows = np.array(self._rows, dtype=np.int64)
+        return self._rows
+
+    @property
+    def messages(self) -> list[Message]:
+        """The messages themselves."""
+        msgs = self._log.messages
+        rows = self._rows if isinstance(self._rows, list) else self._rows.tolist()
+        return [msgs[i] for i in rows]
+
+    def _select(self, kind: type, keep: bool) -> Inbox:
+        log = self._log
+        k = log.kinds.get(kind)
+        if k is None:
+            return self if not keep else Inbox(log, [])
+        if len(log.kinds) == 1:  # every message is of this kind
+            return self if keep else Inbox(log, [])
+        if isinstance(self._rows, list):
+            kinds = log.lists["kind"]
+            return Inbox(log, [i for i in self._rows if (kinds[i] == k) == keep])
+        rows = self._rows
+        return Inbox(log, rows[(log.array("kind")[rows] == k) == keep])
+
+    def of(self, kind: type) -> Inbox:
+        """Only the messages whose payload is a ``kind``."""
+        return self._select(kind, True)
+
+    def excluding(self, kind: type) -> Inbox:
+        """The messages whose payload is not a ``kind``."""
+        return self._select(kind, False)
+
+    def column(self, name: str, kind: type | None = None) -> NDArray[Any]:
+        """One value per message: ``sender``, ``sent_at``, ``delivered_at``, or a payload field.
+
+        A payload field needs its payload type as ``kind`` (which must list it in ``columns``); the
+        inbox should hold only that kind (see :meth:`of`). Payload fields come as floats.
+        """
+        log = self._log
+        key = name if kind is None else f"{log.kinds[kind]}.{name}"
+        return log.array(key)[self._positions()]
 
 
 class CommsBus:
@@ -57,12 +202,16 @@ class CommsBus:
             raise ValueError("a loss probability needs a seeded generator")
         if range_m is not None and math.isfinite(range_m) and positions is None:
             raise ValueError("a finite range needs the agents' positions")
+        self.n_agents = n_agents
         self.latency = latency
         self.range_m = None if range_m is None or math.isinf(range_m) else range_m
         self.loss = loss
         self._rng = rng
         self._positions = positions
-        self._inboxes: list[deque[Message]] = [deque() for _ in range(n_agents)]
+        self._log = _Log()
+        self._cursor = np.zeros(n_agents, dtype=np.int64)  # per receiver: log index of its next message
+        self._last_sent = -math.inf
+        self._trim_at = 4096  # trim the log when it grows past this many messages
         self.sent = 0  #: broadcasts
         self.lost = 0  #: broadcasts dropped by the loss draw
         self.out_of_range = 0  #: receiver copies not delivered because of the range
@@ -72,29 +221,43 @@ class CommsBus:
 
     def broadcast(self, sender: int, t: float, payload: Any) -> None:
         """Send ``payload`` from ``sender`` at time ``t`` to the other agents that can hear it."""
+        if t < self._last_sent:
+            raise ValueError(f"broadcast at t = {t:g} after one at t = {self._last_sent:g}")
+        self._last_sent = t
         self.sent += 1
         if self.loss > 0 and self._rng is not None and self._rng.random() < self.loss:
             self.lost += 1
             return
-        msg = Message(sender, t, payload, delivered_at=t + self.latency)
         hears = self._in_range(sender)
         dark = self._dark(t) if self._blackouts else None
-        for receiver, inbox in enumerate(self._inboxes):
-            if receiver == sender:
-                continue
-            if dark is not None and (sender in dark or receiver in dark):
-                self.blacked_out += 1
-            elif hears is None or hears[receiver]:
-                inbox.append(msg)
-            else:
-                self.out_of_range += 1
+        if hears is None and dark is None:
+            self._log.append(Message(sender, t, payload, delivered_at=t + self.latency))
+            return
+        deaf = np.zeros(self.n_agents, dtype=bool)
+        if dark is not None:
+            blacked = np.ones(self.n_agents, dtype=bool) if sender in dark else np.zeros(self.n_agents, dtype=bool)
+            blacked[list(dark)] = True
+            blacked[sender] = False
+            self.blacked_out += int(blacked.sum())
+            deaf |= blacked
+        if hears is not None:
+            unheard = ~hears & ~deaf
+            unheard[sender] = False
+            self.out_of_range += int(unheard.sum())
+            deaf |= unheard
+        others = self.n_agents - 1
+        if int(deaf.sum()) == others:  # nobody hears it
+            return
+        index = self._log.append(Message(sender, t, payload, delivered_at=t + self.latency))
+        if deaf.any():
+            self._log.hidden[index] = deaf
 
     def _dark(self, t: float) -> set[int] | None:
         """Who is blacked out at ``t`` (every agent for a team-wide blackout), or ``None``."""
         out: set[int] = set()
         for start, end, agent in self._blackouts:
             if start <= t < end:
-                out |= set(range(len(self._inboxes))) if agent is None else {agent}
+                out |= set(range(self.n_agents)) if agent is None else {agent}
         return out or None
 
     def _in_range(self, sender: int) -> NDArray[np.bool_] | None:
@@ -106,11 +269,40 @@ class CommsBus:
         dist = np.hypot(*(pos - pos[sender]).T)
         return np.asarray(dist <= self.range_m)
 
+    def collect(self, receiver: int, t: float) -> Inbox:
+        """The messages for ``receiver`` delivered by time ``t``, oldest first; they count as read."""
+        log = self._log
+        if len(log.messages) > self._trim_at:
+            self._trim()
+        lo = int(self._cursor[receiver]) - log.base
+        hi = bisect.bisect_right(log.lists["delivered_at"], t + 1e-9, lo)
+        self._cursor[receiver] = log.base + max(hi, lo)
+        if hi <= lo:
+            return Inbox(log, [])
+        rows: NDArray[np.int64] | list[int]
+        if hi - lo <= _SMALL:
+            senders = log.lists["sender"]
+            rows = [i for i in range(lo, hi) if senders[i] != receiver]
+            if log.hidden:
+                base, hidden = log.base, log.hidden
+                rows = [i for i in rows if (h := hidden.get(base + i)) is None or not h[receiver]]
+        else:
+            rows = np.arange(lo, hi)
+            keep = log.array("sender")[lo:hi] != receiver
+            if log.hidden:
+                base, hidden = log.base, log.hidden
+                for index, deaf in hidden.items():
+                    if lo <= index - base < hi and deaf[receiver]:
+                        keep[index - base - lo] = False
+            rows = rows[keep]
+        self.delivered += len(rows)
+        return Inbox(log, rows)
+
+    def _trim(self) -> None:
+        """Drop the log's messages every receiver has read (those nobody reads are kept)."""
+        self._log.trim(int(self._cursor.min()))
+        self._trim_at = max(4096, 2 * len(self._log.messages))
+
     def receive(self, receiver: int, t: float) -> list[Message]:
-        """Messages for ``receiver`` delivered by time ``t``, oldest first, removed from its inbox."""
-        inbox = self._inboxes[receiver]
-        out = []
-        while inbox and inbox[0].delivered_at <= t + 1e-9:
-            out.append(inbox.popleft())
-        self.delivered += len(out)
-        return out
+        """Messages for ``receiver`` delivered by time ``t``, oldest first, marked read."""
+        return self.collect(receiver, t).messages

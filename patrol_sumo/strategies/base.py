@@ -9,7 +9,7 @@ from typing import Any, ClassVar
 import numpy as np
 from numpy.typing import NDArray
 
-from patrol_sumo.comms.message import Message
+from patrol_sumo.comms import Inbox, Message
 from patrol_sumo.params import NoParams
 from patrol_sumo.registry import Registry
 
@@ -135,6 +135,17 @@ class Strategy(ABC):
 
     def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: B027 (optional hook)
         """Handle a message from another agent (default: ignore it)."""
+
+    def receive_inbox(self, inbox: Inbox, idleness: IdlenessEstimate) -> None:
+        """Handle everything read at once, oldest first (default: :meth:`receive` for each message).
+
+        Override it to merge an inbox with array operations (see :class:`~patrol_sumo.comms.Inbox`);
+        the result must be the same as receiving the messages one by one.
+        """
+        if type(self).receive is Strategy.receive:
+            return
+        for message in inbox.messages:
+            self.receive(message, idleness)
 
     def argmax_random_ties(self, candidates: tuple[int, ...], scores: NDArray[np.float64]) -> int:
         """The candidate with the highest score, ties broken uniformly with the agent's generator."""

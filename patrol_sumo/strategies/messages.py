@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 from numpy.typing import NDArray
@@ -71,6 +72,19 @@ class TargetBook:
             self.targets[sender] = target
             self.times[sender] = t
 
+    def announce_all(self, senders: NDArray[np.int64], targets: NDArray[np.int64], times: NDArray[np.float64]) -> None:
+        """:meth:`announce` each ``(sender, target, time)`` in order: the last one per sender counts."""
+        if len(senders) == 0:
+            return
+        # the last row of each sender: its first row in the reversed arrays
+        order = senders[::-1]
+        who, first = np.unique(order, return_index=True)
+        mine = who == self.me
+        if mine.any():
+            who, first = who[~mine], first[~mine]
+        self.targets[who] = targets[::-1][first]
+        self.times[who] = times[::-1][first]
+
     def current(self, now: float) -> NDArray[np.int64]:
         """Every agent's target still in force at ``now`` (-1 for none, or too old)."""
         if self.timeout == float("inf"):
@@ -95,3 +109,5 @@ class Arrive:
 
     vertex: int
     next: int
+
+    columns: ClassVar[tuple[str, ...]] = ("vertex", "next")

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
 
-from patrol_sumo.comms import Message
+from patrol_sumo.comms import Inbox, Message
 from patrol_sumo.params import POSITIVE, Range
 from patrol_sumo.strategies.base import (
     STRATEGIES,
@@ -72,6 +72,7 @@ class SebsStrategy(Strategy):
         super().__init__(params, context)
         # the last announced next vertex of each teammate (-1 unknown), forgotten after the timeout
         self.intent = TargetBook(context.team_size, context.agent, context.intention_timeout)
+        self._factors: dict[int, float] = {}  # F(c) by intention count, computed on first use
 
     def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: D102
         p = message.payload
@@ -83,17 +84,48 @@ class SebsStrategy(Strategy):
             idleness.visit(p.vertex, seen)
         self.intent.announce(message.sender, p.next, message.sent_at)
 
+    def receive_inbox(self, inbox: Inbox, idleness: IdlenessEstimate) -> None:  # noqa: D102
+        # the same as receive() per message: visits merge as a maximum, the last intention wins
+        arrive = inbox.of(Arrive)
+        if len(arrive) <= 32:  # a few messages: a plain loop is faster than arrays
+            magesim = self.params.variant == "magesim"
+            last, targets, times = idleness.last_visit, self.intent.targets, self.intent.times
+            for m in arrive.messages:  # never this agent's own: the bus does not deliver those
+                p = m.payload
+                seen = m.sent_at if magesim else m.delivered_at
+                if seen > last[p.vertex]:
+                    last[p.vertex] = seen
+                targets[m.sender] = p.next
+                times[m.sender] = m.sent_at
+            return
+        seen = arrive.column("sent_at" if self.params.variant == "magesim" else "delivered_at")
+        np.maximum.at(idleness.last_visit, arrive.column("vertex", Arrive).astype(np.int64), seen)
+        self.intent.announce_all(
+            arrive.column("sender"), arrive.column("next", Arrive).astype(np.int64), arrive.column("sent_at")
+        )
+
     def scores(self, view: DecisionView) -> np.ndarray:
         """``S_j = P(g_j) · F(c_j)`` for each neighbour j of the current vertex."""
-        idle = view.idleness.at(view.time)
-        others = np.delete(self.intent.current(view.time), self.context.agent)
+        t = view.time
+        last = view.idleness.last_visit
+        weights = view.weights[view.vertex]
+        # this agent's own entry is always -1, so it never counts itself
+        targets = self.intent.current(t)
+        if len(targets) <= 64:
+            counts: Any = targets.tolist()
+            count = counts.count
+        else:
+            counts = np.bincount(targets[targets >= 0], minlength=self.context.n)
+            count = counts.__getitem__
+        p, factors = self.params, self._factors
         out = np.empty(len(view.neighbours))
         for k, j in enumerate(view.neighbours):
-            gain = idle[j] / view.weights[view.vertex, j]
-            count = int(np.count_nonzero(others == j))
-            out[k] = sebs_posterior(gain, self.params.g1, self.params.g2) * intention_factor(
-                count, self.context.team_size, self.params.variant
-            )
+            gain = (t - last[j]) / weights[j]
+            c = int(count(j))
+            f = factors.get(c)
+            if f is None:
+                f = factors[c] = intention_factor(c, self.context.team_size, p.variant)
+            out[k] = sebs_posterior(gain, p.g1, p.g2) * f
         return out
 
     def decide(self, view: DecisionView) -> Decision:  # noqa: D102

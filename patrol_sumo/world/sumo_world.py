@@ -165,7 +165,8 @@ class SumoWorld(World):
         self._positions: tuple[float, NDArray[np.float64]] | None = None  # (time, positions) cache
         self._edges: _EdgeMap | None = None
         self._edge_times: tuple[float, NDArray[np.float64]] | None = None
-        self._routes: dict[tuple[str, ...], str] = {}
+        self._routes: dict[tuple[str, ...], str] = {}  # SUMO route id of every trip's edges, added once
+        self._trips: dict[tuple[str, int, int], tuple[Trip, str]] = {}
         self._pending = False  # vehicles were put back and are not yet seen on the road
 
     # --- lifecycle -----------------------------------------------------------------------
@@ -262,8 +263,13 @@ class SumoWorld(World):
             if self.options.gui:
                 v.setColor(veh.vid, (*_PALETTE[agent % len(_PALETTE)], 255))
         else:
-            trip = self.layout.trip(veh.edge, veh.at, vertex)
-            v.setRouteID(veh.vid, self._route_id(trip.edges))
+            key = (veh.edge, veh.at, vertex)
+            known = self._trips.get(key)
+            if known is None:  # the layout's routes never change within a run
+                trip = self.layout.trip(veh.edge, veh.at, vertex)
+                known = self._trips[key] = (trip, self._route_id(trip.edges))
+            trip = known[0]
+            v.setRouteID(veh.vid, known[1])
         self._stop_at(veh, trip)
         veh.target = vertex
         veh.trip = trip
