@@ -105,29 +105,33 @@ class _Log:
 class Inbox:
     """The messages one receiver reads at once, oldest first.
 
+    A small inbox is a list of messages; a large one is a set of rows of the log, whose columns
+    (:meth:`column`) it reads as arrays.
+
     Args:
         log: The bus's log.
-        rows: Positions of the messages in the log's current lists.
+        messages: The messages (a small inbox), or ``None``.
+        rows: Positions of the messages in the log's current columns (a large inbox), or ``None``.
     """
 
-    def __init__(self, log: _Log, rows: NDArray[np.int64] | list[int]) -> None:
+    def __init__(
+        self, log: _Log, messages: list[Message] | None = None, rows: NDArray[np.int64] | None = None
+    ) -> None:
         self._log = log
+        self._messages = messages
         self._rows = rows
 
     def __len__(self) -> int:
-        return len(self._rows)
-
-    def _positions(self) -> NDArray[np.int64]:
-        if isinstance(self._rows, list):
-            self._rows = np.array(self._rows, dtype=np.int64)
-        return self._rows
+        return len(self._messages) if self._messages is not None else len(self._rows)  # type: ignore[arg-type]
 
     @property
     def messages(self) -> list[Message]:
         """The messages themselves."""
+        if self._messages is not None:
+            return self._messages
+        assert self._rows is not None
         msgs = self._log.messages
-        rows = self._rows if isinstance(self._rows, list) else self._rows.tolist()
-        return [msgs[i] for i in rows]
+        return [msgs[i] for i in self._rows.tolist()]
 
     def _select(self, kind: type, keep: bool) -> Inbox:
         log = self._log
@@ -136,11 +140,11 @@ class Inbox:
             return self if not keep else Inbox(log, [])
         if len(log.kinds) == 1:  # every message is of this kind
             return self if keep else Inbox(log, [])
-        if isinstance(self._rows, list):
-            kinds = log.lists["kind"]
-            return Inbox(log, [i for i in self._rows if (kinds[i] == k) == keep])
+        if self._messages is not None:
+            return Inbox(log, [m for m in self._messages if (type(m.payload) is kind) == keep])
+        assert self._rows is not None
         rows = self._rows
-        return Inbox(log, rows[(log.array("kind")[rows] == k) == keep])
+        return Inbox(log, rows=rows[(log.array("kind")[rows] == k) == keep])
 
     def of(self, kind: type) -> Inbox:
         """Only the messages whose payload is a ``kind``."""
@@ -156,9 +160,13 @@ class Inbox:
         A payload field needs its payload type as ``kind`` (which must list it in ``columns``); the
         inbox should hold only that kind (see :meth:`of`). Payload fields come as floats.
         """
+        if self._messages is not None:
+            if kind is None:
+                return np.array([getattr(m, name) for m in self._messages])
+            return np.array([getattr(m.payload, name) for m in self._messages], dtype=float)
         log = self._log
         key = name if kind is None else f"{log.kinds[kind]}.{name}"
-        return log.array(key)[self._positions()]
+        return log.array(key)[self._rows]
 
 
 class CommsBus:
@@ -279,24 +287,27 @@ class CommsBus:
         self._cursor[receiver] = log.base + max(hi, lo)
         if hi <= lo:
             return Inbox(log, [])
-        rows: NDArray[np.int64] | list[int]
         if hi - lo <= _SMALL:
-            senders = log.lists["sender"]
-            rows = [i for i in range(lo, hi) if senders[i] != receiver]
+            msgs = [m for m in log.messages[lo:hi] if m.sender != receiver]
             if log.hidden:
                 base, hidden = log.base, log.hidden
-                rows = [i for i in rows if (h := hidden.get(base + i)) is None or not h[receiver]]
-        else:
-            rows = np.arange(lo, hi)
-            keep = log.array("sender")[lo:hi] != receiver
-            if log.hidden:
-                base, hidden = log.base, log.hidden
-                for index, deaf in hidden.items():
-                    if lo <= index - base < hi and deaf[receiver]:
-                        keep[index - base - lo] = False
-            rows = rows[keep]
+                msgs = [
+                    m
+                    for i, m in zip(range(lo, hi), log.messages[lo:hi], strict=True)
+                    if m.sender != receiver and ((h := hidden.get(base + i)) is None or not h[receiver])
+                ]
+            self.delivered += len(msgs)
+            return Inbox(log, msgs)
+        rows = np.arange(lo, hi)
+        keep = log.array("sender")[lo:hi] != receiver
+        if log.hidden:
+            base, hidden = log.base, log.hidden
+            for index, deaf in hidden.items():
+                if lo <= index - base < hi and deaf[receiver]:
+                    keep[index - base - lo] = False
+        rows = rows[keep]
         self.delivered += len(rows)
-        return Inbox(log, rows)
+        return Inbox(log, rows=rows)
 
     def _trim(self) -> None:
         """Drop the log's messages every receiver has read (those nobody reads are kept)."""

@@ -5,10 +5,11 @@ from __future__ import annotations
 import bisect
 import math
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
-from patrol_sumo.comms import Message
+from patrol_sumo.comms import Inbox, Message
 from patrol_sumo.strategies.base import (
     STRATEGIES,
     AgentContext,
@@ -29,6 +30,8 @@ class Visited:
     """
 
     vertex: int
+
+    columns: ClassVar[tuple[str, ...]] = ("vertex",)
 
 
 @dataclass(frozen=True)
@@ -96,18 +99,44 @@ class ExpectedReactiveStrategy(Strategy):
                 q.insert(i, p.time)
             self.intent.announce(message.sender, p.vertex, message.sent_at)
 
+    def receive_inbox(self, inbox: Inbox, idleness: IdlenessEstimate) -> None:  # noqa: D102
+        # as receive() per message, inlined; a large inbox merges its VISITEDs as one maximum
+        # (VISITED and ETA change separate state, so each kind may go on its own)
+        last, queue, targets, times = idleness.last_visit, self.queue, self.intent.targets, self.intent.times
+        if len(inbox) > 64:
+            visited = inbox.of(Visited)
+            np.maximum.at(last, visited.column("vertex", Visited).astype(np.int64), visited.column("delivered_at"))
+            messages = inbox.of(Eta).messages
+        else:
+            messages = inbox.messages
+        for m in messages:  # never this agent's own: the bus does not deliver those
+            p = m.payload
+            kind = type(p)
+            if kind is Visited:
+                if m.delivered_at > last[p.vertex]:
+                    last[p.vertex] = m.delivered_at
+            elif kind is Eta:
+                q = queue[p.vertex]
+                i = bisect.bisect_left(q, p.time)
+                if i == len(q) or q[i] != p.time:
+                    q.insert(i, p.time)
+                targets[m.sender] = p.vertex
+                times[m.sender] = m.sent_at
+            else:
+                self.receive(m, idleness)
+
     def utilities(self, view: DecisionView) -> np.ndarray:
         """``U_j`` for each neighbour (after pruning announcements older than now)."""
         t = view.time
-        for q in self.queue:
-            if q and q[0] < t:
-                del q[: bisect.bisect_left(q, t)]
+        weights, last, absolute = view.weights[view.vertex], view.idleness.last_visit, self.params.er_abs_utility
         out = np.empty(len(view.neighbours))
         for k, j in enumerate(view.neighbours):
-            d = float(view.weights[view.vertex, j])
             q = self.queue[j]
-            expected = q[0] if q else float(view.idleness.last_visit[j])
-            out[k] = er_utility(t, d, expected, self.params.er_abs_utility)
+            # only a neighbour's queue is read, so only those are pruned (the others are, when read)
+            if q and q[0] < t:
+                del q[: bisect.bisect_left(q, t)]
+            expected = q[0] if q else float(last[j])
+            out[k] = er_utility(t, float(weights[j]), expected, absolute)
         return out
 
     def decide(self, view: DecisionView) -> Decision:  # noqa: D102

@@ -1,10 +1,11 @@
 """Controller overhead: a patrol run against bare SUMO driving the same vehicles on the same routes.
 
-For each team size the patrol run (libsumo, the grid scenario) is timed first; its visits are then
+For each team size the patrol run (libsumo, the grid scenario) is run once; its visits are then
 turned into fixed routes with the same stops, and bare SUMO (libsumo step loop, no controller) drives
-them for the same duration. The ratio is patrol wall time / bare wall time, medians of the repeats.
+them for the same duration. Patrol and bare runs then alternate, so that a slow spell of the machine
+hits both. The ratio is patrol wall time / bare wall time, medians of the repeats.
 
-    .venv/bin/python tools/bench/overhead.py [--agents 1 4 16] [--repeats 3] [--duration 2500] [--strategy cr]
+    .venv/bin/python tools/bench/overhead.py [--agents 1 4 16] [--repeats 7] [--duration 2500] [--strategy cr]
 """
 
 from __future__ import annotations
@@ -92,7 +93,7 @@ def bare_run(net: Path, routes: Path, duration: float, step: float) -> tuple[flo
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--agents", type=int, nargs="+", default=[1, 4, 16])
-    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--repeats", type=int, default=7)
     ap.add_argument("--duration", type=float, default=2500.0)
     ap.add_argument("--strategy", default="cr", help="registered strategy of the patrol run")
     args = ap.parse_args()
@@ -106,17 +107,15 @@ def main() -> None:
         )
         layout = build_layout(sc)
         assert isinstance(layout, JunctionLayout)
+        result = run_scenario(sc)  # the routes the bare run drives (and a warm-up)
         patrol_times, bare_times = [], []
-        result = None
-        for _ in range(args.repeats):
-            t0 = time.perf_counter()
-            result = run_scenario(sc)
-            patrol_times.append(time.perf_counter() - t0)
-        assert result is not None
         with tempfile.TemporaryDirectory() as tmp:
             routes = Path(tmp) / "fixed.rou.xml"
             fixed_routes(result, layout, routes)
             for _ in range(args.repeats):
+                t0 = time.perf_counter()
+                run_scenario(sc)
+                patrol_times.append(time.perf_counter() - t0)
                 wall, bare_stops = bare_run(layout.net_file, routes, args.duration, sc.sumo.step_length)
                 bare_times.append(wall)
         p, b = statistics.median(patrol_times), statistics.median(bare_times)
