@@ -168,3 +168,28 @@ def test_log_forgets_what_everybody_read() -> None:
             got[r] += sum(1 for m in bus.collect(r, float(k)).messages if m.payload == k)
     assert got == [6666, 6667, 6667]  # everybody heard everything but its own
     assert len(bus._log.messages) <= 4096 and bus.delivered == 20_000
+
+
+def test_er_inbox_receipt_equals_one_by_one() -> None:
+    from patrol_sumo.strategies import AgentContext, IdlenessEstimate
+    from patrol_sumo.strategies.er import ErParams, Eta, ExpectedReactiveStrategy, Visited
+
+    rng = np.random.default_rng(5)
+    n, team = 10, 60
+    nbrs = tuple(tuple(j for j in range(n) if j != i) for i in range(n))
+    for messages in (20, 500):  # the inlined loop and the array path
+        bus = CommsBus(team, latency=1.0)
+        for k in range(messages):
+            sender, t = int(rng.integers(1, team)), k / 10
+            bus.broadcast(sender, t, Visited(int(rng.integers(n))))
+            bus.broadcast(sender, t, Eta(int(rng.integers(n)), t + float(rng.integers(0, 3))))
+        ctx = AgentContext(0, team, nbrs, np.zeros((n, 2)), np.random.default_rng(0))
+        one, merged = (ExpectedReactiveStrategy(ErParams(), ctx) for _ in range(2))
+        est_one, est_merged = IdlenessEstimate(n), IdlenessEstimate(n)
+        inbox = bus.collect(0, 1e9)
+        for m in inbox.messages:
+            one.receive(m, est_one)
+        merged.receive_inbox(inbox, est_merged)
+        assert np.array_equal(est_one.last_visit, est_merged.last_visit)
+        assert one.queue == merged.queue and any(one.queue)
+        assert np.array_equal(one.intent.targets, merged.intent.targets)
