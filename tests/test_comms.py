@@ -144,7 +144,9 @@ def test_array_receipt_equals_one_by_one() -> None:
     for variant in ("magesim", "patrolling_sim"):
         bus = CommsBus(team, latency=1.0)
         for k in range(600):  # senders repeat, so only each one's last intention may count
-            bus.broadcast(int(rng.integers(1, team)), k / 10, Arrive(int(rng.integers(n)), int(rng.integers(n))))
+            bus.broadcast(
+                int(rng.integers(1, team)), k / 10, Arrive(int(rng.integers(n)), int(rng.integers(n)))
+            )
         ctx = AgentContext(0, team, nbrs, np.zeros((n, 2)), np.random.default_rng(0))
         one, merged = (SebsStrategy(SebsParams(variant=variant), ctx) for _ in range(2))  # type: ignore[arg-type]
         est_one, est_merged = IdlenessEstimate(n), IdlenessEstimate(n)

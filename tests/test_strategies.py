@@ -274,3 +274,40 @@ def test_suns_aggregation_follows_the_formula_on_a_directed_graph() -> None:
 
         expected = [sum(e(q, v) for q in range(6) if a[v, q] != 0) for v in range(6)]
     assert n.numpy() == pytest.approx(expected, abs=1e-12)
+
+
+def test_mns_priorities_equal_the_torch_network_bit_for_bit() -> None:
+    """MNS evaluates the network's hidden layer in torch and the rest in numpy: the same numbers."""
+    import torch
+
+    w = weights_of(4, {(0, 1): 2.0, (1, 2): 4.0, (2, 3): 4.0})
+    mns = build(MinimalNetworkStrategy, w)
+    rng = np.random.default_rng(2)
+    for _ in range(300):
+        n = int(rng.integers(1, 400))
+        x = rng.random((n, 2)) * 10.0 ** float(rng.integers(-3, 3))
+        x[rng.random(n) < 0.1] = 0.0
+        mns.features = lambda view, x=x: x  # type: ignore[method-assign]
+        with torch.inference_mode():
+            expected = mns.network.forward(torch.from_numpy(x)).numpy()
+        assert np.array_equal(mns.priorities(None), expected)  # type: ignore[arg-type]
+
+
+def test_pooled_inbox_equals_one_by_one() -> None:
+    from patrol_sumo.comms import CommsBus
+
+    w = weights_of(6, {(i, i + 1): 1.0 for i in range(5)})
+    rng = np.random.default_rng(4)
+    bus = CommsBus(30, latency=1.0)
+    for k in range(200):
+        sender, t = int(rng.integers(1, 30)), k / 5
+        bus.broadcast(sender, t, IdleTable(rng.random(6) * 50))
+        bus.broadcast(sender, t, GoingTo(int(rng.integers(6))))
+    one, merged = (build(MinimalNetworkStrategy, w, team=30) for _ in range(2))
+    est_one, est_merged = IdlenessEstimate(6), IdlenessEstimate(6)
+    inbox = bus.collect(0, 1e9)
+    for m in inbox.messages:
+        one.receive(m, est_one)
+    merged.receive_inbox(inbox, est_merged)
+    assert np.array_equal(est_one.last_visit, est_merged.last_visit) and est_one.last_visit.max() > 0
+    assert np.array_equal(one.targets.targets, merged.targets.targets)

@@ -74,7 +74,9 @@ class _Log:
                 other.append(values)
         self._own_fields[kind] = own
         self._other_fields[kind] = [
-            values for key, values in self.lists.items() if key not in self.HEADER and not key.startswith(f"{kind}.")
+            values
+            for key, values in self.lists.items()
+            if key not in self.HEADER and not key.startswith(f"{kind}.")
         ]
         return kind
 
@@ -243,7 +245,9 @@ class CommsBus:
             return
         deaf = np.zeros(self.n_agents, dtype=bool)
         if dark is not None:
-            blacked = np.ones(self.n_agents, dtype=bool) if sender in dark else np.zeros(self.n_agents, dtype=bool)
+            blacked = (
+                np.ones(self.n_agents, dtype=bool) if sender in dark else np.zeros(self.n_agents, dtype=bool)
+            )
             blacked[list(dark)] = True
             blacked[sender] = False
             self.blacked_out += int(blacked.sum())

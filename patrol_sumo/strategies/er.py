@@ -105,7 +105,9 @@ class ExpectedReactiveStrategy(Strategy):
         last, queue, targets, times = idleness.last_visit, self.queue, self.intent.targets, self.intent.times
         if len(inbox) > 64:
             visited = inbox.of(Visited)
-            np.maximum.at(last, visited.column("vertex", Visited).astype(np.int64), visited.column("delivered_at"))
+            np.maximum.at(
+                last, visited.column("vertex", Visited).astype(np.int64), visited.column("delivered_at")
+            )
             messages = inbox.of(Eta).messages
         else:
             messages = inbox.messages
@@ -128,7 +130,11 @@ class ExpectedReactiveStrategy(Strategy):
     def utilities(self, view: DecisionView) -> np.ndarray:
         """``U_j`` for each neighbour (after pruning announcements older than now)."""
         t = view.time
-        weights, last, absolute = view.weights[view.vertex], view.idleness.last_visit, self.params.er_abs_utility
+        weights, last, absolute = (
+            view.weights[view.vertex],
+            view.idleness.last_visit,
+            self.params.er_abs_utility,
+        )
         out = np.empty(len(view.neighbours))
         for k, j in enumerate(view.neighbours):
             q = self.queue[j]

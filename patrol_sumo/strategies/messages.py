@@ -72,7 +72,9 @@ class TargetBook:
             self.targets[sender] = target
             self.times[sender] = t
 
-    def announce_all(self, senders: NDArray[np.int64], targets: NDArray[np.int64], times: NDArray[np.float64]) -> None:
+    def announce_all(
+        self, senders: NDArray[np.int64], targets: NDArray[np.int64], times: NDArray[np.float64]
+    ) -> None:
         """:meth:`announce` each ``(sender, target, time)`` in order: the last one per sender counts."""
         if len(senders) == 0:
             return

@@ -7,7 +7,7 @@ from abc import abstractmethod
 import numpy as np
 from numpy.typing import NDArray
 
-from patrol_sumo.comms import Message
+from patrol_sumo.comms import Inbox, Message
 from patrol_sumo.strategies.base import AgentContext, Decision, DecisionView, IdlenessEstimate, Strategy
 from patrol_sumo.strategies.messages import GoingTo, IdleTable, TargetBook, pool_idleness
 from patrol_sumo.strategies.paths import ShortestPaths
@@ -23,13 +23,18 @@ def normalised_features(idleness: NDArray[np.float64], distances: NDArray[np.flo
 
     A zero maximum gives all-zero features; unreachable vertices count as the farthest reachable one.
     """
-    d = np.asarray(distances, dtype=float).copy()
+    d = np.asarray(distances, dtype=float)
     finite = np.isfinite(d)
-    d[~finite] = d[finite].max() if finite.any() else 0.0
+    if not finite.all():
+        d = d.copy()
+        d[~finite] = d[finite].max() if finite.any() else 0.0
     imax, dmax = float(idleness.max()), float(d.max())
-    iota = idleness / imax if imax > 0 else np.zeros_like(idleness)
-    delta = d / dmax if dmax > 0 else np.zeros_like(d)
-    return np.stack([iota, delta], axis=1)
+    out = np.zeros((len(d), 2))
+    if imax > 0:
+        np.divide(idleness, imax, out=out[:, 0])
+    if dmax > 0:
+        np.divide(d, dmax, out=out[:, 1])
+    return out
 
 
 def coordinate(
@@ -61,6 +66,27 @@ class PooledTableStrategy(Strategy):
             pool_idleness(idleness, message)
         elif isinstance(p, GoingTo):
             self.targets.announce(message.sender, p.target, message.sent_at)
+
+    def receive_inbox(self, inbox: Inbox, idleness: IdlenessEstimate) -> None:  # noqa: D102
+        if type(self).receive is not PooledTableStrategy.receive:  # a subclass handles its own messages
+            super().receive_inbox(inbox, idleness)
+            return
+        # as receive() per message: pooling by maximum of last visits is one maximum over all tables
+        tables = []
+        targets, times = self.targets.targets, self.targets.times
+        for m in inbox.messages:  # never this agent's own: the bus does not deliver those
+            p = m.payload
+            kind = type(p)
+            if kind is IdleTable:
+                tables.append(m.sent_at - p.idleness)
+            elif kind is GoingTo:
+                targets[m.sender] = p.target
+                times[m.sender] = m.sent_at
+            else:
+                self.receive(m, idleness)
+        if tables:
+            pooled = tables[0] if len(tables) == 1 else np.max(tables, axis=0)
+            np.maximum(idleness.last_visit, pooled, out=idleness.last_visit)
 
     @abstractmethod
     def priorities(self, view: DecisionView) -> NDArray[np.float64]:

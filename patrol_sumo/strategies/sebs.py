@@ -98,8 +98,8 @@ class SebsStrategy(Strategy):
                 targets[m.sender] = p.next
                 times[m.sender] = m.sent_at
             return
-        seen = arrive.column("sent_at" if self.params.variant == "magesim" else "delivered_at")
-        np.maximum.at(idleness.last_visit, arrive.column("vertex", Arrive).astype(np.int64), seen)
+        times_seen = arrive.column("sent_at" if self.params.variant == "magesim" else "delivered_at")
+        np.maximum.at(idleness.last_visit, arrive.column("vertex", Arrive).astype(np.int64), times_seen)
         self.intent.announce_all(
             arrive.column("sender"), arrive.column("next", Arrive).astype(np.int64), arrive.column("sent_at")
         )
