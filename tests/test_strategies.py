@@ -311,3 +311,13 @@ def test_pooled_inbox_equals_one_by_one() -> None:
     merged.receive_inbox(inbox, est_merged)
     assert np.array_equal(est_one.last_visit, est_merged.last_visit) and est_one.last_visit.max() > 0
     assert np.array_equal(one.targets.targets, merged.targets.targets)
+
+
+def test_coordination_stays_among_neighbours_when_every_one_is_crowded() -> None:
+    from patrol_sumo.strategies.pooled import coordinate
+
+    y = np.array([5.0, 0.1, 0.9, 0.3])  # vertex 0, not a neighbour of 2, scores highest
+    assert coordinate(y, (1, 3), np.array([0, 0, 0, 0])) == 3
+    assert coordinate(y, (1, 3), np.array([0, 1, 0, 0])) == 3  # a teammate heads for 1
+    # twelve teammates on each neighbour: 12 x 9999 below MAGESim's -99999 non-neighbour mark
+    assert coordinate(y, (1, 3), np.array([0, 12, 0, 13])) == 1

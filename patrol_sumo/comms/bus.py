@@ -41,7 +41,7 @@ class _Log:
         self.kinds: dict[type, int] = {}
         self.lists: dict[str, list[Any]] = {name: [] for name in self.HEADER}
         self.hidden: dict[int, NDArray[np.bool_]] = {}  # log index -> receivers that must not read it
-        self._arrays: dict[str, NDArray[Any]] = {}
+        self._arrays: dict[str, tuple[NDArray[Any], int]] = {}  # column -> (buffer, values filled in)
         self._kind, self._sender = self.lists["kind"], self.lists["sender"]
         self._sent_at, self._delivered_at = self.lists["sent_at"], self.lists["delivered_at"]
         self._own_fields: dict[int, list[tuple[str, list[Any]]]] = {}  # per kind: its payload fields
@@ -81,15 +81,19 @@ class _Log:
         return kind
 
     def array(self, name: str) -> NDArray[Any]:
-        """The whole column ``name`` as an array (extended from its list as the log grows)."""
+        """The whole column ``name`` as an array (filled in from its list as the log grows)."""
         values = self.lists[name]
-        arr = self._arrays.get(name)
-        if arr is None or len(arr) < len(values):
-            done = 0 if arr is None else len(arr)
-            tail = np.array(values[done:], dtype=np.int64 if name in ("kind", "sender") else np.float64)
-            arr = tail if arr is None else np.concatenate([arr, tail])
-            self._arrays[name] = arr
-        return arr
+        n = len(values)
+        buf, filled = self._arrays.get(name, (None, 0))
+        if buf is None or len(buf) < n:  # room for twice as many, so growing costs O(1) per message
+            grown = np.empty(max(64, 2 * n), dtype=np.int64 if name in ("kind", "sender") else np.float64)
+            if buf is not None:
+                grown[:filled] = buf[:filled]
+            buf = grown
+        if filled < n:
+            buf[filled:n] = values[filled:n]
+            self._arrays[name] = (buf, n)
+        return buf[:n]
 
     def trim(self, upto: int) -> None:
         """Drop messages before log index ``upto`` (everybody has read them)."""

@@ -78,14 +78,14 @@ class TargetBook:
         """:meth:`announce` each ``(sender, target, time)`` in order: the last one per sender counts."""
         if len(senders) == 0:
             return
-        # the last row of each sender: its first row in the reversed arrays
-        order = senders[::-1]
-        who, first = np.unique(order, return_index=True)
-        mine = who == self.me
-        if mine.any():
-            who, first = who[~mine], first[~mine]
-        self.targets[who] = targets[::-1][first]
-        self.times[who] = times[::-1][first]
+        # the last row of each sender: a maximum of row numbers (ufunc.at applies every one)
+        last_row = np.full(len(self.targets), -1, dtype=np.int64)
+        np.maximum.at(last_row, senders, np.arange(len(senders)))
+        last_row[self.me] = -1
+        who = np.flatnonzero(last_row >= 0)
+        rows = last_row[who]
+        self.targets[who] = targets[rows]
+        self.times[who] = times[rows]
 
     def current(self, now: float) -> NDArray[np.int64]:
         """Every agent's target still in force at ``now`` (-1 for none, or too old)."""

@@ -14,7 +14,7 @@ from patrol_sumo.strategies.paths import ShortestPaths
 
 #: Subtracted from a vertex's priority once per other agent heading there.
 TARGET_PENALTY = 9999.0
-#: Priority given to every vertex that is not a neighbour.
+#: Priority MAGESim gives every vertex that is not a neighbour (see :func:`coordinate`).
 NOT_A_NEIGHBOUR = -99999.0
 
 
@@ -40,12 +40,17 @@ def normalised_features(idleness: NDArray[np.float64], distances: NDArray[np.flo
 def coordinate(
     priority: NDArray[np.float64], neighbours: tuple[int, ...], targeted: NDArray[np.int64]
 ) -> int:
-    """Penalise others' targets, keep only neighbours, take the first maximum by vertex id."""
-    y = priority - TARGET_PENALTY * targeted
-    masked = np.full_like(y, NOT_A_NEIGHBOUR)
+    """Penalise others' targets, keep only neighbours, take the first maximum by vertex id.
+
+    MAGESim sets non-neighbours to :data:`NOT_A_NEIGHBOUR` and takes the argmax over all vertices.
+    That is the same choice as the argmax over the neighbours alone whenever a neighbour scores
+    above it, which holds unless ten or more teammates target every neighbour; then MAGESim would
+    pick a vertex that is not a neighbour (or the agent's own), so the choice stays among the
+    neighbours here (large teams, e.g. 5,000 agents on 200 vertices, reach that case).
+    """
     idx = list(neighbours)
-    masked[idx] = y[idx]
-    return int(np.argmax(masked))
+    y = priority[idx] - TARGET_PENALTY * targeted[idx]
+    return neighbours[int(np.argmax(y))]
 
 
 class PooledTableStrategy(Strategy):

@@ -2,8 +2,9 @@
 
 Builds a 20 x 20 netgenerate grid city (150 m blocks, 13.89 m/s), puts POIs on random roads (seeded),
 patrols them with Delaunay neighbours, and for each strategy and team size prints the run's wall time,
-the share of it spent outside SUMO's own stepping (``simulationStep`` timed in this process) and the
-Python memory the run allocates per agent (tracemalloc peak over a short run, divided by the team size).
+the share of it spent outside SUMO's own work (``start``, which loads the network, ``simulationStep``
+and ``close``, timed in this process) and the Python memory the run allocates per agent (tracemalloc
+peak over a short run, divided by the team size).
 
     .venv/bin/python tools/bench/scale.py [--pois 200] [--agents 100 1000] [--duration 1800]
                                           [--strategies cr sebs] [--memory-duration 60]
@@ -19,6 +20,7 @@ import tempfile
 import time
 import tracemalloc
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -54,7 +56,7 @@ def build_city(folder: Path, pois: int, seed: int = 1) -> Path:
 
 
 def timed_run(folder: Path, strategy: str, n: int, duration: float) -> tuple[float, float, int]:
-    """Wall time, time inside ``simulationStep`` and trips of one run."""
+    """Wall time, time inside SUMO's own work (start with the network load, steps, close), trips."""
     import libsumo
 
     from patrol_sumo.run import run_scenario
@@ -64,20 +66,29 @@ def timed_run(folder: Path, strategy: str, n: int, duration: float) -> tuple[flo
         folder, None, {"strategy.name": strategy, "team.size": n, "scenario.duration": duration}
     )
     inside = [0.0]
-    step = libsumo.simulationStep
+    own = {"simulationStep": libsumo.simulationStep, "start": libsumo.start, "close": libsumo.close}
 
-    def counted(*args: float) -> None:
-        t0 = time.perf_counter()
-        step(*args)
-        inside[0] += time.perf_counter() - t0
+    def counted(name: str) -> Any:
+        call = own[name]
 
-    libsumo.simulationStep = counted
+        def timed(*args: Any, **kwargs: Any) -> Any:
+            t0 = time.perf_counter()
+            try:
+                return call(*args, **kwargs)
+            finally:
+                inside[0] += time.perf_counter() - t0
+
+        return timed
+
+    for name in own:
+        setattr(libsumo, name, counted(name))
     try:
         t0 = time.perf_counter()
         result = run_scenario(sc)
         wall = time.perf_counter() - t0
     finally:
-        libsumo.simulationStep = step
+        for name, call in own.items():
+            setattr(libsumo, name, call)
     return wall, inside[0], int(result.summary["trips"])
 
 
@@ -109,7 +120,7 @@ def main() -> int:
     sys.path.insert(0, str(REPO))
     with tempfile.TemporaryDirectory() as tmp:
         folder = build_city(Path(tmp), args.pois)
-        print(f"city: 20x20 grid, {args.pois} POIs, {args.duration:g} s; outside = 1 - simulationStep / wall")
+        print(f"city: 20x20 grid, {args.pois} POIs, {args.duration:g} s; outside = 1 - SUMO (start + steps + close) / wall")
         head = ("strategy", "n", "wall s", "SUMO s", "outside", "trips", "MB/agent")
         print(f"{head[0]:<10} " + " ".join(f"{h:>8}" for h in head[1:]))
         for strategy in args.strategies:
