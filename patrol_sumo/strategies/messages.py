@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import ClassVar
 
 import numpy as np
@@ -21,6 +21,7 @@ class IdleTable:
     """
 
     idleness: NDArray[np.float64]
+    _implied: dict[float, NDArray[np.float64]] = field(default_factory=dict, repr=False, compare=False)
 
     @classmethod
     def of(cls, estimate: IdlenessEstimate, t: float) -> IdleTable:
@@ -28,6 +29,18 @@ class IdleTable:
         values = estimate.at(t)
         values.setflags(write=False)
         return cls(values)
+
+    def last_visits(self, sent_at: float) -> NDArray[np.float64]:
+        """``sent_at - Î``: the last visits the table says, for a message sent at ``sent_at`` (read-only).
+
+        Every receiver of a broadcast needs the same array, so it is computed once.
+        """
+        last = self._implied.get(sent_at)
+        if last is None:
+            last = sent_at - self.idleness
+            last.setflags(write=False)
+            self._implied[sent_at] = last
+        return last
 
 
 @dataclass(frozen=True)
@@ -48,7 +61,7 @@ def pool_idleness(estimate: IdlenessEstimate, message: Message) -> None:
     times (``max``), so latency never makes a vertex look fresher than it is.
     """
     table: IdleTable = message.payload
-    np.maximum(estimate.last_visit, message.sent_at - table.idleness, out=estimate.last_visit)
+    np.maximum(estimate.last_visit, table.last_visits(message.sent_at), out=estimate.last_visit)
 
 
 class TargetBook:

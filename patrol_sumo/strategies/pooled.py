@@ -83,7 +83,7 @@ class PooledTableStrategy(Strategy):
             p = m.payload
             kind = type(p)
             if kind is IdleTable:
-                tables.append(m.sent_at - p.idleness)
+                tables.append(p.last_visits(m.sent_at))
             elif kind is GoingTo:
                 targets[m.sender] = p.target
                 times[m.sender] = m.sent_at

@@ -71,6 +71,7 @@ class SumoConnection:
         self.backend = backend
         self._proc = proc
         self._closed = False
+        self._speed_setter: Any = None
 
     @classmethod
     def open(cls, cmd: list[str], backend: str) -> SumoConnection:
@@ -116,6 +117,19 @@ class SumoConnection:
                 raise SumoStartError(str(exc), "") from None
             return cls(conn, backend, proc)
         raise ValueError(f"backend must be one of {BACKENDS}")
+
+    def edge_speed_setter(self) -> Any:
+        """``f(edge_id, speed)`` setting a road's maximum speed, as cheap a call as the backend has.
+
+        libsumo's own function without its Python wrapper (a third of the cost of an edit, and a
+        profile edits hundreds of roads per step); traci's ``edge.setMaxSpeed`` otherwise.
+        """
+        if self._speed_setter is None:
+            raw = getattr(getattr(self.api, "_libsumo", None), "edge_setMaxSpeed", None)
+            self._speed_setter = (
+                raw if self.backend == "libsumo" and raw is not None else self.api.edge.setMaxSpeed
+            )
+        return self._speed_setter
 
     def close(self) -> None:
         """Close the simulation; idempotent, and never raises on an already-dead SUMO."""

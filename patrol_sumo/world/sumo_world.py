@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import contextlib
 import logging
+from collections import deque
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -84,6 +85,7 @@ class _EdgeMap:
     """Which SUMO roads each patrol edge drives on, their nominal speeds and the speeds applied."""
 
     roads: list[str]
+    names: NDArray[np.object_]  # the roads as an array, to pick the changed ones at once
     owner: NDArray[np.int64]  # per (patrol edge, road) pair: the road's index
     patrol: NDArray[np.int64]  # per pair: the patrol edge's index
     count: NDArray[np.float64]  # patrol edges per road
@@ -109,6 +111,7 @@ class _EdgeMap:
         )
         return cls(
             roads,
+            np.array(roads, dtype=object),
             o,
             p,
             np.bincount(o, minlength=len(roads)).astype(float),
@@ -455,11 +458,14 @@ class SumoWorld(World):
         per_road = np.bincount(m.owner, weights=np.asarray(factors)[m.patrol], minlength=len(m.roads))
         speeds = m.base_speed * per_road / m.count
         changed = np.flatnonzero(np.abs(speeds - m.applied) > 1e-9)
-        set_speed = self._api.edge.setMaxSpeed
-        for k in changed.tolist():
-            set_speed(m.roads[k], float(speeds[k]))
+        self._set_speeds(m.names[changed].tolist(), speeds[changed].tolist())
         m.applied[changed] = speeds[changed]
         self._stats.speed_edits += len(changed)
+
+    def _set_speeds(self, roads: list[str], speeds: list[float]) -> None:
+        """Set each road's maximum speed (hundreds per step under a profile: no Python loop)."""
+        assert self._conn is not None
+        deque(map(self._conn.edge_speed_setter(), roads, speeds), maxlen=0)
 
     def apply_road_factors(self, roads: tuple[str, ...], factors: NDArray[np.float64]) -> None:  # noqa: D102
         m = self._edge_map()
@@ -467,9 +473,7 @@ class SumoWorld(World):
         idx = np.array([index[r] for r in roads])
         speeds = m.base_speed[idx] * np.asarray(factors)
         changed = np.flatnonzero(np.abs(speeds - m.applied[idx]) > 1e-9)
-        set_speed = self._api.edge.setMaxSpeed
-        for k in changed.tolist():
-            set_speed(roads[k], float(speeds[k]))
+        self._set_speeds([roads[k] for k in changed.tolist()], speeds[changed].tolist())
         m.applied[idx[changed]] = speeds[changed]
         self._stats.speed_edits += len(changed)
 

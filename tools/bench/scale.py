@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import gc
+import math
 import subprocess
 import sys
 import tempfile
@@ -115,18 +116,24 @@ def main() -> int:
     ap.add_argument("--agents", type=int, nargs="+", default=[100, 1000])
     ap.add_argument("--duration", type=float, default=1800.0)
     ap.add_argument("--strategies", nargs="+", default=["cr", "sebs"])
-    ap.add_argument("--memory-duration", type=float, default=60.0)
+    ap.add_argument("--memory-duration", type=float, default=60.0, help="0: skip the memory run")
     args = ap.parse_args()
     sys.path.insert(0, str(REPO))
     with tempfile.TemporaryDirectory() as tmp:
         folder = build_city(Path(tmp), args.pois)
-        print(f"city: 20x20 grid, {args.pois} POIs, {args.duration:g} s; outside = 1 - SUMO (start + steps + close) / wall")
+        print(
+            f"city: 20x20 grid, {args.pois} POIs, {args.duration:g} s; outside = 1 - SUMO (start + steps + close) / wall"
+        )
         head = ("strategy", "n", "wall s", "SUMO s", "outside", "trips", "MB/agent")
         print(f"{head[0]:<10} " + " ".join(f"{h:>8}" for h in head[1:]))
         for strategy in args.strategies:
             for n in args.agents:
                 wall, inside, trips = timed_run(folder, strategy, n, args.duration)
-                mem = memory_per_agent(folder, strategy, n, args.memory_duration)
+                mem = (
+                    memory_per_agent(folder, strategy, n, args.memory_duration)
+                    if args.memory_duration
+                    else math.nan
+                )
                 share = (wall - inside) / wall
                 print(
                     f"{strategy:<10} {n:>6} {wall:>8.2f} {inside:>8.2f} {share:>8.1%} {trips:>8} {mem:>9.3f}"
