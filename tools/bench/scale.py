@@ -122,7 +122,8 @@ def main() -> int:
     with tempfile.TemporaryDirectory() as tmp:
         folder = build_city(Path(tmp), args.pois)
         print(
-            f"city: 20x20 grid, {args.pois} POIs, {args.duration:g} s; outside = 1 - SUMO (start + steps + close) / wall"
+            f"city: 20x20 grid, {args.pois} POIs, {args.duration:g} s; "
+            "outside = 1 - SUMO (start + steps + close) / wall"
         )
         head = ("strategy", "n", "wall s", "SUMO s", "outside", "trips", "MB/agent")
         print(f"{head[0]:<10} " + " ".join(f"{h:>8}" for h in head[1:]))
