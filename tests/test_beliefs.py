@@ -10,7 +10,7 @@ import pytest
 from patrol_sumo.beliefs import BELIEFS, BeliefContext
 from patrol_sumo.beliefs.decay import DecayBelief, DecayParams
 from patrol_sumo.beliefs.lazy import LazyBelief
-from patrol_sumo.beliefs.omniscient import OmniscientBelief
+from patrol_sumo.beliefs.omniscient import OmniscientBelief, OmniscientParams
 from patrol_sumo.beliefs.prior import noisy_prior
 from patrol_sumo.beliefs.simple import SimpleBelief
 from patrol_sumo.params import NoParams
@@ -98,7 +98,7 @@ def test_omniscient_is_the_truth_at_the_decision_time() -> None:
         w.setflags(write=False)
         return w
 
-    b = OmniscientBelief(NoParams(), ctx(path3(), truth=truth))
+    b = OmniscientBelief(OmniscientParams(), ctx(path3(), truth=truth))
     b.observe((0, 1), 1.0, 5.0, own=True)  # ignored
     for t in (0.0, 50.0, 120.0):
         assert b.weights(t) == pytest.approx(truth(t))

@@ -25,6 +25,9 @@ class Agent:
         self.bus = bus
         self.idleness = IdlenessEstimate(context.n)
         self.vertex = -1
+        #: ``(believed, measured)`` trip time of each own trip along an edge, believed when it was chosen
+        self.predictions: list[tuple[float, float]] = []
+        self._believed: tuple[int, int, float] | None = None
 
     def begin(self, vertex: int, t: float) -> int:
         """Stand at ``vertex`` at the start and return the first target."""
@@ -47,6 +50,8 @@ class Agent:
         self.idleness.visit(vertex, t)
         if from_vertex != vertex and measured:
             edge = (from_vertex, vertex)
+            if self._believed is not None and self._believed[:2] == edge:
+                self.predictions.append((self._believed[2], trip_time))
             if self.belief.shares_observations:
                 self.bus.broadcast(self.index, t, Observation(edge, trip_time, t))
             self.belief.observe(edge, trip_time, t, own=True)
@@ -58,7 +63,8 @@ class Agent:
             return
         # beliefs and strategies keep separate state, so each may take its messages on its own
         for msg in inbox.of(Observation).messages:
-            self.belief.observe(msg.payload.edge, msg.payload.weight, msg.delivered_at, own=False)
+            obs = msg.payload
+            self.belief.observe_measured(obs.edge, obs.weight, obs.time, msg.delivered_at, own=False)
         self.strategy.receive_inbox(inbox.excluding(Observation), self.idleness)
 
     def _decide(self, t: float, vertex: int, previous: int) -> int:
@@ -75,4 +81,6 @@ class Agent:
             raise RuntimeError(f"strategy {type(self.strategy).__name__} chose to stay at vertex {vertex}")
         for payload in decision.messages:
             self.bus.broadcast(self.index, t, payload)
+        believed = float(view.weights[vertex, decision.target])
+        self._believed = (vertex, decision.target, believed) if believed > 0 else None
         return decision.target

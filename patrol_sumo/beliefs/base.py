@@ -41,6 +41,8 @@ class BeliefContext:
         rng: The agent's own generator for any random draw of the belief.
         truth: The true current travel times at a time, ``n × n`` (only the omniscient belief may
             read it; by default the prior, i.e. no dynamics).
+        future: The trip times a vehicle departing at a time would need, ``n × n``, from the known
+            future of the dynamics (only the oracle may read it; ``None`` when the future is unknown).
     """
 
     agent: int
@@ -48,6 +50,7 @@ class BeliefContext:
     symmetric: bool
     rng: np.random.Generator
     truth: Callable[[float], NDArray[np.float64]] | None = None
+    future: Callable[[float], NDArray[np.float64]] | None = None
 
 
 class Belief(ABC):
@@ -63,6 +66,9 @@ class Belief(ABC):
     summary: ClassVar[str] = ""
     #: Whether agents should broadcast their measured trip times for this belief.
     shares_observations: ClassVar[bool] = True
+    #: Whether it needs the future of the dynamics (its Params say so too, for validation: traffic
+    #: has no known future).
+    needs_future: ClassVar[bool] = False
 
     def __init__(self, params: Any, context: BeliefContext) -> None:
         self.params = params
@@ -71,6 +77,15 @@ class Belief(ABC):
     @abstractmethod
     def observe(self, edge: tuple[int, int], weight: float, t: float, own: bool) -> None:
         """Take a measured travel time of ``edge`` (own measurement or received)."""
+
+    def observe_measured(
+        self, edge: tuple[int, int], weight: float, measured_at: float, t: float, own: bool
+    ) -> None:
+        """Take an observation measured at ``measured_at``, received at ``t`` (default: observe at ``t``).
+
+        Override it to fuse observations by the time they were measured rather than received.
+        """
+        self.observe(edge, weight, t, own)
 
     @abstractmethod
     def weights(self, t: float) -> NDArray[np.float64]:

@@ -38,6 +38,15 @@ def relax(w: NDArray[np.float64], mask: NDArray[np.bool_], retain: float) -> NDA
     return out
 
 
+def relax_to(
+    w: NDArray[np.float64], target: NDArray[np.float64], mask: NDArray[np.bool_], retain: float
+) -> NDArray[np.float64]:
+    """``T + retain·(W - T)`` on the edges, edge by edge towards ``target`` (a new array)."""
+    out = w.copy()
+    out[mask] = target[mask] + retain * (w[mask] - target[mask])
+    return out
+
+
 @BELIEFS.register("decay")
 class DecayBelief(MatrixBelief):
     """Observed edges take the measured time; every other edge relaxes towards the mean belief.
@@ -53,10 +62,14 @@ class DecayBelief(MatrixBelief):
         super().__init__(params, context)
         self.last_update: float | None = 0.0  # the prior holds from time 0
 
+    def _relax(self, w: NDArray[np.float64], retain: float) -> NDArray[np.float64]:
+        """Move every edge ``1 - retain`` of the way to where this layer decays to (the mean belief)."""
+        return relax(w, self.edge_mask, retain)
+
     def _decay_to(self, t: float) -> NDArray[np.float64]:
         w = self._weights
         if self.last_update is not None and t > self.last_update:
-            w = relax(w, self.edge_mask, (1.0 - self.params.phi) ** (t - self.last_update))
+            w = self._relax(w, (1.0 - self.params.phi) ** (t - self.last_update))
         self.last_update = t
         return w
 
@@ -66,7 +79,7 @@ class DecayBelief(MatrixBelief):
             if not own:
                 self.overwrite(edge, weight)
                 return
-            w = relax(self._weights, self.edge_mask, p.factor)
+            w = self._relax(self._weights, p.factor)
         else:
             w = self._decay_to(t)
             w = w.copy() if w is self._weights else w
@@ -77,3 +90,18 @@ class DecayBelief(MatrixBelief):
         if self.params.mode == "paper" and self.last_update is not None and t > self.last_update:
             self.set_weights(self._decay_to(t))  # catch-up decay before a decision between updates
         return self._weights
+
+
+@BELIEFS.register("decay-prior")
+class DecayToPriorBelief(DecayBelief):
+    """Decay as the paper's, but each edge relaxes towards its own prior, not the graph's mean belief.
+
+    The paper's rule pulls every edge to one mean, which on a graph whose edges differ in length
+    makes long edges look short and short ones long; here an edge nobody has measured for a while
+    is believed at its prior, as lazy would, and a measurement wears off edge by edge.
+    """
+
+    summary = "observed edges take the trip time, the others relax towards their own prior"
+
+    def _relax(self, w: NDArray[np.float64], retain: float) -> NDArray[np.float64]:
+        return relax_to(w, self.context.prior, self.edge_mask, retain)

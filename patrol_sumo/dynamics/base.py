@@ -71,6 +71,8 @@ class DynamicsSource:
     """Base of the sources; ``summary`` is the catalogue line."""
 
     summary: ClassVar[str] = ""
+    #: Whether the run's speeds are known in advance (a profile), so an oracle can look ahead.
+    future_known: ClassVar[bool] = True
 
     def __post_init__(self) -> None:
         # a source built in code may be handed strings where paths are declared

@@ -116,6 +116,7 @@ class TrafficSource(DynamicsSource):
     """
 
     summary: ClassVar[str] = "background vehicles from SUMO demand: congestion emerges in SUMO"
+    future_known: ClassVar[bool] = False  # congestion emerges as the run goes
     period: Annotated[float, POSITIVE] = 2.0
     begin: Annotated[float, NON_NEGATIVE] = 0.0
     end: Annotated[float, POSITIVE] | None = None

@@ -9,7 +9,7 @@ import pandas as pd
 
 from patrol_sumo.atomic import atomic_path
 from patrol_sumo.report import paper_values as paper
-from patrol_sumo.report.tables import METHODS, markdown_table
+from patrol_sumo.report.tables import ALL_METHODS, markdown_table
 
 
 def profile_statistics(df: pd.DataFrame, results: Path, profiles: list[str]) -> list[str]:
@@ -54,12 +54,13 @@ def figures(dyn: pd.DataFrame, df: pd.DataFrame, results: Path, out: Path, profi
     md = ["## Figures", ""]
     # relative idleness per method, one panel per profile
     fig, axes = plt.subplots(
-        1, len(profiles), figsize=(4 * len(profiles), 3.8), dpi=110, squeeze=False, sharey=True
+        1, len(profiles), figsize=(4.5 * len(profiles), 4.0), dpi=110, squeeze=False, sharey=True
     )
+    methods = [m for m in ALL_METHODS if m in set(dyn["belief"])]
     for ax, p in zip(axes[0], profiles, strict=True):
-        data = [dyn[(dyn["dynamics"] == p) & (dyn["belief"] == m)]["ratio"].to_numpy() for m in METHODS]
+        data = [dyn[(dyn["dynamics"] == p) & (dyn["belief"] == m)]["ratio"].to_numpy() for m in methods]
         ax.boxplot(data, showfliers=False)
-        ax.set_xticks(range(1, len(METHODS) + 1), METHODS)
+        ax.set_xticks(range(1, len(methods) + 1), methods, rotation=30 if len(methods) > 3 else 0, fontsize=8)
         ax.axhline(1.0, color="0.5", linewidth=0.8, linestyle="--")
         ax.set_title(p, fontsize=9)
         ax.grid(alpha=0.3, axis="y")

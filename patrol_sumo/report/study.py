@@ -17,10 +17,15 @@ from patrol_sumo.atomic import atomic_path, write_text_atomic
 from patrol_sumo.report import paper_values as paper
 from patrol_sumo.report.figures import figures, profile_statistics
 from patrol_sumo.report.tables import (
+    ALL_METHODS,
+    BOUND,
     METHODS,
+    OURS,
+    ROBUSTNESS,
     _paper_index,
     _pivot,
     load_runs,
+    main_part,
     markdown_table,
     relative_to_lazy,
     relative_to_no_dynamics,
@@ -87,7 +92,9 @@ def write_report(results: Path, output: Path | None = None) -> Path:
         ]
 
     rel = relative_to_lazy(df)
-    dyn = rel[rel["dynamics"] != "none"]
+    dyn_all = rel[rel["dynamics"] != "none"]
+    dyn = main_part(dyn_all)  # extra profile instances (robustness) get their own section
+    robust = dyn_all[dyn_all["part"] == ROBUSTNESS] if "part" in dyn_all else dyn_all.iloc[:0]
     if not dyn.empty:
         t2 = _pivot(dyn, "dynamics", ["belief", "strategy"])
         _save_csv(t2, out / "tables" / "relative_to_lazy_by_profile.csv")
@@ -138,18 +145,27 @@ def write_report(results: Path, output: Path | None = None) -> Path:
             paper_grand = dict(paper.GRAND_MEANS)
         by_map = dyn.pivot_table(index="map", columns="belief", values="ratio", aggfunc="mean")
         _save_csv(grand.to_frame("relative_to_lazy"), out / "tables" / "grand_means.csv")
+        bound = grand.get(BOUND)
         md += [
             "## Grand means relative to lazy",
             "",
             "Over every profile, strategy, team size, map and start set"
-            + (" (paper: the mean of its Table 6)." if city else "."),
+            + (" (paper: the mean of its Table 6)." if city else ".")
+            + (
+                " Share of the bound's gain: (1 − method) / (1 − oracle), how much of what a belief "
+                "that knew every future trip time gains over lazy the method gets."
+                if bound is not None
+                else ""
+            ),
             "",
             markdown_table(
-                ["method", "ours", "paper", *[f"ours, {m}" for m in by_map.index]],
+                ["method", "ours", "paper", *[f"ours, {m}" for m in by_map.index]]
+                + (["share of the bound's gain"] if bound is not None else []),
                 [
-                    [m, f"{grand.get(m, np.nan):.3f}", f"{paper_grand[m]:.3f}"]
+                    [m, f"{grand[m]:.3f}", f"{paper_grand[m]:.3f}" if m in paper_grand else "–"]
                     + [f"{by_map.loc[x, m]:.3f}" if m in by_map else "–" for x in by_map.index]
-                    for m in METHODS
+                    + ([_share(grand[m], bound)] if bound is not None else [])
+                    for m in ALL_METHODS
                     if m in grand
                 ],
             ),
@@ -197,7 +213,9 @@ def write_report(results: Path, output: Path | None = None) -> Path:
                 ),
                 "",
             ]
-    nodyn = rel[rel["dynamics"] == "none"]
+    if not dyn.empty and set(OURS) & set(dyn["belief"]):
+        md += _beyond_the_paper(dyn, robust, out)
+    nodyn = main_part(rel[rel["dynamics"] == "none"])
     if not nodyn.empty:
         t0 = _pivot(nodyn, "belief", ["strategy"])
         _save_csv(t0, out / "tables" / "relative_to_lazy_no_dynamics.csv")
@@ -206,7 +224,11 @@ def write_report(results: Path, output: Path | None = None) -> Path:
             "",
             markdown_table(
                 ["method", *[s.upper() for s in strategies]],
-                [[m, *[_cell(_get(t0, m, s), None) for s in strategies]] for m in METHODS if m in t0.index],
+                [
+                    [m, *[_cell(_get(t0, m, s), None) for s in strategies]]
+                    for m in ALL_METHODS
+                    if m in t0.index
+                ],
             ),
             "",
         ]
@@ -240,6 +262,95 @@ def write_report(results: Path, output: Path | None = None) -> Path:
         md += figures(dyn, df, results, out, profiles)
     write_text_atomic(out / "report.md", "\n".join(md) + "\n")
     return out
+
+
+def _share(value: float, bound: float | None) -> str:
+    if bound is None or not np.isfinite(bound) or bound >= 1:
+        return "–"
+    return f"{(1 - value) / (1 - bound):.0%}"
+
+
+def _beyond_the_paper(dyn: pd.DataFrame, robust: pd.DataFrame, out: Path) -> list[str]:
+    """Our layers beside the paper's and the oracle: by profile, against decay, on more instances."""
+    md = [
+        "## Beyond the paper: our belief layers and the oracle bound",
+        "",
+        "`decay-prior` relaxes each edge towards its own prior, `kalman` filters each edge's log "
+        "slowdown (see the README); `oracle` knows the trip time a vehicle leaving now will need, "
+        "the bound. Mean relative idleness (method / lazy, matched runs) by profile:",
+        "",
+    ]
+    profiles = sorted(set(dyn["dynamics"]))
+    present = [m for m in ALL_METHODS if m in set(dyn["belief"])]
+    t = dyn.pivot_table(index="belief", columns="dynamics", values="ratio", aggfunc="mean")
+    grand = dyn.groupby("belief")["ratio"].mean()
+    error = dyn.groupby("belief")["belief_trip_error"].mean() if "belief_trip_error" in dyn else None
+    _save_csv(t, out / "tables" / "beyond_the_paper_by_profile.csv")
+    md += [
+        markdown_table(
+            ["method", *profiles, "all", *(["trip-time error"] if error is not None else [])],
+            [
+                [m, *[f"{t.loc[m, p]:.3f}" for p in profiles], f"{grand[m]:.3f}"]
+                + ([f"{error.get(m, np.nan):.1%}"] if error is not None else [])
+                for m in present
+            ],
+        ),
+        "",
+        "Trip-time error: mean |believed − measured| / measured over every trip along one edge, the "
+        "belief taken when the edge was chosen, the time SUMO then measured.",
+        "",
+    ]
+    challengers = [m for m in (*OURS, BOUND) if m in present]
+    tests = wilcoxon_tests(dyn, [(m, "decay") for m in challengers])
+    _save_csv(tests, out / "tables" / "wilcoxon_beyond_the_paper.csv", index=False)
+    md += [
+        "Against decay (one-sided: the first lower), on the same matched runs:",
+        "",
+        *_test_table(tests),
+        "",
+    ]
+    if not robust.empty:
+        rg = robust.groupby("belief")["ratio"].mean()
+        rt = wilcoxon_tests(robust, [(m, "decay") for m in challengers])
+        _save_csv(rt, out / "tables" / "wilcoxon_robustness.csv", index=False)
+        seeds = sorted(set(robust["dynamics_seed"].dropna().astype(int))) if "dynamics_seed" in robust else []
+        sizes = ", ".join(str(int(a)) for a in sorted(set(robust["agents"])))
+        md += [
+            "### Robustness: more profile instances",
+            "",
+            f"The `{ROBUSTNESS}` part: profile instances {', '.join(map(str, seeds)) or '(other seeds)'}, "
+            f"n = {sizes}; grand means relative to lazy:",
+            "",
+            markdown_table(
+                ["method", "relative to lazy"], [[m, f"{rg[m]:.3f}"] for m in ALL_METHODS if m in rg]
+            ),
+            "",
+            *_test_table(rt),
+            "",
+        ]
+    return md
+
+
+def _test_table(tests: pd.DataFrame) -> list[str]:
+    if tests.empty:
+        return []
+    return [
+        markdown_table(
+            ["comparison", "pairs", "mean A", "mean B", "A lower", "p one-sided", "effect"],
+            [
+                [
+                    r.comparison,
+                    str(r.pairs),
+                    f"{r.mean_a:.3f}",
+                    f"{r.mean_b:.3f}",
+                    f"{100 * r.a_lower_fraction:.0f}%",
+                    f"{r.p_one_sided_a_lower:.3g}",
+                    f"{r.rank_biserial:+.3f}",
+                ]
+                for r in tests.itertuples()
+            ],
+        )
+    ]
 
 
 def _get(t: pd.DataFrame, row: Any, col: Any) -> float | None:

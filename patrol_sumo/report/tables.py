@@ -15,6 +15,13 @@ from patrol_sumo.errors import InputError, Problem
 from patrol_sumo.report import paper_values as paper
 
 METHODS = ("simple", "decay", "omniscient")
+#: Our layers beyond the paper, and the bound every layer is measured against.
+OURS = ("decay-prior", "kalman")
+BOUND = "oracle"
+#: Every non-lazy layer a report knows, in the order tables show them.
+ALL_METHODS = (*METHODS, *OURS, BOUND)
+#: The sweep part of extra profile instances (robustness), kept out of the main tables.
+ROBUSTNESS = "robustness"
 #: What identifies a matched scenario besides the factor being compared.
 MATCH = ["map", "strategy", "agents", "starts", "duration"]
 
@@ -56,7 +63,7 @@ def relative_to_lazy(df: pd.DataFrame) -> pd.DataFrame:
     base = df[(df["prior_noise"] == 0)]
     keys = [*MATCH, "dynamics", "profile_digest"]
     lazy = base[base["belief"] == "lazy"].set_index(keys)["mean_idleness"]
-    out = base[base["belief"].isin(METHODS)].join(lazy.rename("lazy_idleness"), on=keys, how="inner")
+    out = base[base["belief"] != "lazy"].join(lazy.rename("lazy_idleness"), on=keys, how="inner")
     out["ratio"] = out["mean_idleness"] / out["lazy_idleness"]
     return out
 
@@ -87,8 +94,13 @@ def _paper_index(strategy: str) -> int | None:
     return paper.STRATEGIES.index(strategy) if strategy in paper.STRATEGIES else None
 
 
-def wilcoxon_tests(rel: pd.DataFrame) -> pd.DataFrame:
-    """Signed-rank tests on matched runs: decay vs simple and each method vs lazy.
+def main_part(rel: pd.DataFrame) -> pd.DataFrame:
+    """The rows outside the robustness part (all of them for a dataset without parts)."""
+    return rel[rel["part"] != ROBUSTNESS] if "part" in rel else rel
+
+
+def wilcoxon_tests(rel: pd.DataFrame, tests: list[tuple[str, str]] | None = None) -> pd.DataFrame:
+    """Signed-rank tests on matched runs: by default decay vs simple and each paper method vs lazy.
 
     Pairs are relative idlenesses (method / lazy) of the same matched run; against lazy that is
     the ratio against 1. The effect size is the matched-pairs rank-biserial correlation
@@ -98,7 +110,8 @@ def wilcoxon_tests(rel: pd.DataFrame) -> pd.DataFrame:
 
     keys = [*MATCH, "dynamics", "profile_digest"]
     wide = rel.pivot_table(index=keys, columns="belief", values="ratio", aggfunc="first")
-    tests = [("decay", "simple")] + [(m, "lazy") for m in METHODS]
+    if tests is None:
+        tests = [("decay", "simple")] + [(m, "lazy") for m in METHODS]
     rows = []
     for a, b in tests:
         if a not in wide or (b != "lazy" and b not in wide):

@@ -98,6 +98,8 @@ class RunRecord:
         road_fit: The per-road fit applied, if any.
         noise_clipped: Fraction of noisy prior multipliers raised to the floor, if noise was on.
         downtime: Seconds each agent was off patrol (broken down or lost).
+        predictions: ``(believed, measured)`` time of every trip along one edge (the belief when the
+            edge was chosen, the trip time measured on arrival).
         lost: Agents that stopped patrolling for good (lost in SUMO, or broken down with no return).
     """
 
@@ -114,6 +116,20 @@ class RunRecord:
     noise_clipped: float | None
     downtime: tuple[float, ...] = ()
     lost: tuple[int, ...] = ()
+    predictions: tuple[tuple[float, float], ...] = ()
+
+
+def belief_error(predictions: tuple[tuple[float, float], ...]) -> dict[str, float | None]:
+    """How far the believed trip times were from the measured ones, relative to the measured.
+
+    ``belief_trip_error`` is the mean of ``|believed - measured| / measured`` over the trips,
+    ``belief_trip_bias`` the mean of ``(believed - measured) / measured`` (negative: too optimistic).
+    """
+    if not predictions:
+        return {"belief_trip_error": None, "belief_trip_bias": None}
+    b, m = np.array(predictions, dtype=float).T
+    rel = (b - m) / m
+    return {"belief_trip_error": float(np.abs(rel).mean()), "belief_trip_bias": float(rel.mean())}
 
 
 def summarise(rec: RunRecord, visits: pd.DataFrame) -> dict[str, Any]:
@@ -136,6 +152,7 @@ def summarise(rec: RunRecord, visits: pd.DataFrame) -> dict[str, Any]:
         **idle.as_dict(),
         "trips": int(len(trips)),
         "mean_trip_time": float(trips.mean()) if len(trips) else None,
+        **belief_error(rec.predictions),
         "dynamics": source_name(sc.dynamics),
         "profile_digest": profile.digest() if profile is not None else None,
         "profile_inverse_mean": profile.inverse_mean(T) if profile is not None else None,

@@ -179,6 +179,7 @@ def make_agents(
     n: int,
     bus: CommsBus,
     truth: Callable[[float], NDArray[np.float64]],
+    future: Callable[[float], NDArray[np.float64]] | None = None,
 ) -> list[Agent]:
     """The team: each agent with its strategy, belief and own generators from the run seed."""
     sc = scenario
@@ -193,7 +194,9 @@ def make_agents(
     timeout = sc.comms.intention_timeout if sc.comms.intention_timeout is not None else float("inf")
     for i, (rng, belief_rng) in enumerate(zip(seeds.agents(n), seeds.beliefs(n), strict=True)):
         ctx = AgentContext(i, n, neighbours, graph.positions, rng, intention_timeout=timeout)
-        belief = belief_cls(sc.belief.params, BeliefContext(i, prior, graph.is_symmetric, belief_rng, truth))
+        belief = belief_cls(
+            sc.belief.params, BeliefContext(i, prior, graph.is_symmetric, belief_rng, truth, future)
+        )
         agents.append(Agent(ctx, strategy_cls(sc.strategy.params, ctx), belief, bus))
     return agents
 

@@ -22,6 +22,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from patrol_sumo.agents import CommsBus
+from patrol_sumo.beliefs import BELIEFS
+from patrol_sumo.dynamics import SpeedProfile
 from patrol_sumo.dynamics.profile import with_changes
 from patrol_sumo.errors import SimulationError
 from patrol_sumo.monitor import IdlenessMonitor
@@ -44,7 +46,7 @@ from patrol_sumo.run.setup import (
     sumo_options,
     sumo_start_message,
 )
-from patrol_sumo.run.truth import TrueWeights, edge_matrix
+from patrol_sumo.run.truth import TripOracle, TrueWeights, edge_matrix
 from patrol_sumo.scenario import Scenario
 from patrol_sumo.world.base import Arrival, World
 from patrol_sumo.world.connection import SumoStartError
@@ -177,7 +179,9 @@ class Simulation:
                 positions=world.agent_positions,
                 blackouts=blackouts,
             )
-            self._agents = make_agents(sc, graph, prior, seeds, n, self._bus, self._truth.at)
+            self._oracle = self._trip_oracle(layout, plan.profile, plan.traffic)
+            future = self._oracle.at if self._oracle is not None else None
+            self._agents = make_agents(sc, graph, prior, seeds, n, self._bus, self._truth.at, future)
             self._recorder = WeightRecorder(sc.output.record_edges, self._truth.at)
             self._monitor = IdlenessMonitor(graph.n)
             self._changes: list[tuple[float, int, float]] = []
@@ -268,6 +272,13 @@ class Simulation:
         self.close()
         return self.result()
 
+    def _trip_oracle(self, layout: Layout, profile: SpeedProfile | None, traffic: bool) -> TripOracle | None:
+        """The future trip times for the oracle belief (only it reads them), if the future is known."""
+        if profile is None or traffic or not BELIEFS.get(self.scenario.belief.name).needs_future:
+            return None
+        sc = self.scenario
+        return TripOracle(layout, sc.vehicle, sc.sumo.step_length, profile, sc.duration)
+
     def _faults_due(self, world: World) -> float:
         """Apply the breakdowns and returns due now; the time of the next one."""
         while self._events and self._events[0][0] <= world.time + 1e-9:
@@ -354,6 +365,8 @@ class Simulation:
         self._changes.append((self.time, self._edge_row[(u, v)], float(factor)))
         self._profile = with_changes(self._base_profile, self.graph.edges, self._changes)
         self._truth.set_profile(self._profile)
+        if self._oracle is not None and self._profile is not None:  # the oracle knows it from now on
+            self._oracle.set_profile(self._profile)
         self._next_edit = self.time  # applied before the next step
 
     # --- results ------------------------------------------------------------------------------
@@ -381,6 +394,7 @@ class Simulation:
             noise_clipped=self._noise_clipped,
             downtime=tuple(self._downtime_until(horizon, stats.lost)),
             lost=tuple(sorted(set(stats.lost) | {a for a in self._down if not self._returns(a)})),
+            predictions=tuple(p for a in self._agents for p in a.predictions),
         )
         summary = summarise(record, visits)
         info = {

@@ -91,3 +91,66 @@ class TrueWeights:
             value = keep * last + (1 - keep) * reading
         self._smoothed = (now, value)
         return value
+
+
+class TripOracle:
+    """The trip time a vehicle departing now would need on each edge, from the profile's future.
+
+    Each edge's nominal cruise time is covered at the profile's speed factor as it will be: the
+    trip ends when ``∫ f_e(τ) dτ`` from the departure reaches the cruise time. The mean factor over
+    the trip then gives the stop-to-stop time by the layout's own kinematics (ramps, whole steps),
+    so with a constant factor it equals :class:`TrueWeights`. A linearly interpolated profile is
+    taken at every step.
+
+    Args:
+        layout: The network binding.
+        vehicle: The patrol vehicle.
+        step: SUMO's step length.
+        profile: The run's speed profile (its future is known).
+        horizon: The run's duration (s), for sampling a linear profile.
+    """
+
+    def __init__(
+        self, layout: Layout, vehicle: VehicleSpec, step: float, profile: SpeedProfile, horizon: float
+    ) -> None:
+        self.layout, self.vehicle, self.step, self.horizon = layout, vehicle, step, horizon
+        graph = layout.graph
+        self.cruise = np.array([graph.nominal_time(u, v) for u, v in graph.edges], dtype=float)
+        self.set_profile(profile)
+
+    def set_profile(self, profile: SpeedProfile) -> None:
+        """Replace the profile (a manual speed change); later readings follow it."""
+        step = self.step
+        times, factors = profile.times, profile.factors
+        if profile.interpolation == "linear":
+            times = np.arange(0.0, max(self.horizon, float(times[-1])) + step, step)
+            factors = np.stack([profile.at(float(t)) for t in times], axis=1)
+        self.times = np.asarray(times, dtype=float)
+        self.factors = np.asarray(factors, dtype=float)
+        # ∫ f from 0 to each sample time, per edge
+        area = self.factors[:, :-1] * np.diff(self.times)
+        self.cumulative = np.concatenate([np.zeros((len(self.cruise), 1)), np.cumsum(area, axis=1)], axis=1)
+        self._cache: tuple[float, NDArray[np.float64]] | None = None
+
+    def trip_times(self, t: float) -> NDArray[np.float64]:
+        """Stop-to-stop time of every patrol edge (``graph.edges`` order) for a departure at ``t``."""
+        k = max(int(np.searchsorted(self.times, t + 1e-9, side="right")) - 1, 0)
+        start = self.cumulative[:, k] + self.factors[:, k] * (t - self.times[k])
+        target = start + self.cruise
+        ends = np.empty(len(self.cruise))
+        for e in range(len(self.cruise)):
+            row = self.cumulative[e]
+            j = max(int(np.searchsorted(row, target[e], side="right")) - 1, k)
+            ends[e] = self.times[j] + (target[e] - row[j]) / self.factors[e, j]
+        duration = np.maximum(ends - t, 1e-9)
+        mean_factor = np.where(self.cruise > 0, self.cruise / duration, 1.0)
+        return self.layout.free_flow_times(self.vehicle, self.step, mean_factor)
+
+    def at(self, t: float) -> NDArray[np.float64]:
+        """:meth:`trip_times` as an ``n × n`` matrix (read-only, the same array within one time)."""
+        if self._cache is not None and self._cache[0] == t:
+            return self._cache[1]
+        m = edge_matrix(self.layout.graph, self.trip_times(t))
+        m.setflags(write=False)
+        self._cache = (t, m)
+        return m

@@ -184,6 +184,19 @@ def scenario_from_dict(
         loaded = _check_graph(r, graph, vehicle, team, output)
         if loaded is not None and dynamics is not None and run is not None:
             _check_dynamics(r, dynamics, loaded, float(run.duration), run.seed)
+    if belief is not None and dynamics is not None:
+        # a belief's Params may say it needs the dynamics' future (the oracle does)
+        belief_params = catalog.get("belief", {}).get(belief.name)
+        if getattr(belief_params, "needs_future", False) and not type(dynamics).future_known:
+            source = next((k for k, v in DYNAMICS if v is type(dynamics)), type(dynamics).__name__)
+            r.problems.append(
+                Problem(
+                    label,
+                    "belief.name",
+                    f"{belief.name!r} needs the future of the dynamics, and dynamics.source {source!r} "
+                    "has none (its congestion emerges during the run); use a profile source",
+                )
+            )
     parts = (run, graph, vehicle, sumo, team, strategy, belief, prior, comms, output, faults)
     if r.problems or any(p is None for p in parts) or dynamics is None:
         raise InputError(r.problems or [Problem(label, "", "invalid scenario")])

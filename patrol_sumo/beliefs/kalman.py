@@ -1,0 +1,115 @@
+"""Kalman: each edge's slowdown as a hidden state that drifts back to its prior (our own layer)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Annotated
+
+import numpy as np
+from numpy.typing import NDArray
+
+from patrol_sumo.beliefs.base import BELIEFS, Belief, BeliefContext
+from patrol_sumo.params import NON_NEGATIVE, POSITIVE
+
+
+@dataclass(frozen=True)
+class KalmanParams:
+    """Parameters of the Kalman belief (tuned on generated maps, see the README).
+
+    Attributes:
+        tau: Time constant (s) with which an edge's log slowdown forgets its last observation and
+            returns to the prior (an Ornstein-Uhlenbeck state).
+        sigma: Standard deviation of the log slowdown in the long run (how far edges stray).
+        noise: Standard deviation of one trip's log trip-time ratio around the edge's state
+            (turns, ramps, queueing: what one trip says beyond the state).
+        expected: Hand the strategy the expected trip time ``prior · exp(m + P/2)``; false gives the
+            median ``prior · exp(m)``.
+    """
+
+    tau: Annotated[float, POSITIVE] = 100.0
+    sigma: Annotated[float, POSITIVE] = 0.5
+    noise: Annotated[float, NON_NEGATIVE] = 0.3
+    expected: bool = True
+
+
+@BELIEFS.register("kalman")
+class KalmanBelief(Belief):
+    """A per-edge Kalman filter on ``x_e = log(trip time / prior)``, fusing observations by their time.
+
+    Between observations ``x_e`` relaxes towards 0 (the prior) with time constant ``tau`` and its
+    variance grows towards ``sigma²``, so an edge seen long ago is believed near its prior, with
+    the uncertainty that the expected trip time ``prior · E[exp x]`` accounts for. Each observation,
+    own or a teammate's, is fused at the time it was measured; one measured earlier than the edge's
+    last update is carried forward to it with the extra uncertainty of the gap. On an undirected
+    graph both directions share one state.
+    """
+
+    Params = KalmanParams
+    summary = "per-edge Kalman filter on the log slowdown, drifting back to the prior; expected trip time"
+
+    def __init__(self, params: KalmanParams, context: BeliefContext) -> None:
+        super().__init__(params, context)
+        prior = context.prior
+        self.prior = prior
+        rows, cols = np.nonzero(prior > 0)
+        self._index: dict[tuple[int, int], int] = {}
+        state_of = []
+        for u, v in zip(rows.tolist(), cols.tolist(), strict=True):
+            key = (min(u, v), max(u, v)) if context.symmetric and prior[v, u] > 0 else (u, v)
+            state_of.append(self._index.setdefault(key, len(self._index)))
+        self._rows, self._cols = rows, cols
+        self._state_of = np.array(state_of, dtype=np.int64)
+        k = len(self._index)
+        self.mean = np.zeros(k)  # log slowdown at time self.time
+        self.var = np.full(k, params.sigma**2)
+        self.time = np.zeros(k)
+        self._cache: tuple[float, int, NDArray[np.float64]] | None = None
+        self._version = 0
+
+    def _key(self, edge: tuple[int, int]) -> int | None:
+        u, v = edge
+        if self.context.symmetric and self.prior[v, u] > 0:
+            return self._index.get((min(u, v), max(u, v)))
+        return self._index.get((u, v))
+
+    def observe(self, edge: tuple[int, int], weight: float, t: float, own: bool) -> None:  # noqa: D102
+        self.observe_measured(edge, weight, t, t, own)
+
+    def observe_measured(  # noqa: D102
+        self, edge: tuple[int, int], weight: float, measured_at: float, t: float, own: bool
+    ) -> None:
+        i = self._key(edge)
+        prior = self.prior[edge]
+        if i is None or prior <= 0 or weight <= 0:
+            return
+        p = self.params
+        z = math.log(weight / prior)
+        r = p.noise**2
+        gap = measured_at - self.time[i]
+        keep = math.exp(-abs(gap) / p.tau)
+        drift = p.sigma**2 * (1.0 - keep * keep)
+        if gap >= 0:  # predict the state to the measurement, then fuse
+            m, var = self.mean[i] * keep, self.var[i] * keep * keep + drift
+            self.time[i] = measured_at
+        else:  # a late observation: what it says about the state now, less sure by the gap
+            m, var = self.mean[i], self.var[i]
+            z, r = z * keep, r * keep * keep + drift
+        gain = var / (var + r) if var + r > 0 else 0.0
+        self.mean[i] = m + gain * (z - m)
+        self.var[i] = (1.0 - gain) * var
+        self._version += 1
+
+    def weights(self, t: float) -> NDArray[np.float64]:  # noqa: D102
+        if self._cache is not None and self._cache[0] == t and self._cache[1] == self._version:
+            return self._cache[2]
+        p = self.params
+        keep = np.exp(-np.maximum(t - self.time, 0.0) / p.tau)
+        m = self.mean * keep
+        var = self.var * keep * keep + p.sigma**2 * (1.0 - keep * keep)
+        log_factor = m + var / 2 if p.expected else m
+        w = np.zeros_like(self.prior)
+        w[self._rows, self._cols] = self.prior[self._rows, self._cols] * np.exp(log_factor[self._state_of])
+        w.setflags(write=False)
+        self._cache = (t, self._version, w)
+        return w

@@ -1,0 +1,125 @@
+"""Tune our belief layers' constants on generated maps that the evaluation never uses.
+
+The constructed study runs on the grid and DIAG; like the paper, which tuned its decay rate on
+maps it did not test on, we tune on random Delaunay maps (POIs drawn uniformly in a box, at least
+``--min-gap`` metres apart, robots at 1 m/s) with profile instances of other seeds than the study's.
+For each candidate setting every (map, profile, strategy, team size) run is compared with lazy on
+the same run, and the mean of those ratios is printed; the lowest wins.
+
+    .venv/bin/python tools/tuning/tune_beliefs.py [--maps 2] [--duration 1500] [--jobs 2]
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import statistics
+import sys
+import tempfile
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO))
+
+#: The candidates: belief name -> list of parameter settings.
+CANDIDATES: dict[str, list[dict[str, Any]]] = {
+    # the paper's layers and the bounds, for reference
+    "simple": [{}],
+    "decay": [{}],
+    "omniscient": [{}],
+    "oracle": [{}],
+    "decay-prior": [{"factor": f} for f in (0.8, 0.9, 0.95, 0.975, 0.99)],
+    "kalman": [
+        {"tau": tau, "sigma": sigma, "noise": noise}
+        for tau, sigma, noise in itertools.product(
+            (30.0, 60.0, 100.0, 200.0), (0.3, 0.5, 0.7), (0.05, 0.15, 0.3)
+        )
+    ]
+    + [{"tau": 100.0, "sigma": 0.5, "noise": 0.15, "expected": False}],
+}
+PROFILES = ("blockages", "fast-walk", "smooth-walk")
+STRATEGIES = ("sebs", "er", "mns")
+TEAMS = (4, 8)
+
+
+def make_map(folder: Path, seed: int, vertices: int, min_gap: float) -> Path:
+    """A scenario folder with ``vertices`` random POIs (lat/lon) and Delaunay patrol edges."""
+    rng = np.random.default_rng(np.random.SeedSequence([7, seed]))
+    points: list[tuple[float, float]] = []
+    while len(points) < vertices:
+        p = (float(rng.uniform(0, 60)), float(rng.uniform(0, 40)))
+        if all((p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2 >= min_gap**2 for q in points):
+            points.append(p)
+    lat0, lon0 = 51.45, -2.6  # anywhere: only distances matter
+    rows = ["name,lat,lon"] + [
+        f"P{i},{lat0 + y / 111_195.0:.8f},{lon0 + x / (111_195.0 * np.cos(np.radians(lat0))):.8f}"
+        for i, (x, y) in enumerate(points)
+    ]
+    d = folder / f"random{seed}"
+    d.mkdir()
+    (d / "pois.csv").write_text("\n".join(rows) + "\n")
+    (d / "scenario.toml").write_text(
+        f'[scenario]\nname = "random{seed}"\nduration = 2500.0\nseed = 1\n'
+        '[graph]\nsource = "pois"\npois = "pois.csv"\nedges = "delaunay"\ndetour = 1.0\n'
+        '[vehicle]\ntype = "robot"\n[team]\nsize = 4\n[comms]\nlatency = 1.0\n'
+    )
+    return d
+
+
+def one_run(job: tuple[str, dict[str, Any]]) -> float:
+    """Mean idleness of one run."""
+    from patrol_sumo.run import catalog, run_scenario
+    from patrol_sumo.scenario import load_scenario
+
+    folder, overrides = job
+    result = run_scenario(load_scenario(Path(folder), catalog(), overrides))
+    return float(result.summary["mean_idleness"])
+
+
+def main() -> int:
+    """Print the mean idleness relative to lazy of every candidate setting."""
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--maps", type=int, default=3)
+    ap.add_argument("--vertices", type=int, default=30)
+    ap.add_argument("--min-gap", type=float, default=5.0)
+    ap.add_argument("--duration", type=float, default=1500.0)
+    ap.add_argument("--jobs", type=int, default=2)
+    args = ap.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        maps = [make_map(Path(tmp), s, args.vertices, args.min_gap) for s in range(1, args.maps + 1)]
+        cases = [
+            {
+                "scenario.duration": args.duration,
+                "dynamics.source": profile,
+                "dynamics.seed": 100 + k,  # never the study's instance (seed 1) nor its robustness ones
+                "strategy.name": strategy,
+                "team.size": n,
+            }
+            for k, profile in enumerate(PROFILES)
+            for strategy in STRATEGIES
+            for n in TEAMS
+        ]
+        settings = [("lazy", {})] + [(b, p) for b, ps in CANDIDATES.items() for p in ps]
+        jobs = [
+            (str(m), case | {"belief.name": belief} | {f"belief.params.{k}": v for k, v in params.items()})
+            for belief, params in settings
+            for m in maps
+            for case in cases
+        ]
+        with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+            idle = list(pool.map(one_run, jobs, chunksize=4))
+    per = len(maps) * len(cases)
+    lazy = np.array(idle[:per])
+    print(f"{len(maps)} random Delaunay maps x {len(cases)} runs, {args.duration:g} s; mean idleness / lazy")
+    for k, (belief, params) in enumerate(settings[1:], start=1):
+        ratio = np.array(idle[k * per : (k + 1) * per]) / lazy
+        print(f"{belief:<12} {statistics.fmean(ratio):.4f}  {params}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
