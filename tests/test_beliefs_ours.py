@@ -120,3 +120,14 @@ def test_scale_free_omniscient_sees_only_which_edges_are_slower() -> None:
     b = OmniscientBelief(OmniscientParams(scale_free=True), ctx(prior, truth=lambda t: uneven))
     assert beliefs_of(b.weights(0.0)) == pytest.approx([20, 10, 15])
     assert b.weights(0.0) is b.weights(5.0)  # the same array while the truth holds
+
+
+def test_kalman_jumps_to_an_observation_far_outside_what_it_expects() -> None:
+    smooth = KalmanBelief(KalmanParams(tau=300.0, sigma=0.5, noise=0.3), ctx(path3()))
+    jumpy = KalmanBelief(KalmanParams(tau=300.0, sigma=0.5, noise=0.3, jump=2.0), ctx(path3()))
+    for b in (smooth, jumpy):
+        b.observe((0, 1), 80.0, 10.0, own=True)  # 8x the prior: log 2.08, 3.6 sd away
+        b.observe((1, 2), 22.0, 10.0, own=True)  # 1.1x: within the noise
+    assert smooth.weights(10.0)[0, 1] < 0.75 * 80.0  # only part of the way
+    assert jumpy.mean[jumpy._key((0, 1))] == pytest.approx(math.log(8.0))  # all the way
+    assert jumpy.weights(10.0)[1, 2] == smooth.weights(10.0)[1, 2]  # a small surprise is fused alike

@@ -93,3 +93,34 @@ def test_tiny_study_end_to_end(tmp_path: Path) -> None:
     copy = tmp_path / "copy"
     shutil.copytree(out.folder, copy)
     assert (write_report(copy) / "report.md").read_text().count("|") == text.count("|")
+
+
+def test_report_shows_our_layers_against_decay_and_the_bound(tmp_path: Path) -> None:
+    rng = np.random.default_rng(1)
+    rows = []
+    for part, digest in (("dynamics", "abc"), ("robustness", "def")):
+        for starts in map(str, range(1, 9)):
+            base = {"map": "grid", "strategy": "sebs", "agents": 4, "starts": starts, "duration": 2500.0}
+            lazy = 50.0 + rng.random()
+            for belief, f in (("lazy", 1.0), ("simple", 0.95), ("decay", 0.94), ("omniscient", 0.9),
+                              ("decay-prior", 0.93), ("kalman", 0.92 - 0.01 * rng.random()), ("oracle", 0.8)):  # fmt: skip
+                rows.append(base | {"part": part, "belief": belief, "dynamics": "blockages",
+                                    "profile_digest": digest, "mean_idleness": lazy * f,
+                                    "belief_trip_error": 1 - f})  # fmt: skip
+    df = pd.DataFrame(rows).assign(status="ok", prior_noise=0.0, scenario="grid", run_id="x", wall_time_s=1.0)
+    df.to_parquet(tmp_path / "runs.parquet")
+    text = (write_report(tmp_path) / "report.md").read_text()
+    assert "Beyond the paper" in text and "Robustness" in text
+    grand = pd.read_csv(tmp_path / "report" / "tables" / "grand_means.csv", index_col=0)["relative_to_lazy"]
+    assert grand["decay"] == pytest.approx(0.94) and grand["oracle"] == pytest.approx(0.8)  # main part only
+    assert "| decay-prior | 0.930 | – |" in text  # no paper value for our layers
+    assert "35%" in text  # decay-prior gets (1 - 0.93) / (1 - 0.8) of the bound's gain
+    tests = pd.read_csv(tmp_path / "report" / "tables" / "wilcoxon_beyond_the_paper.csv").set_index(
+        "comparison"
+    )
+    assert (
+        tests.loc["kalman vs decay", "p_one_sided_a_lower"] < 0.01
+        and tests.loc["kalman vs decay", "pairs"] == 8
+    )
+    robust = pd.read_csv(tmp_path / "report" / "tables" / "wilcoxon_robustness.csv").set_index("comparison")
+    assert robust.loc["oracle vs decay", "pairs"] == 8

@@ -55,7 +55,9 @@ def main() -> int:
         for r in range(1, 6):
             starts = list(magesim_start_set(graph.name, graph.n, args.agents, r))
             for variant in VARIANTS.values():
-                jobs.append({"strategy.name": strategy, "team.size": args.agents, "team.starts": starts} | variant)
+                jobs.append(
+                    {"strategy.name": strategy, "team.size": args.agents, "team.starts": starts} | variant
+                )
     with ProcessPoolExecutor(max_workers=args.jobs) as pool:
         out = list(pool.map(one_run, jobs))
     k = len(VARIANTS)

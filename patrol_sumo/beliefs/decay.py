@@ -92,6 +92,19 @@ class DecayBelief(MatrixBelief):
         return self._weights
 
 
+@dataclass(frozen=True)
+class DecayPriorParams(DecayParams):
+    """Parameters of the decay-to-prior belief (``factor`` tuned on random Delaunay maps, see the README).
+
+    Attributes:
+        mode: As for decay: ``"code"`` (per own arrival) or ``"paper"`` (per second).
+        factor: Per-arrival retention of the code mode (0.8: a fifth of the way back to the prior).
+        phi: Decay rate per second of the paper mode.
+    """
+
+    factor: Annotated[float, Range(gt=0, le=1)] = 0.8
+
+
 @BELIEFS.register("decay-prior")
 class DecayToPriorBelief(DecayBelief):
     """Decay as the paper's, but each edge relaxes towards its own prior, not the graph's mean belief.
@@ -101,6 +114,7 @@ class DecayToPriorBelief(DecayBelief):
     is believed at its prior, as lazy would, and a measurement wears off edge by edge.
     """
 
+    Params = DecayPriorParams
     summary = "observed edges take the trip time, the others relax towards their own prior"
 
     def _relax(self, w: NDArray[np.float64], retain: float) -> NDArray[np.float64]:

@@ -25,12 +25,16 @@ class KalmanParams:
             (turns, ramps, queueing: what one trip says beyond the state).
         expected: Hand the strategy the expected trip time ``prior · exp(m + P/2)``; false gives the
             median ``prior · exp(m)``.
+        jump: An observation more than this many standard deviations from what the filter expects
+            is taken as a change of regime (a road blocked or cleared): the state jumps to it
+            instead of moving part of the way (0: never).
     """
 
     tau: Annotated[float, POSITIVE] = 100.0
     sigma: Annotated[float, POSITIVE] = 0.5
     noise: Annotated[float, NON_NEGATIVE] = 0.3
     expected: bool = True
+    jump: Annotated[float, NON_NEGATIVE] = 0.0
 
 
 @BELIEFS.register("kalman")
@@ -39,7 +43,9 @@ class KalmanBelief(Belief):
 
     Between observations ``x_e`` relaxes towards 0 (the prior) with time constant ``tau`` and its
     variance grows towards ``sigma²``, so an edge seen long ago is believed near its prior, with
-    the uncertainty that the expected trip time ``prior · E[exp x]`` accounts for. Each observation,
+    the uncertainty that the expected trip time ``prior · E[exp x]`` accounts for. An observation far
+    outside what the filter expects (``jump``) resets the state to it: blockages are regime changes,
+    not noise. Each observation,
     own or a teammate's, is fused at the time it was measured; one measured earlier than the edge's
     last update is carried forward to it with the extra uncertainty of the gap. On an undirected
     graph both directions share one state.
@@ -95,9 +101,12 @@ class KalmanBelief(Belief):
         else:  # a late observation: what it says about the state now, less sure by the gap
             m, var = self.mean[i], self.var[i]
             z, r = z * keep, r * keep * keep + drift
-        gain = var / (var + r) if var + r > 0 else 0.0
-        self.mean[i] = m + gain * (z - m)
-        self.var[i] = (1.0 - gain) * var
+        if p.jump > 0 and abs(z - m) > p.jump * math.sqrt(var + r):
+            self.mean[i], self.var[i] = z, r  # a new regime: believe the observation
+        else:
+            gain = var / (var + r) if var + r > 0 else 0.0
+            self.mean[i] = m + gain * (z - m)
+            self.var[i] = (1.0 - gain) * var
         self._version += 1
 
     def weights(self, t: float) -> NDArray[np.float64]:  # noqa: D102

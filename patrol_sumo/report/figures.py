@@ -100,7 +100,8 @@ def figures(dyn: pd.DataFrame, df: pd.DataFrame, results: Path, out: Path, profi
             fontsize=9,
         )
         ax.grid(alpha=0.3)
-        ax.legend()
+        if ax.lines:
+            ax.legend()
         fig.tight_layout()
         with atomic_path(out / "figures" / "idleness_over_time.png") as tmp:
             fig.savefig(tmp, format="png")

@@ -4,7 +4,8 @@ The constructed study runs on the grid and DIAG; like the paper, which tuned its
 maps it did not test on, we tune on random Delaunay maps (POIs drawn uniformly in a box, at least
 ``--min-gap`` metres apart, robots at 1 m/s) with profile instances of other seeds than the study's.
 For each candidate setting every (map, profile, strategy, team size) run is compared with lazy on
-the same run, and the mean of those ratios is printed; the lowest wins.
+the same run; the mean of those ratios under the profiles is printed (lowest wins) beside the mean
+with no dynamics (where a layer should not be worse than lazy).
 
     .venv/bin/python tools/tuning/tune_beliefs.py [--maps 2] [--duration 1500] [--jobs 2]
 """
@@ -32,16 +33,17 @@ CANDIDATES: dict[str, list[dict[str, Any]]] = {
     "decay": [{}],
     "omniscient": [{}],
     "oracle": [{}],
-    "decay-prior": [{"factor": f} for f in (0.8, 0.9, 0.95, 0.975, 0.99)],
+    "decay-prior": [{"factor": f} for f in (0.5, 0.7, 0.8, 0.9, 0.95)]
+    + [{"mode": "paper", "phi": phi} for phi in (0.001, 0.0025, 0.005, 0.01, 0.02)],
     "kalman": [
-        {"tau": tau, "sigma": sigma, "noise": noise}
-        for tau, sigma, noise in itertools.product(
-            (30.0, 60.0, 100.0, 200.0), (0.3, 0.5, 0.7), (0.05, 0.15, 0.3)
+        {"tau": tau, "sigma": sigma, "noise": noise, "jump": jump, "expected": False}
+        for tau, sigma, noise, jump in itertools.product(
+            (100.0, 300.0, 600.0), (0.5, 1.0), (0.1, 0.3), (0.0, 2.0)
         )
     ]
-    + [{"tau": 100.0, "sigma": 0.5, "noise": 0.15, "expected": False}],
+    + [{"tau": 100.0, "sigma": 0.5, "noise": 0.3}],
 }
-PROFILES = ("blockages", "fast-walk", "smooth-walk")
+PROFILES = ("none", "blockages", "fast-walk", "smooth-walk")  # none: a layer must not hurt there
 STRATEGIES = ("sebs", "er", "mns")
 TEAMS = (4, 8)
 
@@ -95,7 +97,7 @@ def main() -> int:
             {
                 "scenario.duration": args.duration,
                 "dynamics.source": profile,
-                "dynamics.seed": 100 + k,  # never the study's instance (seed 1) nor its robustness ones
+                **({"dynamics.seed": 100 + k} if profile != "none" else {}),  # never the study's seeds 1-4
                 "strategy.name": strategy,
                 "team.size": n,
             }
@@ -114,10 +116,13 @@ def main() -> int:
             idle = list(pool.map(one_run, jobs, chunksize=4))
     per = len(maps) * len(cases)
     lazy = np.array(idle[:per])
+    dynamic = np.array([case["dynamics.source"] != "none" for _ in maps for case in cases])
     print(f"{len(maps)} random Delaunay maps x {len(cases)} runs, {args.duration:g} s; mean idleness / lazy")
+    print(f"{'belief':<12} {'dynamics':>8} {'none':>7}  params")
     for k, (belief, params) in enumerate(settings[1:], start=1):
         ratio = np.array(idle[k * per : (k + 1) * per]) / lazy
-        print(f"{belief:<12} {statistics.fmean(ratio):.4f}  {params}")
+        with_dynamics, without = statistics.fmean(ratio[dynamic]), statistics.fmean(ratio[~dynamic])
+        print(f"{belief:<12} {with_dynamics:>8.4f} {without:>7.4f}  {params}")
     return 0
 
 
