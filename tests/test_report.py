@@ -102,11 +102,11 @@ def test_report_shows_our_layers_against_decay_and_the_bound(tmp_path: Path) -> 
         for starts in map(str, range(1, 9)):
             base = {"map": "grid", "strategy": "sebs", "agents": 4, "starts": starts, "duration": 2500.0}
             lazy = 50.0 + rng.random()
-            for belief, f in (("lazy", 1.0), ("simple", 0.95), ("decay", 0.94), ("omniscient", 0.9),
-                              ("decay-prior", 0.93), ("kalman", 0.92 - 0.01 * rng.random()), ("oracle", 0.8)):  # fmt: skip
-                rows.append(base | {"part": part, "belief": belief, "dynamics": "blockages",
-                                    "profile_digest": digest, "mean_idleness": lazy * f,
-                                    "belief_trip_error": 1 - f})  # fmt: skip
+            factors = {"lazy": 1.0, "simple": 0.95, "decay": 0.94, "omniscient": 0.9, "decay-prior": 0.93}
+            factors |= {"kalman": 0.92 - 0.01 * rng.random(), "oracle": 0.8}
+            for belief, f in factors.items():
+                run = {"part": part, "belief": belief, "dynamics": "blockages", "profile_digest": digest}
+                rows.append(base | run | {"mean_idleness": lazy * f, "belief_trip_error": 1 - f})
     df = pd.DataFrame(rows).assign(status="ok", prior_noise=0.0, scenario="grid", run_id="x", wall_time_s=1.0)
     df.to_parquet(tmp_path / "runs.parquet")
     text = (write_report(tmp_path) / "report.md").read_text()
