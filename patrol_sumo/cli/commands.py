@@ -34,12 +34,17 @@ def cmd_run(args: argparse.Namespace) -> int:
     """``run DIR``: one run with a progress bar, a summary, and a results folder."""
     from tqdm import tqdm
 
-    from patrol_sumo.cli.main import overrides_from
+    from patrol_sumo.cli.main import gui_options_from, overrides_from
     from patrol_sumo.plugins import import_plugins
     from patrol_sumo.run import run_scenario, write_run
 
     import_plugins(args.plugin)
     sc = _load(args.scenario, overrides_from(args))
+    gui = (
+        gui_options_from(args, sc.output.dir / sc.name / "screenshots")
+        if args.gui or args.screenshot_at
+        else False
+    )
     bar = tqdm(
         total=sc.duration,
         unit="sim-s",
@@ -55,7 +60,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         last[0] = min(t, sc.duration)
 
     try:
-        result = run_scenario(sc, backend=args.backend, gui=args.gui, progress=progress)
+        result = run_scenario(sc, backend=args.backend, gui=gui, progress=progress)
     finally:
         bar.close()
     folder = write_run(result, sc.output.dir, plot=args.plot or sc.output.plot)
@@ -154,3 +159,30 @@ def cmd_dynamics(args: argparse.Namespace) -> int:
     from patrol_sumo.dynamics import DYNAMICS
 
     return _catalogue(DYNAMICS, params_of=lambda cls: cls)
+
+
+def cmd_watch(args: argparse.Namespace) -> int:
+    """``watch RUN_DIR``: re-run a finished run in sumo-gui and check that it reproduces its summary."""
+    from patrol_sumo.cli.main import gui_options_from
+    from patrol_sumo.errors import read_text
+    from patrol_sumo.run import run_scenario
+    from patrol_sumo.scenario.config import load_run_scenario
+
+    sc = load_run_scenario(args.run)
+    stored_file = args.run / "summary.json"
+    stored = json.loads(read_text(stored_file)) if stored_file.is_file() else None
+    print(
+        f"watching {args.run} in sumo-gui ({sc.name}: {sc.strategy.name}/{sc.belief.name}, {sc.duration:g} s)"
+    )
+    result = run_scenario(sc, gui=gui_options_from(args, args.run / "screenshots"))
+    if stored is None:
+        print(f"no summary.json in {args.run} to compare with")
+        return 0
+    ours = json.loads(json.dumps(result.summary, default=str))
+    differ = sorted(k for k in set(stored) | set(ours) if stored.get(k) != ours.get(k))
+    if differ:
+        shown = ", ".join(f"{k}: {stored.get(k)!r} -> {ours.get(k)!r}" for k in differ[:4])
+        print(f"DIFFERS from the stored summary in {len(differ)} key(s): {shown}")
+        return 1
+    print(f"reproduced: the summary equals {stored_file} (mean idleness {ours['mean_idleness']:.2f} s)")
+    return 0

@@ -70,6 +70,44 @@ def _positive_float(text: str) -> float:
     return value
 
 
+def _times(text: str) -> tuple[float, ...]:
+    try:
+        values = tuple(float(x) for x in text.split(",") if x.strip())
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected comma-separated seconds, got {text!r}") from None
+    if not values or any(v < 0 for v in values):
+        raise argparse.ArgumentTypeError(f"expected comma-separated seconds >= 0, got {text!r}")
+    return values
+
+
+def _add_view_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--delay", type=float, default=100.0, metavar="MS", help="sumo-gui delay per step (default 100)"
+    )
+    p.add_argument("--start", action="store_true", help="run at once (default: paused until you press play)")
+    p.add_argument(
+        "--idleness-scale", type=float, metavar="S",
+        help="idleness drawn fully red (default: twice the team's time to cover the graph once)",
+    )  # fmt: skip
+    p.add_argument("--screenshot-at", type=_times, default=(), metavar="T1,T2", help="save screenshots then")
+    p.add_argument(
+        "--screenshot-dir", type=Path, help="where screenshots go (default: the run's results folder)"
+    )
+
+
+def gui_options_from(args: argparse.Namespace, screenshot_dir: Path | None = None) -> Any:
+    """The live view's options from ``--delay``, ``--start``, ``--idleness-scale``, ``--screenshot-*``."""
+    from patrol_sumo.world.gui import GuiOptions
+
+    return GuiOptions(
+        delay_ms=args.delay,
+        start=args.start or bool(args.screenshot_at),
+        idleness_scale=args.idleness_scale,
+        screenshot_at=tuple(args.screenshot_at),
+        screenshot_dir=args.screenshot_dir or screenshot_dir,
+    )
+
+
 def _add_plugin_option(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--plugin",
@@ -110,10 +148,28 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument(
         "--backend", choices=("libsumo", "traci"), default="libsumo", help="SUMO API (default libsumo)"
     )
-    r.add_argument("--gui", action="store_true", help="watch it in sumo-gui (uses traci)")
+    r.add_argument("--gui", action="store_true", help="watch it in sumo-gui (uses traci; same results)")
+    _add_view_options(r)
     r.add_argument("--plot", action="store_true", help="also write idleness.png")
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
     _add_plugin_option(r)
+
+    wt = sub.add_parser("watch", help="replay a finished run in sumo-gui and check it reproduces its summary")
+    wt.add_argument("run", type=Path, help="a run's results folder (holding config.json and summary.json)")
+    _add_view_options(wt)
+
+    pm = sub.add_parser("plot-map", help="the road network, POIs coloured by idleness and the agents (PNG)")
+    pm.add_argument("run", type=Path, help="a run's results folder")
+    pm.add_argument(
+        "--time", type=float, action="append", default=[], metavar="T",
+        help="idleness and agents at simulation time T (repeatable: one panel each); default: mean and max "
+        "idleness over the run",
+    )  # fmt: skip
+    pm.add_argument("-o", "--output", type=Path, help="PNG (or GIF/MP4 with --animate) to write")
+    pm.add_argument(
+        "--animate", action="store_true", help="an animation over the run (GIF, or MP4 if named so)"
+    )
+    pm.add_argument("--frames", type=int, default=40, help="frames of the animation (default 40)")
 
     v = sub.add_parser("validate", help="check a scenario folder and list every problem")
     v.add_argument("scenario", type=Path)

@@ -109,3 +109,26 @@ def cmd_plot_travel_times(args: argparse.Namespace) -> int:
     )
     print(f"plot: {out}")
     return 0
+
+
+def cmd_plot_map(args: argparse.Namespace) -> int:
+    """``plot-map RUN_DIR``: the network with vertices coloured by idleness, and the agents."""
+    from patrol_sumo.report.maps import animate_run_map, load_run_map, plot_run_map, run_net
+
+    net = run_net(args.run)
+    if net is None and (args.run / "config.json").is_file():  # the cached network is gone: build it again
+        from patrol_sumo.run.setup import build_layout
+        from patrol_sumo.scenario.config import load_run_scenario
+
+        net = build_layout(load_run_scenario(args.run)).net_file
+    m = load_run_map(args.run, net)
+    if args.animate:
+        out = args.output or args.run / "map.gif"
+        try:
+            animate_run_map(m, out, frames=args.frames)
+        except RuntimeError as exc:
+            raise InputError([Problem(str(out), "--animate", str(exc))]) from None
+    else:
+        out = plot_run_map(m, args.output or args.run / "map.png", times=args.time)
+    print(f"wrote {out}")
+    return 0

@@ -9,6 +9,7 @@ from patrol_sumo.run.results import RunResult
 from patrol_sumo.run.setup import LANE_WIDTH, build_layout, build_plan, catalog, run_id
 from patrol_sumo.run.simulation import Simulation
 from patrol_sumo.scenario import Scenario
+from patrol_sumo.world.gui import GuiOptions
 
 __all__ = ["LANE_WIDTH", "RunResult", "build_layout", "build_plan", "catalog", "run_id", "run_scenario"]
 
@@ -17,7 +18,7 @@ def run_scenario(
     scenario: Scenario,
     *,
     backend: str = "libsumo",
-    gui: bool = False,
+    gui: bool | GuiOptions = False,
     progress: Callable[[float], None] | None = None,
     cache_dir: Path | None = None,
     sumo_log: Path | None = None,
@@ -27,7 +28,7 @@ def run_scenario(
     Args:
         scenario: The validated scenario.
         backend: ``"libsumo"`` or ``"traci"`` (``gui`` forces traci).
-        gui: Show sumo-gui.
+        gui: Show sumo-gui (``True``, or the view's :class:`GuiOptions`).
         progress: Called with the simulation time as the run advances.
         cache_dir: Where built networks are cached.
         sumo_log: File for SUMO's own messages.

@@ -32,6 +32,7 @@ from patrol_sumo.run.seeds import RunSeeds
 from patrol_sumo.scenario import Catalog, Scenario
 from patrol_sumo.strategies import STRATEGIES, AgentContext
 from patrol_sumo.world.connection import SumoStartError
+from patrol_sumo.world.gui import GuiOptions
 from patrol_sumo.world.layout import JunctionLayout, Layout, RoadLayout
 from patrol_sumo.world.sumo_world import SumoOptions
 
@@ -129,7 +130,12 @@ def build_plan(
 
 
 def sumo_options(
-    scenario: Scenario, plan: DynamicsPlan, seeds: RunSeeds, backend: str, gui: bool, sumo_log: Path | None
+    scenario: Scenario,
+    plan: DynamicsPlan,
+    seeds: RunSeeds,
+    backend: str,
+    gui: GuiOptions | None,
+    sumo_log: Path | None,
 ) -> SumoOptions:
     """How SUMO is started for a run: step, seed, files, the speed headroom the dynamics need."""
     sc = scenario
@@ -143,8 +149,9 @@ def sumo_options(
     return SumoOptions(
         step_length=sc.sumo.step_length,
         seed=seeds.sumo(),
-        backend="traci" if gui else backend,
-        gui=gui,
+        backend="traci" if gui is not None else backend,
+        gui=gui is not None,
+        view=gui,
         time_to_teleport=sc.sumo.time_to_teleport,
         extra_args=(*extra, *sc.sumo.extra_args),
         log_file=sumo_log,

@@ -50,6 +50,7 @@ from patrol_sumo.run.truth import TripOracle, TrueWeights, edge_matrix
 from patrol_sumo.scenario import Scenario
 from patrol_sumo.world.base import Arrival, World
 from patrol_sumo.world.connection import SumoStartError
+from patrol_sumo.world.gui import GuiOptions
 from patrol_sumo.world.layout import Layout
 from patrol_sumo.world.sumo_world import SumoOptions, SumoWorld
 
@@ -91,7 +92,8 @@ class Simulation:
     Args:
         scenario: The validated scenario.
         backend: ``"libsumo"`` or ``"traci"`` (``gui`` forces traci).
-        gui: Show sumo-gui.
+        gui: Show sumo-gui: ``True``, or :class:`~patrol_sumo.world.gui.GuiOptions` for the delay,
+            the colour scale, screenshots. The view never changes the results.
         progress: Called with the simulation time after every step.
         cache_dir: Where built networks are cached.
         sumo_log: File for SUMO's own messages.
@@ -105,7 +107,7 @@ class Simulation:
         scenario: Scenario,
         *,
         backend: str = "libsumo",
-        gui: bool = False,
+        gui: bool | GuiOptions = False,
         progress: Callable[[float], None] | None = None,
         cache_dir: Path | None = None,
         sumo_log: Path | None = None,
@@ -113,7 +115,8 @@ class Simulation:
         layout: Layout | None = None,
     ) -> None:
         self.scenario = scenario
-        self._backend, self._gui, self._progress = backend, gui, progress
+        self._backend, self._progress = backend, progress
+        self._gui: GuiOptions | None = gui if isinstance(gui, GuiOptions) else GuiOptions() if gui else None
         self._cache_dir, self._sumo_log = cache_dir, sumo_log
         self._world_factory: WorldFactory = world_factory or SumoWorld
         self._layout_given = layout
@@ -308,13 +311,16 @@ class Simulation:
             else:
                 world.apply_speed_factors(profile.at(world.time))
             self._next_edit = profile.next_change(world.time, step)
-        arrivals = world.advance(until=min(until, self._next_edit, next_fault))
+        view_at = world.next_view()
+        arrivals = world.advance(until=min(until, self._next_edit, next_fault, view_at))
         for a in arrivals:
             agent = self._agents[a.agent]
             self._monitor.visit(a.vertex, a.time, a.agent, a.from_vertex, a.trip_time)
             target = agent.arrive(a.vertex, a.from_vertex, a.time, a.trip_time, measured=not a.interrupted)
             self._dispatch(a.agent, target)
             self._recorder.record(agent, a.time)
+        if world.time >= view_at - 1e-9:
+            world.show(self.idleness())
         if self._progress is not None:
             self._progress(world.time)
         return arrivals

@@ -130,6 +130,13 @@ class World(ABC):
     def close(self) -> None:
         """End the simulation; safe to call twice."""
 
+    def next_view(self) -> float:
+        """When a live view next wants :meth:`show` (``inf``: there is no view)."""
+        return float("inf")
+
+    def show(self, idleness: NDArray[np.float64]) -> None:  # noqa: B027 (optional hook)
+        """Show the ground-truth idleness of every vertex now in a live view, if there is one."""
+
     def __enter__(self) -> Self:
         return self
 

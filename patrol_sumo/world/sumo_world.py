@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import contextlib
 import logging
+import math
+import tempfile
 from collections import deque
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -27,6 +29,7 @@ from patrol_sumo.errors import SimulationError
 from patrol_sumo.sumo_env import sumo_binary
 from patrol_sumo.world.base import Arrival, World, WorldStats
 from patrol_sumo.world.connection import SumoConnection
+from patrol_sumo.world.gui import GuiOptions, GuiView, default_scale, slowed_roads, view_settings
 from patrol_sumo.world.layout import Layout, Trip
 from patrol_sumo.world.vehicles import VehicleSpec
 
@@ -68,6 +71,7 @@ class SumoOptions:
         log_file: Where SUMO writes its messages (none if ``None``).
         speed_headroom: Patrol vehicles may drive this many times their nominal maximum speed where
             a speed factor above 1 raises an edge's limit (1: never faster than nominal).
+        view: How sumo-gui shows the patrol (with ``gui``; default :class:`GuiOptions`).
     """
 
     step_length: float = 1.0
@@ -78,6 +82,7 @@ class SumoOptions:
     extra_args: tuple[str, ...] = ()
     log_file: Path | None = None
     speed_headroom: float = 1.0
+    view: GuiOptions | None = None
 
 
 @dataclass
@@ -171,6 +176,9 @@ class SumoWorld(World):
         self._routes: dict[tuple[str, ...], str] = {}  # SUMO route id of every trip's edges, added once
         self._trips: dict[tuple[str, int, int], tuple[Trip, str]] = {}
         self._pending = False  # vehicles were put back and are not yet seen on the road
+        self._view: GuiView | None = None
+        self._settings_dir: tempfile.TemporaryDirectory[str] | None = None
+        self._next_view = math.inf
 
     # --- lifecycle -----------------------------------------------------------------------
     def command(self) -> list[str]:
@@ -198,8 +206,23 @@ class SumoWorld(World):
         else:
             cmd += ["--no-warnings", "true"]
         if o.gui:
-            cmd += ["--start", "true", "--quit-on-end", "true"]
+            view = o.view or GuiOptions()
+            cmd += ["--delay", f"{view.delay_ms:g}", "--quit-on-end", "true"]
+            cmd += ["--window-size", "1280,900", "--gui-settings-file", str(self._settings_file())]
+            if view.start:
+                cmd += ["--start", "true"]
         return cmd + list(o.extra_args)
+
+    def _settings_file(self) -> Path:
+        """sumo-gui's settings for this network (vehicle size, labels), written once per world."""
+        if self._settings_dir is None:
+            self._settings_dir = tempfile.TemporaryDirectory(prefix="patrol-sumo-gui-")
+        path = Path(self._settings_dir.name) / "view.xml"
+        if not path.exists():
+            xmin, ymin, xmax, ymax = GuiView.area(self.layout.graph)
+            view = self.options.view or GuiOptions()
+            path.write_text(view_settings(max(xmax - xmin, ymax - ymin), self.vehicle.length, view.delay_ms))
+        return path
 
     def start(self, starts: Sequence[int]) -> None:  # noqa: D102
         if self._conn is not None:
@@ -216,7 +239,7 @@ class SumoWorld(World):
             self._by_id = {veh.vid: i for i, veh in enumerate(self._vehicles)}
             self._time = float(api.simulation.getTime())
             if self.options.gui:
-                self._draw_vertices(api)
+                self._open_view(api, len(starts))
         except Exception:
             self.close()
             raise
@@ -234,19 +257,40 @@ class SumoWorld(World):
         vt.setImperfection(VTYPE, 0.0)  # sigma = 0: no random dawdling
         vt.setSpeedDeviation(VTYPE, 0.0)
 
-    def _draw_vertices(self, api: Any) -> None:
-        g = self.layout.graph
-        size = min(2.0, 0.15 * min(g.length(u, v) for u, v in g.edges))  # visible, but not over the roads
-        for v in g.vertices:
-            x, y = g.position(v)
-            api.poi.add(
-                f"vertex{v}", x, y, (255, 200, 0, 255), poiType=g.label(v), layer=10, width=size, height=size
-            )
+    def _open_view(self, api: Any, agents: int) -> None:
+        view = self.options.view or GuiOptions()
+        free_flow = self.layout.free_flow_times(self.vehicle, self.options.step_length)
+        scale = view.idleness_scale or default_scale(self.layout.graph, free_flow, agents)
+        self._view = GuiView(api, self.layout.graph, scale, view)
+        self._view.setup()
+        self._next_view = 0.0
+
+    # --- the live view (sumo-gui only) ---------------------------------------------------------
+    def next_view(self) -> float:  # noqa: D102
+        if self._view is None:
+            return math.inf
+        return min(self._next_view, self._view.next_screenshot())
+
+    def show(self, idleness: NDArray[np.float64]) -> None:  # noqa: D102
+        if self._view is None:
+            return
+        self._view.show(self._time, idleness)
+        self._view.take_due_screenshots(self._time)
+        step = (self.options.view or GuiOptions()).refresh
+        self._next_view = (math.floor(self._time / step + 1e-9) + 1) * step
+
+    @property
+    def screenshots(self) -> list[Path]:
+        """Screenshots taken so far (sumo-gui only)."""
+        return list(self._view.screenshots) if self._view is not None else []
 
     def close(self) -> None:  # noqa: D102
         if self._conn is not None:
             self._conn.close()
             self._conn = None
+        if self._settings_dir is not None:
+            self._settings_dir.cleanup()
+            self._settings_dir = None
 
     # --- driving -------------------------------------------------------------------------
     @property
@@ -421,6 +465,8 @@ class SumoWorld(World):
             road = v.getRoadID(veh.vid)
         except Exception:  # added but not inserted yet
             road = ""
+        if self._view is not None:  # the road the vehicle broke down on
+            self._view.highlight(f"down{agent}", [road or veh.edge or veh.trip.edges[0]])
         if road == "":
             veh.down = (veh.trip.edges, veh.trip.depart_pos)
         else:
@@ -438,6 +484,8 @@ class SumoWorld(World):
             return
         rest, pos = veh.down
         veh.down = None
+        if self._view is not None:
+            self._view.clear(f"down{agent}")
         if not rest or veh.trip is None:  # it never left its start vertex
             return
         veh.interrupted = True
@@ -461,6 +509,8 @@ class SumoWorld(World):
         self._set_speeds(m.names[changed].tolist(), speeds[changed].tolist())
         m.applied[changed] = speeds[changed]
         self._stats.speed_edits += len(changed)
+        if self._view is not None and len(changed):
+            self._view.highlight("slowed", slowed_roads(m.roads, m.applied, m.base_speed))
 
     def _set_speeds(self, roads: list[str], speeds: list[float]) -> None:
         """Set each road's maximum speed (hundreds per step under a profile: no Python loop)."""
@@ -476,6 +526,8 @@ class SumoWorld(World):
         self._set_speeds([roads[k] for k in changed.tolist()], speeds[changed].tolist())
         m.applied[idx[changed]] = speeds[changed]
         self._stats.speed_edits += len(changed)
+        if self._view is not None and len(changed):
+            self._view.highlight("slowed", slowed_roads(m.roads, m.applied, m.base_speed))
 
     def current_edge_times(self) -> NDArray[np.float64]:  # noqa: D102
         if self._edge_times is not None and self._edge_times[0] == self._time:

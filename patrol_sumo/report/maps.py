@@ -1,0 +1,250 @@
+"""Maps of a finished run: the road network, the patrol graph, vertices coloured by idleness, agents.
+
+Works headless (matplotlib's Agg). Idleness at a time ``T`` is ``T`` minus the vertex's last visit
+at or before ``T`` (``T`` itself if it was never visited); over the run, the time-mean and the
+longest gap. An agent's position at ``T`` is on the straight line between the vertex it last
+reached and the one it reached next, by the fraction of that trip's time gone (the road it drove
+is not recorded).
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+from numpy.typing import NDArray
+
+from patrol_sumo.atomic import atomic_path
+
+#: The live view's scale: green at 0, yellow at half the scale, red at the scale.
+COLOURS = ("#00aa00", "#ffd200", "#dc0000")
+
+
+@dataclass(frozen=True)
+class RunMap:
+    """What a map of one run shows.
+
+    Attributes:
+        name: A title (scenario and run).
+        positions: Vertex positions ``(n, 2)`` in network metres.
+        labels: Vertex labels.
+        edges: Patrol edges ``(u, v)``.
+        visits: The run's visits (``time, agent, vertex, from_vertex``).
+        duration: The run's length (s).
+        roads: Road polylines of the SUMO network (may be empty).
+    """
+
+    name: str
+    positions: NDArray[np.float64]
+    labels: tuple[str, ...]
+    edges: tuple[tuple[int, int], ...]
+    visits: pd.DataFrame
+    duration: float
+    roads: tuple[NDArray[np.float64], ...] = ()
+
+
+def road_shapes(net_file: Path) -> tuple[NDArray[np.float64], ...]:
+    """Every road's centre line (no junction-internal lanes) of a SUMO network."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(net_file), withInternal=False)
+    return tuple(np.asarray(e.getShape(), dtype=float) for e in net.getEdges())
+
+
+def idleness_at(visits: pd.DataFrame, n: int, t: float) -> NDArray[np.float64]:
+    """Idleness of every vertex at ``t`` (since time 0 if never visited by then)."""
+    seen = visits[visits["time"] <= t + 1e-9]
+    last = np.zeros(n)
+    if len(seen):
+        latest = seen.groupby("vertex")["time"].max()
+        last[latest.index.to_numpy(dtype=int)] = latest.to_numpy()
+    return np.asarray(t - last)
+
+
+def idleness_over_run(
+    visits: pd.DataFrame, n: int, horizon: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Time-mean and largest idleness of every vertex over ``[0, horizon]``."""
+    mean, worst = np.zeros(n), np.zeros(n)
+    times = visits.groupby("vertex")["time"].apply(lambda s: np.sort(s.to_numpy()))
+    for v in range(n):
+        stamps = times.get(v, np.array([]))
+        points = np.concatenate([[0.0], stamps[(stamps > 0) & (stamps < horizon)], [horizon]])
+        gaps = np.diff(points)
+        mean[v] = float((gaps**2).sum() / (2 * horizon)) if horizon > 0 else 0.0
+        worst[v] = float(gaps.max()) if len(gaps) else 0.0
+    return mean, worst
+
+
+def agent_positions(visits: pd.DataFrame, positions: NDArray[np.float64], t: float) -> NDArray[np.float64]:
+    """Where every agent is at ``t``: between its last vertex and its next, by the trip's elapsed share."""
+    out = []
+    for _, own in visits.sort_values("time").groupby("agent"):
+        times, verts = own["time"].to_numpy(), own["vertex"].to_numpy(dtype=int)
+        k = int(np.searchsorted(times, t + 1e-9, side="right")) - 1
+        if k < 0:
+            out.append(positions[verts[0]])
+        elif k + 1 >= len(times) or times[k + 1] <= times[k]:
+            out.append(positions[verts[k]])
+        else:
+            w = (t - times[k]) / (times[k + 1] - times[k])
+            out.append((1 - w) * positions[verts[k]] + w * positions[verts[k + 1]])
+    return np.array(out).reshape(-1, 2)
+
+
+def _draw(
+    ax: Any, m: RunMap, values: NDArray[np.float64], scale: float, agents: NDArray[np.float64] | None
+) -> Any:
+    from matplotlib.collections import LineCollection
+    from matplotlib.colors import LinearSegmentedColormap
+
+    cmap = LinearSegmentedColormap.from_list("idleness", COLOURS)
+    if m.roads:
+        ax.add_collection(LineCollection(m.roads, colors="0.75", linewidths=0.8, zorder=1))
+    p = m.positions
+    ax.add_collection(LineCollection([(p[u], p[v]) for u, v in m.edges], colors="#4a6fa5", linewidths=0.8,
+                                     alpha=0.6, zorder=2))  # fmt: skip
+    extent = float(np.ptp(p, axis=0).max()) or 1.0
+    dots = ax.scatter(p[:, 0], p[:, 1], c=values, cmap=cmap, vmin=0.0, vmax=scale, s=90, edgecolors="k",
+                      linewidths=0.6, zorder=3)  # fmt: skip
+    for (x, y), label in zip(p, m.labels, strict=True):
+        ax.annotate(label, (x, y), xytext=(4, 4), textcoords="offset points", fontsize=6, zorder=4)
+    if agents is not None and len(agents):
+        ax.scatter(agents[:, 0], agents[:, 1], marker="^", s=70, c=[f"C{i % 10}" for i in range(len(agents))],
+                   edgecolors="k", linewidths=0.6, zorder=5)  # fmt: skip
+        for i, (x, y) in enumerate(agents):
+            ax.annotate(
+                str(i), (x, y), xytext=(-8, -10), textcoords="offset points", fontsize=7, weight="bold"
+            )
+    margin = 0.06 * extent
+    ax.set_xlim(p[:, 0].min() - margin, p[:, 0].max() + margin)
+    ax.set_ylim(p[:, 1].min() - margin, p[:, 1].max() + margin)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    return dots
+
+
+def plot_run_map(m: RunMap, output: Path, times: Sequence[float] = (), scale: float | None = None) -> Path:
+    """One panel per time in ``times`` (idleness and agents then), or mean and max idleness over the run."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    n = len(m.positions)
+    panels: list[tuple[NDArray[np.float64], str, NDArray[np.float64] | None]]
+    if times:
+        panels = [(idleness_at(m.visits, n, t), f"t = {t:g} s", agent_positions(m.visits, m.positions, t))
+                  for t in times]  # fmt: skip
+    else:
+        mean, worst = idleness_over_run(m.visits, n, m.duration)
+        panels = [
+            (mean, "time-mean idleness over the run", None),
+            (worst, "longest idleness (max gap)", None),
+        ]
+    top = scale if scale is not None else max(float(max(v.max() for v, _, _ in panels)), 1.0)
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels) + 0.8, 5.2), dpi=120, squeeze=False)
+    dots = None
+    for ax, (values, title, agents) in zip(axes[0], panels, strict=True):
+        dots = _draw(ax, m, values, top, agents)
+        ax.set_title(f"{title}: mean {values.mean():.1f} s", fontsize=9)
+    fig.suptitle(m.name, fontsize=10)
+    if dots is not None:
+        fig.colorbar(dots, ax=axes[0].tolist(), shrink=0.8, label="idleness (s)")
+    with atomic_path(output) as tmp:
+        fig.savefig(tmp, format="png", bbox_inches="tight")
+    plt.close(fig)
+    return output
+
+
+def animate_run_map(m: RunMap, output: Path, frames: int = 40, scale: float | None = None) -> Path:
+    """An animation of idleness and agents over the run: GIF (pillow), or MP4 if ``output`` ends so (ffmpeg).
+
+    Raises:
+        RuntimeError: If matplotlib has no writer for the format.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib import animation
+
+    mp4 = output.suffix.lower() == ".mp4"
+    writer_name = "ffmpeg" if mp4 else "pillow"
+    if not animation.writers.is_available(writer_name):
+        raise RuntimeError(
+            f"no {writer_name} writer for {output.name}: install {'ffmpeg' if mp4 else 'pillow'}"
+        )
+    n = len(m.positions)
+    times = np.linspace(0.0, m.duration, max(frames, 2))
+    top = scale if scale is not None else max(float(idleness_over_run(m.visits, n, m.duration)[1].max()), 1.0)
+    fig, ax = plt.subplots(figsize=(6.4, 5.6), dpi=100)
+
+    def frame(i: int) -> list[Any]:
+        ax.clear()
+        t = float(times[i])
+        values = idleness_at(m.visits, n, t)
+        _draw(ax, m, values, top, agent_positions(m.visits, m.positions, t))
+        ax.set_title(
+            f"{m.name}\nt = {t:.0f} s   mean idleness {values.mean():.1f} s (red = {top:.0f} s)", fontsize=9
+        )
+        return []
+
+    anim = animation.FuncAnimation(fig, frame, frames=len(times), blit=False)
+    output.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=output.parent, prefix=f".{output.name}.") as tmp:
+        staged = Path(tmp) / output.name  # the writer picks the format from the name
+        anim.save(str(staged), writer=animation.writers[writer_name](fps=8))
+        os.replace(staged, output)
+    plt.close(fig)
+    return output
+
+
+def run_net(run_dir: Path) -> Path | None:
+    """The SUMO network a run drove on, from its ``manifest.json``, if that file still exists."""
+    import json
+
+    manifest = run_dir / "manifest.json"
+    if not manifest.is_file():
+        return None
+    command = json.loads(manifest.read_text(encoding="utf-8")).get("sumo_command", [])
+    for flag, value in zip(command, command[1:], strict=False):
+        if flag in ("-n", "--net-file") and Path(value).is_file():
+            return Path(value)
+    return None
+
+
+def load_run_map(run_dir: Path, net_file: Path | None = None) -> RunMap:
+    """A :class:`RunMap` of a run's results folder (roads from ``net_file`` or the run's own network).
+
+    Raises:
+        InputError: If the folder is not a finished run's.
+    """
+    from patrol_sumo.errors import InputError, Problem
+    from patrol_sumo.graph.sources import load_graph
+    from patrol_sumo.scenario.config import load_run_scenario
+
+    sc = load_run_scenario(run_dir)
+    visits_file = run_dir / "visits.parquet"
+    if not visits_file.is_file():
+        raise InputError([Problem(str(run_dir), "", "expected a finished run holding visits.parquet")])
+    visits = pd.read_parquet(visits_file)
+    graph = load_graph(sc.graph, sc.vehicle.max_speed).graph
+    net = net_file or run_net(run_dir)
+    agents = int(visits["agent"].nunique()) if len(visits) else 0
+    return RunMap(
+        name=f"{sc.name}: {sc.strategy.name}/{sc.belief.name}, {agents} agents, {sc.duration:g} s",
+        positions=graph.positions,
+        labels=tuple(graph.label(v) for v in graph.vertices),
+        edges=graph.edges,
+        visits=visits,
+        duration=sc.duration,
+        roads=road_shapes(net) if net is not None else (),
+    )

@@ -1,0 +1,64 @@
+"""A run's ``config.json`` (the resolved scenario) back into a :class:`Scenario`, to run it again."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from patrol_sumo.errors import InputError, Problem, read_text
+from patrol_sumo.scenario.model import Scenario
+from patrol_sumo.scenario.validate import Catalog
+
+#: ``[belief]`` keys of the prior in ``scenario.toml`` and their names in a config.
+_PRIOR = {"kind": "prior", "noise": "noise", "noise_floor": "noise_floor", "noise_redraw": "noise_redraw"}
+
+
+def scenario_dict_from_config(config: dict[str, Any]) -> dict[str, Any]:
+    """The ``scenario.toml``-shaped dict of a run's ``config.json`` (see :meth:`Scenario.to_dict`)."""
+    vehicle = dict(config["vehicle"])
+    kind = vehicle.pop("kind")
+    belief = {"name": config["belief"]["name"], "params": config["belief"]["params"]}
+    belief |= {toml: config["prior"][key] for key, toml in _PRIOR.items()}
+    team = {k: v for k, v in config["team"].items() if v is not None}
+    comms = {k: v for k, v in config["comms"].items() if v is not None}
+    faults = [{k: v for k, v in f.items() if v is not None} for f in config.get("faults", [])]
+    dynamics = {k: v for k, v in config["dynamics"].items() if v is not None}
+    graph = {k: v for k, v in config["graph"].items() if v is not None}
+    return {
+        "scenario": {
+            "name": config["name"],
+            "description": config["description"],
+            "duration": config["duration"],
+            "seed": config["seed"],
+        },
+        "graph": graph,
+        "vehicle": {"type": kind, **vehicle},
+        "sumo": config["sumo"],
+        "team": team,
+        "strategy": {"name": config["strategy"]["name"], "params": config["strategy"]["params"]},
+        "belief": belief,
+        "comms": comms,
+        "output": config["output"],
+        "dynamics": dynamics,
+        **({"faults": faults} if faults else {}),
+    }
+
+
+def load_run_scenario(run_dir: Path, catalog: Catalog | None = None) -> Scenario:
+    """The scenario a finished run used, from its ``config.json``.
+
+    Raises:
+        InputError: If the folder is not a run's, or its inputs (maps, tables) are gone.
+    """
+    file = run_dir / "config.json"
+    if not file.is_file():
+        raise InputError([Problem(str(run_dir), "", "expected a run folder holding config.json")])
+    try:
+        config = json.loads(read_text(file))
+        data = scenario_dict_from_config(config)
+    except (json.JSONDecodeError, KeyError, TypeError, AttributeError) as exc:
+        raise InputError(
+            [Problem(str(file), "", f"not a run's config ({type(exc).__name__}: {exc})")]
+        ) from None
+    return Scenario.from_dict(data, Path(config.get("folder", run_dir)), catalog=catalog, file=str(file))
