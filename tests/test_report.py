@@ -81,7 +81,7 @@ def test_tiny_study_end_to_end(tmp_path: Path) -> None:
         "Wilcoxon",
     ):
         assert heading in text
-    for f in ("relative_idleness.png", "idleness_over_time.png", "profile_blockages.png"):
+    for f in ("relative_idleness.png", "idleness_over_time.png", "profile_blockages.png", "map_grid.png"):
         assert (report / "figures" / f).stat().st_size > 5000
     grand = pd.read_csv(report / "tables" / "grand_means.csv", index_col=0)["relative_to_lazy"]
     # by hand: omniscient / lazy per matched run (strategy, start set), then the mean

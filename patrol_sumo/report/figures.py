@@ -127,3 +127,31 @@ def figures(dyn: pd.DataFrame, df: pd.DataFrame, results: Path, out: Path, profi
             plot_profile(prof, edges, tmp, title=f"{row['map']}: {p}")
         md += [f"![{p} profile](figures/{name})", ""]
     return md
+
+
+def run_maps(df: pd.DataFrame, results: Path, out: Path) -> list[str]:
+    """One map per map of the study: a run's vertices by mean and worst idleness on the road network."""
+    from patrol_sumo.errors import InputError
+    from patrol_sumo.report.maps import load_run_map, plot_run_map
+
+    md: list[str] = []
+    for name, rows in df.groupby("map"):
+        # a representative run: SEBS, lazy, 4 agents where there is one
+        pick = rows.assign(
+            _s=(rows["strategy"] != "sebs").astype(int),
+            _b=(rows["belief"] != "lazy").astype(int),
+            _n=(rows["agents"] - 4).abs(),
+        ).sort_values(["_s", "_b", "_n", "run_id"])
+        for row in pick.itertuples():
+            folder = results / "runs" / str(row.scenario) / str(row.run_id)
+            if not (folder / "visits.parquet").exists():
+                continue
+            try:
+                m = load_run_map(folder)
+            except InputError:  # the run's inputs moved: no map
+                break
+            file = f"map_{name}.png"
+            plot_run_map(m, out / "figures" / file)
+            md += [f"![map of {name}: {m.name}](figures/{file})", ""]
+            break
+    return ["## Maps", "", *md] if md else []

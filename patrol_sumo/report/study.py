@@ -15,7 +15,7 @@ import pandas as pd
 
 from patrol_sumo.atomic import atomic_path, write_text_atomic
 from patrol_sumo.report import paper_values as paper
-from patrol_sumo.report.figures import figures, profile_statistics
+from patrol_sumo.report.figures import figures, profile_statistics, run_maps
 from patrol_sumo.report.tables import (
     ALL_METHODS,
     BOUND,
@@ -260,6 +260,7 @@ def write_report(results: Path, output: Path | None = None) -> Path:
     if not dyn.empty:
         md += profile_statistics(df, results, profiles)
         md += figures(dyn, df, results, out, profiles)
+    md += run_maps(df, results, out)
     write_text_atomic(out / "report.md", "\n".join(md) + "\n")
     return out
 

@@ -438,6 +438,11 @@ class Simulation:
         return any(a == agent and not down for _, a, down in self._events)
 
     # --- wiring -------------------------------------------------------------------------------
+    @property
+    def world(self) -> World:
+        """The world the run drives (a :class:`SumoWorld` unless a ``world_factory`` was given)."""
+        return self._open_world(allow_closed=True)
+
     def _open_world(self, allow_closed: bool = False) -> World:
         if self._world is None:
             raise SimulationError("the Simulation is not open: use it in a with block or call open()")

@@ -279,6 +279,12 @@ class SumoWorld(World):
         step = (self.options.view or GuiOptions()).refresh
         self._next_view = (math.floor(self._time / step + 1e-9) + 1) * step
 
+    def vertex_colours(self) -> list[tuple[int, ...]]:
+        """The colour sumo-gui draws each vertex in now (RGBA, read back over TraCI; sumo-gui only)."""
+        if self._view is None:
+            raise SimulationError("no live view: vertex colours exist only with gui")
+        return [tuple(self._api.poi.getColor(f"vertex{v}")) for v in self.layout.graph.vertices]
+
     @property
     def screenshots(self) -> list[Path]:
         """Screenshots taken so far (sumo-gui only)."""
