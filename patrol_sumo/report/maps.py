@@ -111,10 +111,12 @@ def _draw(
     ax.add_collection(LineCollection([(p[u], p[v]) for u, v in m.edges], colors="#4a6fa5", linewidths=0.8,
                                      alpha=0.6, zorder=2))  # fmt: skip
     extent = float(np.ptp(p, axis=0).max()) or 1.0
-    dots = ax.scatter(p[:, 0], p[:, 1], c=values, cmap=cmap, vmin=0.0, vmax=scale, s=90, edgecolors="k",
-                      linewidths=0.6, zorder=3)  # fmt: skip
+    size = min(max(3000.0 / max(len(p), 1), 18.0), 90.0)  # many vertices: smaller dots
+    dots = ax.scatter(p[:, 0], p[:, 1], c=values, cmap=cmap, vmin=0.0, vmax=scale, s=size, edgecolors="k",
+                      linewidths=0.5, zorder=3)  # fmt: skip
+    font = 6 if len(p) <= 40 else 4.5
     for (x, y), label in zip(p, m.labels, strict=True):
-        ax.annotate(label, (x, y), xytext=(4, 4), textcoords="offset points", fontsize=6, zorder=4)
+        ax.annotate(label, (x, y), xytext=(3, 3), textcoords="offset points", fontsize=font, zorder=4)
     if agents is not None and len(agents):
         ax.scatter(agents[:, 0], agents[:, 1], marker="^", s=70, c=[f"C{i % 10}" for i in range(len(agents))],
                    edgecolors="k", linewidths=0.6, zorder=5)  # fmt: skip
@@ -149,14 +151,24 @@ def plot_run_map(m: RunMap, output: Path, times: Sequence[float] = (), scale: fl
             (mean, "time-mean idleness over the run", None),
             (worst, "longest idleness (max gap)", None),
         ]
-    top = scale if scale is not None else max(float(max(v.max() for v, _, _ in panels)), 1.0)
-    fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels) + 0.8, 5.2), dpi=120, squeeze=False)
+    # panels at times share one scale; the mean and the worst idleness differ in kind: one scale each
+    shared = bool(times)
+    top = max(float(max(v.max() for v, _, _ in panels)), 1.0)
+    span = np.ptp(m.positions, axis=0)
+    wide = span[0] > 1.6 * max(span[1], 1e-9)  # a wide map: panels one under the other
+    k = len(panels)
+    shape, size = ((k, 1), (9.0, 3.6 * k + 0.6)) if wide else ((1, k), (5.6 * k + 0.8, 5.2))
+    fig, grid = plt.subplots(*shape, figsize=size, dpi=120, squeeze=False)
+    axes = grid.reshape(1, -1)
     dots = None
     for ax, (values, title, agents) in zip(axes[0], panels, strict=True):
-        dots = _draw(ax, m, values, top, agents)
+        vmax = scale if scale is not None else top if shared else max(float(values.max()), 1.0)
+        dots = _draw(ax, m, values, vmax, agents)
         ax.set_title(f"{title}: mean {values.mean():.1f} s", fontsize=9)
+        if not shared:
+            fig.colorbar(dots, ax=ax, shrink=0.75, label="idleness (s)")
     fig.suptitle(m.name, fontsize=10)
-    if dots is not None:
+    if shared and dots is not None:
         fig.colorbar(dots, ax=axes[0].tolist(), shrink=0.8, label="idleness (s)")
     with atomic_path(output) as tmp:
         fig.savefig(tmp, format="png", bbox_inches="tight")
