@@ -84,6 +84,11 @@ def main(argv: list[str] | None = None) -> int:
         help="compare a finished sweep's runs.parquet instead of re-running (every row)",
     )
     ap.add_argument("--seed", type=int, default=1, help="seed of the sample draw")
+    ap.add_argument(
+        "--new-runs-ok",
+        action="store_true",
+        help="the sweep has grown since runs.csv: compare the runs it has rows for (every row must match)",
+    )
     ap.add_argument("--jobs", type=int, default=1, help="worker processes")
     args = ap.parse_args(argv)
 
@@ -98,7 +103,16 @@ def main(argv: list[str] | None = None) -> int:
         indices = sorted(rng.choice(len(runs), size=min(args.sample, len(runs)), replace=False).tolist())
     rows = {i: _row_of(table, runs[i].task.part, runs[i].name, runs[i].task.factors) for i in indices}
     unmatched = [i for i, row in rows.items() if row is None]
-    if unmatched:
+    if unmatched and args.new_runs_ok:
+        indices = [i for i in indices if rows[i] is not None]
+        new = len(unmatched)
+        print(
+            f"{new} runs of the sweep are new (no row in {args.runs_csv}); comparing the other {len(indices)}"
+        )
+        if args.sample is None and len(indices) != len(table):
+            print(f"error: {args.runs_csv}: {len(table) - len(indices)} rows match no run", file=sys.stderr)
+            return 2
+    elif unmatched:
         print(f"error: {args.runs_csv}: {len(unmatched)} runs have no single matching row", file=sys.stderr)
         return 2
     if args.dataset is not None:
