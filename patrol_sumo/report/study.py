@@ -65,7 +65,7 @@ def write_report(results: Path, output: Path | None = None) -> Path:
     profiles += sorted(set(df["dynamics"]) - {"none", *profiles})
 
     # Table 1
-    rel_none = relative_to_no_dynamics(df)
+    rel_none = main_part(relative_to_no_dynamics(df))
     if not rel_none.empty:
         t1 = _pivot(rel_none, "agents", ["dynamics", "strategy"])
         _save_csv(t1, out / "tables" / "relative_to_no_dynamics.csv")
