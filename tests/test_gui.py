@@ -83,3 +83,19 @@ def test_watch_reproduces_a_stored_run(
     summary.write_text(summary.read_text().replace('"trips": ', '"trips": 1'))
     assert main(["watch", str(folder), "--start", "--delay", "0"]) == 1
     assert "DIFFERS" in capsys.readouterr().out
+
+
+def test_run_gui_screenshot_from_the_command_line(display: str, tmp_path: Path) -> None:
+    import json
+
+    shots, out = tmp_path / "shots", tmp_path / "results"
+    args = ["run", str(GRID), "--gui", "--delay", "0", "--duration", "150", "--no-progress"]
+    assert (
+        main([*args, "--screenshot-at", "60,120", "--screenshot-dir", str(shots), "--output", str(out)]) == 0
+    )
+    assert sorted(p.name for p in shots.iterdir()) == ["screenshot_120.png", "screenshot_60.png"]
+    assert (shots / "screenshot_120.png").read_bytes() != (shots / "screenshot_60.png").read_bytes()
+    (folder,) = (out / "grid").iterdir()
+    stored = json.loads((folder / "summary.json").read_text())
+    sc = load_scenario(GRID, catalog(), {"scenario.duration": 150.0})
+    assert stored == json.loads(json.dumps(run_scenario(sc).summary))  # as libsumo gives
