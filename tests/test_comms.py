@@ -195,3 +195,33 @@ def test_er_inbox_receipt_equals_one_by_one() -> None:
         assert np.array_equal(est_one.last_visit, est_merged.last_visit)
         assert one.queue == merged.queue and any(one.queue)
         assert np.array_equal(one.intent.targets, merged.intent.targets)
+
+
+def test_a_subclass_that_redefines_receive_still_gets_every_message() -> None:
+    """SEBS, ER and the pooled strategies inline receive(); a plug-in subclass's own receive must win."""
+    from patrol_sumo.strategies import AgentContext, IdlenessEstimate
+    from patrol_sumo.strategies.er import ErParams, ExpectedReactiveStrategy, Visited
+    from patrol_sumo.strategies.neural import MinimalNetworkStrategy
+    from patrol_sumo.strategies.sebs import Arrive, SebsParams, SebsStrategy
+
+    n = 4
+    nbrs = tuple(tuple(j for j in range(n) if j != i) for i in range(n))
+    ctx = AgentContext(0, 3, nbrs, np.zeros((n, 2)), np.random.default_rng(0))
+    for base, params, payload in (
+        (SebsStrategy, SebsParams(), Arrive(1, 2)),
+        (ExpectedReactiveStrategy, ErParams(), Visited(1)),
+        (MinimalNetworkStrategy, None, Visited(1)),
+    ):
+
+        class Counting(base):  # type: ignore[valid-type, misc]
+            seen: list[object] = []
+
+            def receive(self, message, idleness):  # type: ignore[no-untyped-def]
+                self.seen.append(message.payload)
+
+        bus = CommsBus(3)
+        bus.broadcast(1, 0.0, payload)
+        bus.broadcast(2, 0.0, payload)
+        strategy = Counting(params if params is not None else base.Params(), ctx)
+        strategy.receive_inbox(bus.collect(0, 0.0), IdlenessEstimate(n))
+        assert Counting.seen == [payload, payload], base.__name__

@@ -147,6 +147,14 @@ class Strategy(ABC):
         for message in inbox.messages:
             self.receive(message, idleness)
 
+    def receive_is_overridden_below(self, owner: type[Any]) -> bool:
+        """Whether a subclass of ``owner`` redefines :meth:`receive`.
+
+        A ``receive_inbox`` that inlines ``owner.receive`` must then hand the messages to
+        :meth:`receive` one by one (``Strategy.receive_inbox``), or the subclass would never see them.
+        """
+        return type(self).receive is not owner.receive
+
     def argmax_random_ties(self, candidates: tuple[int, ...], scores: NDArray[np.float64]) -> int:
         """The candidate with the highest score, ties broken uniformly with the agent's generator."""
         best = np.flatnonzero(scores >= scores.max() - 1e-12)

@@ -102,6 +102,9 @@ class ExpectedReactiveStrategy(Strategy):
     def receive_inbox(self, inbox: Inbox, idleness: IdlenessEstimate) -> None:  # noqa: D102
         # as receive() per message, inlined; a large inbox merges its VISITEDs as one maximum
         # (VISITED and ETA change separate state, so each kind may go on its own)
+        if self.receive_is_overridden_below(ExpectedReactiveStrategy):
+            super().receive_inbox(inbox, idleness)
+            return
         last, queue, targets, times = idleness.last_visit, self.queue, self.intent.targets, self.intent.times
         if len(inbox) > 64:
             visited = inbox.of(Visited)

@@ -73,7 +73,7 @@ class PooledTableStrategy(Strategy):
             self.targets.announce(message.sender, p.target, message.sent_at)
 
     def receive_inbox(self, inbox: Inbox, idleness: IdlenessEstimate) -> None:  # noqa: D102
-        if type(self).receive is not PooledTableStrategy.receive:  # a subclass handles its own messages
+        if self.receive_is_overridden_below(PooledTableStrategy):
             super().receive_inbox(inbox, idleness)
             return
         # as receive() per message: pooling by maximum of last visits is one maximum over all tables

@@ -86,6 +86,9 @@ class SebsStrategy(Strategy):
 
     def receive_inbox(self, inbox: Inbox, idleness: IdlenessEstimate) -> None:  # noqa: D102
         # the same as receive() per message: visits merge as a maximum, the last intention wins
+        if self.receive_is_overridden_below(SebsStrategy):
+            super().receive_inbox(inbox, idleness)
+            return
         arrive = inbox.of(Arrive)
         if len(arrive) <= 32:  # a few messages: a plain loop is faster than arrays
             magesim = self.params.variant == "magesim"
