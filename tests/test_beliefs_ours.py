@@ -129,5 +129,5 @@ def test_kalman_jumps_to_an_observation_far_outside_what_it_expects() -> None:
         b.observe((0, 1), 80.0, 10.0, own=True)  # 8x the prior: log 2.08, 3.6 sd away
         b.observe((1, 2), 22.0, 10.0, own=True)  # 1.1x: within the noise
     assert smooth.weights(10.0)[0, 1] < 0.75 * 80.0  # only part of the way
-    assert jumpy.mean[jumpy._key((0, 1))] == pytest.approx(math.log(8.0))  # all the way
+    assert jumpy.mean[jumpy._index[jumpy._pair(0, 1)]] == pytest.approx(math.log(8.0))  # all the way
     assert jumpy.weights(10.0)[1, 2] == smooth.weights(10.0)[1, 2]  # a small surprise is fused alike

@@ -69,3 +69,15 @@ def test_a_scenario_cannot_be_made_inconsistent_in_code(tmp_path: Path) -> None:
         dataclasses.replace(sc, strategy=dataclasses.replace(sc.strategy, params={"start_offset": 1.0}))
     with pytest.raises(InputError, match="scenario.duration: expected a positive number"):
         sc.replace(duration=float("inf"))
+
+
+@pytest.mark.parametrize("folder", SHIPPED, ids=lambda p: p.name)
+def test_a_runs_config_gives_its_scenario_back(folder: Path) -> None:
+    """``watch`` and ``plot-map`` rebuild a run's scenario from its config.json."""
+    import json
+
+    from patrol_sumo.scenario.config import scenario_dict_from_config
+
+    sc = load_scenario(folder)
+    config = json.loads(json.dumps(sc.to_dict()))  # as written to config.json
+    assert Scenario.from_dict(scenario_dict_from_config(config), Path(config["folder"])) == sc

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Annotated
+from typing import Annotated, Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -45,10 +45,9 @@ class KalmanBelief(Belief):
     variance grows towards ``sigma²``, so an edge seen long ago is believed near its prior, with
     the uncertainty that the expected trip time ``prior · E[exp x]`` accounts for. An observation far
     outside what the filter expects (``jump``) resets the state to it: blockages are regime changes,
-    not noise. Each observation,
-    own or a teammate's, is fused at the time it was measured; one measured earlier than the edge's
-    last update is carried forward to it with the extra uncertainty of the gap. On an undirected
-    graph both directions share one state.
+    not noise. Each observation, own or a teammate's, is fused at the time it was measured; one
+    measured earlier than the edge's last update is carried forward to it with the extra uncertainty
+    of the gap. On an undirected graph both directions share one state.
     """
 
     Params = KalmanParams
@@ -62,8 +61,7 @@ class KalmanBelief(Belief):
         self._index: dict[tuple[int, int], int] = {}
         state_of = []
         for u, v in zip(rows.tolist(), cols.tolist(), strict=True):
-            key = (min(u, v), max(u, v)) if context.symmetric and prior[v, u] > 0 else (u, v)
-            state_of.append(self._index.setdefault(key, len(self._index)))
+            state_of.append(self._index.setdefault(self._pair(u, v), len(self._index)))
         self._rows, self._cols = rows, cols
         self._state_of = np.array(state_of, dtype=np.int64)
         k = len(self._index)
@@ -73,11 +71,15 @@ class KalmanBelief(Belief):
         self._cache: tuple[float, int, NDArray[np.float64]] | None = None
         self._version = 0
 
-    def _key(self, edge: tuple[int, int]) -> int | None:
-        u, v = edge
+    def _pair(self, u: int, v: int) -> tuple[int, int]:
+        """The state an edge belongs to: one per undirected edge on a symmetric graph."""
         if self.context.symmetric and self.prior[v, u] > 0:
-            return self._index.get((min(u, v), max(u, v)))
-        return self._index.get((u, v))
+            return (min(u, v), max(u, v))
+        return (u, v)
+
+    def _predicted(self, mean: Any, var: Any, keep: Any) -> tuple[Any, Any]:
+        """The state ``keep = exp(-Δt / tau)`` later: the mean drifts to 0, the variance to sigma²."""
+        return mean * keep, var * keep * keep + self.params.sigma**2 * (1.0 - keep * keep)
 
     def observe(self, edge: tuple[int, int], weight: float, t: float, own: bool) -> None:  # noqa: D102
         self.observe_measured(edge, weight, t, t, own)
@@ -85,7 +87,7 @@ class KalmanBelief(Belief):
     def observe_measured(  # noqa: D102
         self, edge: tuple[int, int], weight: float, measured_at: float, t: float, own: bool
     ) -> None:
-        i = self._key(edge)
+        i = self._index.get(self._pair(*edge))
         prior = self.prior[edge]
         if i is None or prior <= 0 or weight <= 0:
             return
@@ -94,13 +96,12 @@ class KalmanBelief(Belief):
         r = p.noise**2
         gap = measured_at - self.time[i]
         keep = math.exp(-abs(gap) / p.tau)
-        drift = p.sigma**2 * (1.0 - keep * keep)
         if gap >= 0:  # predict the state to the measurement, then fuse
-            m, var = self.mean[i] * keep, self.var[i] * keep * keep + drift
+            m, var = self._predicted(self.mean[i], self.var[i], keep)
             self.time[i] = measured_at
         else:  # a late observation: what it says about the state now, less sure by the gap
             m, var = self.mean[i], self.var[i]
-            z, r = z * keep, r * keep * keep + drift
+            z, r = self._predicted(z, r, keep)
         if p.jump > 0 and abs(z - m) > p.jump * math.sqrt(var + r):
             self.mean[i], self.var[i] = z, r  # a new regime: believe the observation
         else:
@@ -114,8 +115,7 @@ class KalmanBelief(Belief):
             return self._cache[2]
         p = self.params
         keep = np.exp(-np.maximum(t - self.time, 0.0) / p.tau)
-        m = self.mean * keep
-        var = self.var * keep * keep + p.sigma**2 * (1.0 - keep * keep)
+        m, var = self._predicted(self.mean, self.var, keep)
         log_factor = m + var / 2 if p.expected else m
         w = np.zeros_like(self.prior)
         w[self._rows, self._cols] = self.prior[self._rows, self._cols] * np.exp(log_factor[self._state_of])

@@ -32,7 +32,6 @@ class OracleBelief(Belief):
     Params = OracleParams
     summary = "the trip time a vehicle departing now will need, from the profile's future; a bound"
     shares_observations = False
-    needs_future = OracleParams.needs_future
 
     def __init__(self, params: OracleParams, context: BeliefContext) -> None:
         super().__init__(params, context)

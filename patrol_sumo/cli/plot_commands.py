@@ -130,5 +130,5 @@ def cmd_plot_map(args: argparse.Namespace) -> int:
             raise InputError([Problem(str(out), "--animate", str(exc))]) from None
     else:
         out = plot_run_map(m, args.output or args.run / "map.png", times=args.time)
-    print(f"wrote {out}")
+    print(f"plot: {out}")
     return 0

@@ -249,9 +249,7 @@ class CommsBus:
             return
         deaf = np.zeros(self.n_agents, dtype=bool)
         if dark is not None:
-            blacked = (
-                np.ones(self.n_agents, dtype=bool) if sender in dark else np.zeros(self.n_agents, dtype=bool)
-            )
+            blacked = np.full(self.n_agents, sender in dark)  # a dark sender reaches nobody
             blacked[list(dark)] = True
             blacked[sender] = False
             self.blacked_out += int(blacked.sum())
@@ -261,8 +259,7 @@ class CommsBus:
             unheard[sender] = False
             self.out_of_range += int(unheard.sum())
             deaf |= unheard
-        others = self.n_agents - 1
-        if int(deaf.sum()) == others:  # nobody hears it
+        if int(deaf.sum()) == self.n_agents - 1:  # nobody hears it
             return
         index = self._log.append(Message(sender, t, payload, delivered_at=t + self.latency))
         if deaf.any():
@@ -296,7 +293,6 @@ class CommsBus:
         if hi <= lo:
             return Inbox(log, [])
         if hi - lo <= _SMALL:
-            msgs = [m for m in log.messages[lo:hi] if m.sender != receiver]
             if log.hidden:
                 base, hidden = log.base, log.hidden
                 msgs = [
@@ -304,6 +300,8 @@ class CommsBus:
                     for i, m in zip(range(lo, hi), log.messages[lo:hi], strict=True)
                     if m.sender != receiver and ((h := hidden.get(base + i)) is None or not h[receiver])
                 ]
+            else:
+                msgs = [m for m in log.messages[lo:hi] if m.sender != receiver]
             self.delivered += len(msgs)
             return Inbox(log, msgs)
         rows = np.arange(lo, hi)

@@ -9,6 +9,7 @@ since a per-second sawtooth sums to Δ(Δ−1)/2).
 
 from __future__ import annotations
 
+import bisect
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -104,6 +105,18 @@ class IdlenessMonitor:
     def last_visit(self, v: int) -> float:
         """When ``v`` was last visited (``t0`` if never)."""
         return self._times[v][-1] if self._times[v] else self.t0
+
+    def idleness_at(self, t: float) -> NDArray[np.float64]:
+        """Idleness of every vertex at ``t`` (from the visits up to ``t``; ``t - t0`` if none)."""
+        last = [ts[k - 1] if (k := bisect.bisect_right(ts, t + 1e-9)) else self.t0 for ts in self._times]
+        return np.asarray(t - np.array(last, dtype=float))
+
+    def per_vertex(self, horizon: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Time-mean and longest idleness of every vertex over ``[t0, horizon]``."""
+        span = horizon - self.t0
+        gaps = [self._gaps(v, horizon) for v in range(self.n)]
+        mean = np.array([sum(g * g for g in gs) / (2 * span) if span > 0 else 0.0 for gs in gaps])
+        return mean, np.array([max(gs) for gs in gaps])
 
     def _gaps(self, v: int, horizon: float) -> list[float]:
         """Lengths of the idle stretches of ``v`` over ``[t0, horizon]``."""

@@ -72,10 +72,7 @@ def figures(dyn: pd.DataFrame, df: pd.DataFrame, results: Path, out: Path, profi
     md += ["![relative idleness per method](figures/relative_idleness.png)", ""]
 
     # idleness over time for one matched scenario, every method
-    # a representative matched scenario: SEBS with 4 agents where there is one
-    pick = dyn.assign(_s=(dyn["strategy"] != "sebs").astype(int), _n=(dyn["agents"] - 4).abs()).sort_values(
-        ["_s", "_n", "map", "starts"]
-    )
+    pick = _representative(dyn, "map", "starts")
     if not pick.empty:
         first = pick.iloc[0]
         same = df[
@@ -129,6 +126,12 @@ def figures(dyn: pd.DataFrame, df: pd.DataFrame, results: Path, out: Path, profi
     return md
 
 
+def _representative(rows: pd.DataFrame, *then: str) -> pd.DataFrame:
+    """``rows`` with the representative ones first: SEBS, then team sizes nearest 4, then ``then``."""
+    order = rows.assign(_s=(rows["strategy"] != "sebs").astype(int), _n=(rows["agents"] - 4).abs())
+    return order.sort_values(["_s", "_n", *then])
+
+
 def run_maps(df: pd.DataFrame, results: Path, out: Path) -> list[str]:
     """One map per map of the study: a run's vertices by mean and worst idleness on the road network."""
     from patrol_sumo.errors import InputError
@@ -136,13 +139,8 @@ def run_maps(df: pd.DataFrame, results: Path, out: Path) -> list[str]:
 
     md: list[str] = []
     for name, rows in df.groupby("map"):
-        # a representative run: SEBS, lazy, 4 agents where there is one
-        pick = rows.assign(
-            _s=(rows["strategy"] != "sebs").astype(int),
-            _b=(rows["belief"] != "lazy").astype(int),
-            _n=(rows["agents"] - 4).abs(),
-        ).sort_values(["_s", "_b", "_n", "run_id"])
-        for row in pick.itertuples():
+        lazy_first = rows.assign(_lazy=(rows["belief"] != "lazy").astype(int))
+        for row in _representative(lazy_first, "_lazy", "run_id").itertuples():
             folder = results / "runs" / str(row.scenario) / str(row.run_id)
             if not (folder / "visits.parquet").exists():
                 continue

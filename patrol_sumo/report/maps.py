@@ -21,6 +21,7 @@ import pandas as pd
 from numpy.typing import NDArray
 
 from patrol_sumo.atomic import atomic_path
+from patrol_sumo.monitor import IdlenessMonitor
 
 #: The live view's scale: green at 0, yellow at half the scale, red at the scale.
 COLOURS = ("#00aa00", "#ffd200", "#dc0000")
@@ -57,29 +58,26 @@ def road_shapes(net_file: Path) -> tuple[NDArray[np.float64], ...]:
     return tuple(np.asarray(e.getShape(), dtype=float) for e in net.getEdges())
 
 
+def _monitor(visits: pd.DataFrame, n: int) -> IdlenessMonitor:
+    """The run's ground-truth monitor again, from its visits."""
+    monitor = IdlenessMonitor(n)
+    for t, vertex, agent in visits.sort_values("time", kind="stable")[["time", "vertex", "agent"]].itertuples(
+        index=False
+    ):
+        monitor.visit(int(vertex), float(t), int(agent))
+    return monitor
+
+
 def idleness_at(visits: pd.DataFrame, n: int, t: float) -> NDArray[np.float64]:
     """Idleness of every vertex at ``t`` (since time 0 if never visited by then)."""
-    seen = visits[visits["time"] <= t + 1e-9]
-    last = np.zeros(n)
-    if len(seen):
-        latest = seen.groupby("vertex")["time"].max()
-        last[latest.index.to_numpy(dtype=int)] = latest.to_numpy()
-    return np.asarray(t - last)
+    return _monitor(visits, n).idleness_at(t)
 
 
 def idleness_over_run(
     visits: pd.DataFrame, n: int, horizon: float
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Time-mean and largest idleness of every vertex over ``[0, horizon]``."""
-    mean, worst = np.zeros(n), np.zeros(n)
-    times = visits.groupby("vertex")["time"].apply(lambda s: np.sort(s.to_numpy()))
-    for v in range(n):
-        stamps = times.get(v, np.array([]))
-        points = np.concatenate([[0.0], stamps[(stamps > 0) & (stamps < horizon)], [horizon]])
-        gaps = np.diff(points)
-        mean[v] = float((gaps**2).sum() / (2 * horizon)) if horizon > 0 else 0.0
-        worst[v] = float(gaps.max()) if len(gaps) else 0.0
-    return mean, worst
+    return _monitor(visits, n).per_vertex(horizon)
 
 
 def agent_positions(visits: pd.DataFrame, positions: NDArray[np.float64], t: float) -> NDArray[np.float64]:
@@ -140,13 +138,13 @@ def plot_run_map(m: RunMap, output: Path, times: Sequence[float] = (), scale: fl
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    n = len(m.positions)
+    monitor = _monitor(m.visits, len(m.positions))
     panels: list[tuple[NDArray[np.float64], str, NDArray[np.float64] | None]]
     if times:
-        panels = [(idleness_at(m.visits, n, t), f"t = {t:g} s", agent_positions(m.visits, m.positions, t))
+        panels = [(monitor.idleness_at(t), f"t = {t:g} s", agent_positions(m.visits, m.positions, t))
                   for t in times]  # fmt: skip
     else:
-        mean, worst = idleness_over_run(m.visits, n, m.duration)
+        mean, worst = monitor.per_vertex(m.duration)
         panels = [
             (mean, "time-mean idleness over the run", None),
             (worst, "longest idleness (max gap)", None),
@@ -194,15 +192,15 @@ def animate_run_map(m: RunMap, output: Path, frames: int = 40, scale: float | No
         raise RuntimeError(
             f"no {writer_name} writer for {output.name}: install {'ffmpeg' if mp4 else 'pillow'}"
         )
-    n = len(m.positions)
+    monitor = _monitor(m.visits, len(m.positions))
     times = np.linspace(0.0, m.duration, max(frames, 2))
-    top = scale if scale is not None else max(float(idleness_over_run(m.visits, n, m.duration)[1].max()), 1.0)
+    top = scale if scale is not None else max(float(monitor.per_vertex(m.duration)[1].max()), 1.0)
     fig, ax = plt.subplots(figsize=(6.4, 5.6), dpi=100)
 
     def frame(i: int) -> list[Any]:
         ax.clear()
         t = float(times[i])
-        values = idleness_at(m.visits, n, t)
+        values = monitor.idleness_at(t)
         _draw(ax, m, values, top, agent_positions(m.visits, m.positions, t))
         ax.set_title(
             f"{m.name}\nt = {t:.0f} s   mean idleness {values.mean():.1f} s (red = {top:.0f} s)", fontsize=9

@@ -186,31 +186,7 @@ def write_report(results: Path, output: Path | None = None) -> Path:
                     else f"Paper: decay vs simple p = {paper.WILCOXON_DECAY_VS_SIMPLE_P}."
                 ),
                 "",
-                markdown_table(
-                    [
-                        "comparison",
-                        "pairs",
-                        "mean A",
-                        "mean B",
-                        "A lower",
-                        "p two-sided",
-                        "p one-sided",
-                        "effect",
-                    ],
-                    [
-                        [
-                            r.comparison,
-                            str(r.pairs),
-                            f"{r.mean_a:.3f}",
-                            f"{r.mean_b:.3f}",
-                            f"{100 * r.a_lower_fraction:.0f}%",
-                            f"{r.p_two_sided:.3g}",
-                            f"{r.p_one_sided_a_lower:.3g}",
-                            f"{r.rank_biserial:+.3f}",
-                        ]
-                        for r in tests.itertuples()
-                    ],
-                ),
+                *_test_table(tests, two_sided=True),
                 "",
             ]
     if not dyn.empty and set(OURS) & set(dyn["belief"]):
@@ -332,26 +308,19 @@ def _beyond_the_paper(dyn: pd.DataFrame, robust: pd.DataFrame, out: Path) -> lis
     return md
 
 
-def _test_table(tests: pd.DataFrame) -> list[str]:
+def _test_table(tests: pd.DataFrame, two_sided: bool = False) -> list[str]:
+    """The Wilcoxon rows of :func:`wilcoxon_tests` as a Markdown table (with the two-sided p if asked)."""
     if tests.empty:
         return []
-    return [
-        markdown_table(
-            ["comparison", "pairs", "mean A", "mean B", "A lower", "p one-sided", "effect"],
-            [
-                [
-                    r.comparison,
-                    str(r.pairs),
-                    f"{r.mean_a:.3f}",
-                    f"{r.mean_b:.3f}",
-                    f"{100 * r.a_lower_fraction:.0f}%",
-                    f"{r.p_one_sided_a_lower:.3g}",
-                    f"{r.rank_biserial:+.3f}",
-                ]
-                for r in tests.itertuples()
-            ],
-        )
+    head = ["comparison", "pairs", "mean A", "mean B", "A lower"]
+    head += ["p two-sided"] * two_sided + ["p one-sided", "effect"]
+    rows = [
+        [r.comparison, str(r.pairs), f"{r.mean_a:.3f}", f"{r.mean_b:.3f}", f"{100 * r.a_lower_fraction:.0f}%"]
+        + [f"{r.p_two_sided:.3g}"] * two_sided
+        + [f"{r.p_one_sided_a_lower:.3g}", f"{r.rank_biserial:+.3f}"]
+        for r in tests.itertuples()
     ]
+    return [markdown_table(head, rows)]
 
 
 def _get(t: pd.DataFrame, row: Any, col: Any) -> float | None:

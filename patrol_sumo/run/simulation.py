@@ -277,7 +277,8 @@ class Simulation:
 
     def _trip_oracle(self, layout: Layout, profile: SpeedProfile | None, traffic: bool) -> TripOracle | None:
         """The future trip times for the oracle belief (only it reads them), if the future is known."""
-        if profile is None or traffic or not BELIEFS.get(self.scenario.belief.name).needs_future:
+        needs = getattr(BELIEFS.get(self.scenario.belief.name).Params, "needs_future", False)
+        if profile is None or traffic or not needs:
             return None
         sc = self.scenario
         return TripOracle(layout, sc.vehicle, sc.sumo.step_length, profile, sc.duration)

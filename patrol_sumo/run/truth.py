@@ -120,13 +120,12 @@ class TripOracle:
 
     def set_profile(self, profile: SpeedProfile) -> None:
         """Replace the profile (a manual speed change); later readings follow it."""
-        step = self.step
-        times, factors = profile.times, profile.factors
-        if profile.interpolation == "linear":
-            times = np.arange(0.0, max(self.horizon, float(times[-1])) + step, step)
+        if profile.interpolation == "linear":  # sampled at every step, then held
+            times = np.arange(0.0, max(self.horizon, float(profile.times[-1])) + self.step, self.step)
             factors = np.stack([profile.at(float(t)) for t in times], axis=1)
-        self.times = np.asarray(times, dtype=float)
-        self.factors = np.asarray(factors, dtype=float)
+            profile = SpeedProfile(profile.edges, times, factors, "hold", profile.kind)
+        self.profile = profile
+        self.times, self.factors = profile.times, profile.factors
         # ∫ f from 0 to each sample time, per edge
         area = self.factors[:, :-1] * np.diff(self.times)
         self.cumulative = np.concatenate([np.zeros((len(self.cruise), 1)), np.cumsum(area, axis=1)], axis=1)
@@ -134,7 +133,7 @@ class TripOracle:
 
     def trip_times(self, t: float) -> NDArray[np.float64]:
         """Stop-to-stop time of every patrol edge (``graph.edges`` order) for a departure at ``t``."""
-        k = max(int(np.searchsorted(self.times, t + 1e-9, side="right")) - 1, 0)
+        k = self.profile.slot(t)
         start = self.cumulative[:, k] + self.factors[:, k] * (t - self.times[k])
         target = start + self.cruise
         ends = np.empty(len(self.cruise))

@@ -8,10 +8,12 @@ from typing import Any
 
 from patrol_sumo.errors import InputError, Problem, read_text
 from patrol_sumo.scenario.model import Scenario
-from patrol_sumo.scenario.validate import Catalog
+from patrol_sumo.scenario.validate import PRIOR_KEYS, Catalog
 
-#: ``[belief]`` keys of the prior in ``scenario.toml`` and their names in a config.
-_PRIOR = {"kind": "prior", "noise": "noise", "noise_floor": "noise_floor", "noise_redraw": "noise_redraw"}
+
+def _given(table: dict[str, Any]) -> dict[str, Any]:
+    """The keys that have a value (``None`` in a config is a default left unset)."""
+    return {k: v for k, v in table.items() if v is not None}
 
 
 def scenario_dict_from_config(config: dict[str, Any]) -> dict[str, Any]:
@@ -19,12 +21,8 @@ def scenario_dict_from_config(config: dict[str, Any]) -> dict[str, Any]:
     vehicle = dict(config["vehicle"])
     kind = vehicle.pop("kind")
     belief = {"name": config["belief"]["name"], "params": config["belief"]["params"]}
-    belief |= {toml: config["prior"][key] for key, toml in _PRIOR.items()}
-    team = {k: v for k, v in config["team"].items() if v is not None}
-    comms = {k: v for k, v in config["comms"].items() if v is not None}
-    faults = [{k: v for k, v in f.items() if v is not None} for f in config.get("faults", [])]
-    dynamics = {k: v for k, v in config["dynamics"].items() if v is not None}
-    graph = {k: v for k, v in config["graph"].items() if v is not None}
+    belief |= {toml: config["prior"][key] for toml, key in PRIOR_KEYS.items()}
+    faults = [_given(f) for f in config.get("faults", [])]
     return {
         "scenario": {
             "name": config["name"],
@@ -32,15 +30,15 @@ def scenario_dict_from_config(config: dict[str, Any]) -> dict[str, Any]:
             "duration": config["duration"],
             "seed": config["seed"],
         },
-        "graph": graph,
+        "graph": _given(config["graph"]),
         "vehicle": {"type": kind, **vehicle},
         "sumo": config["sumo"],
-        "team": team,
+        "team": _given(config["team"]),
         "strategy": {"name": config["strategy"]["name"], "params": config["strategy"]["params"]},
         "belief": belief,
-        "comms": comms,
+        "comms": _given(config["comms"]),
         "output": config["output"],
-        "dynamics": dynamics,
+        "dynamics": _given(config["dynamics"]),
         **({"faults": faults} if faults else {}),
     }
 

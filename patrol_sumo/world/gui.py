@@ -102,14 +102,14 @@ class GuiView:
 
     def __init__(self, api: Any, graph: PatrolGraph, scale: float, options: GuiOptions) -> None:
         self.api, self.graph, self.scale, self.options = api, graph, scale, options
-        self._highlighted: dict[str, list[str]] = {}
+        self._highlighted: dict[str, tuple[tuple[str, ...], list[str]]] = {}  # key -> (roads, polygons)
         self._shots = sorted(options.screenshot_at)
         self.screenshots: list[Path] = []
 
     @staticmethod
     def area(graph: PatrolGraph) -> tuple[float, float, float, float]:
         """The patrol area with a margin: ``(xmin, ymin, xmax, ymax)``."""
-        xy = np.array([graph.position(v) for v in graph.vertices], dtype=float)
+        xy = graph.positions
         lo, hi = xy.min(axis=0), xy.max(axis=0)
         margin = max(float((hi - lo).max()) * 0.08, 2.0)
         return (lo[0] - margin, lo[1] - margin, hi[0] + margin, hi[1] + 2.5 * margin)
@@ -141,10 +141,13 @@ class GuiView:
         )
 
     def highlight(self, key: str, roads: Iterable[str]) -> None:
-        """Draw ``roads`` in red under ``key`` (replacing what ``key`` showed before)."""
+        """Draw ``roads`` in red under ``key`` (replacing what ``key`` showed before, if it differs)."""
+        wanted = tuple(roads)
+        if key in self._highlighted and self._highlighted[key][0] == wanted:
+            return  # a profile edits speeds every step; the slowed roads rarely change
         self.clear(key)
         names = []
-        for road in roads:
+        for road in wanted:
             try:
                 shape = self.api.lane.getShape(f"{road}_0")
                 width = float(self.api.lane.getWidth(f"{road}_0"))
@@ -153,11 +156,11 @@ class GuiView:
             name = f"highlight_{key}_{road}"
             self.api.polygon.add(name, list(shape), (230, 0, 0, 200), fill=False, layer=5, lineWidth=width)
             names.append(name)
-        self._highlighted[key] = names
+        self._highlighted[key] = (wanted, names)
 
     def clear(self, key: str) -> None:
         """Remove what :meth:`highlight` drew under ``key``."""
-        for name in self._highlighted.pop(key, []):
+        for name in self._highlighted.pop(key, ((), []))[1]:
             self.api.polygon.remove(name)
 
     def next_screenshot(self) -> float:

@@ -177,6 +177,8 @@ class SumoWorld(World):
         self._trips: dict[tuple[str, int, int], tuple[Trip, str]] = {}
         self._pending = False  # vehicles were put back and are not yet seen on the road
         self._view: GuiView | None = None
+        self._view_options = options.view or GuiOptions()  # used only with gui
+        self._road_rows: tuple[tuple[str, ...], NDArray[np.int64]] | None = None  # apply_road_factors' rows
         self._settings_dir: tempfile.TemporaryDirectory[str] | None = None
         self._next_view = math.inf
 
@@ -206,10 +208,9 @@ class SumoWorld(World):
         else:
             cmd += ["--no-warnings", "true"]
         if o.gui:
-            view = o.view or GuiOptions()
-            cmd += ["--delay", f"{view.delay_ms:g}", "--quit-on-end", "true"]
+            cmd += ["--delay", f"{self._view_options.delay_ms:g}", "--quit-on-end", "true"]
             cmd += ["--window-size", "1280,900", "--gui-settings-file", str(self._settings_file())]
-            if view.start:
+            if self._view_options.start:
                 cmd += ["--start", "true"]
         return cmd + list(o.extra_args)
 
@@ -220,8 +221,8 @@ class SumoWorld(World):
         path = Path(self._settings_dir.name) / "view.xml"
         if not path.exists():
             xmin, ymin, xmax, ymax = GuiView.area(self.layout.graph)
-            view = self.options.view or GuiOptions()
-            path.write_text(view_settings(max(xmax - xmin, ymax - ymin), self.vehicle.length, view.delay_ms))
+            extent = max(xmax - xmin, ymax - ymin)
+            path.write_text(view_settings(extent, self.vehicle.length, self._view_options.delay_ms))
         return path
 
     def start(self, starts: Sequence[int]) -> None:  # noqa: D102
@@ -258,7 +259,7 @@ class SumoWorld(World):
         vt.setSpeedDeviation(VTYPE, 0.0)
 
     def _open_view(self, api: Any, agents: int) -> None:
-        view = self.options.view or GuiOptions()
+        view = self._view_options
         free_flow = self.layout.free_flow_times(self.vehicle, self.options.step_length)
         scale = view.idleness_scale or default_scale(self.layout.graph, free_flow, agents)
         self._view = GuiView(api, self.layout.graph, scale, view)
@@ -276,7 +277,7 @@ class SumoWorld(World):
             return
         self._view.show(self._time, idleness)
         self._view.take_due_screenshots(self._time)
-        step = (self.options.view or GuiOptions()).refresh
+        step = self._view_options.refresh
         self._next_view = (math.floor(self._time / step + 1e-9) + 1) * step
 
     def vertex_colours(self) -> list[tuple[int, ...]]:
@@ -512,28 +513,26 @@ class SumoWorld(World):
         per_road = np.bincount(m.owner, weights=np.asarray(factors)[m.patrol], minlength=len(m.roads))
         speeds = m.base_speed * per_road / m.count
         changed = np.flatnonzero(np.abs(speeds - m.applied) > 1e-9)
-        self._set_speeds(m.names[changed].tolist(), speeds[changed].tolist())
-        m.applied[changed] = speeds[changed]
-        self._stats.speed_edits += len(changed)
-        if self._view is not None and len(changed):
-            self._view.highlight("slowed", slowed_roads(m.roads, m.applied, m.base_speed))
+        self._set_speeds(m, changed, speeds[changed])
 
-    def _set_speeds(self, roads: list[str], speeds: list[float]) -> None:
-        """Set each road's maximum speed (hundreds per step under a profile: no Python loop)."""
+    def _set_speeds(self, m: _EdgeMap, rows: NDArray[np.int64], speeds: NDArray[np.float64]) -> None:
+        """Set the maximum speed of the roads at ``rows`` of ``m`` (hundreds a step: no Python loop)."""
         assert self._conn is not None
-        deque(map(self._conn.edge_speed_setter(), roads, speeds), maxlen=0)
+        deque(map(self._conn.edge_speed_setter(), m.names[rows].tolist(), speeds.tolist()), maxlen=0)
+        m.applied[rows] = speeds
+        self._stats.speed_edits += len(rows)
+        if self._view is not None and len(rows):
+            self._view.highlight("slowed", slowed_roads(m.roads, m.applied, m.base_speed))
 
     def apply_road_factors(self, roads: tuple[str, ...], factors: NDArray[np.float64]) -> None:  # noqa: D102
         m = self._edge_map()
-        index = {r: i for i, r in enumerate(m.roads)}
-        idx = np.array([index[r] for r in roads])
+        if self._road_rows is None or self._road_rows[0] != roads:  # the same roads every step
+            index = {r: i for i, r in enumerate(m.roads)}
+            self._road_rows = (roads, np.array([index[r] for r in roads], dtype=np.int64))
+        idx = self._road_rows[1]
         speeds = m.base_speed[idx] * np.asarray(factors)
         changed = np.flatnonzero(np.abs(speeds - m.applied[idx]) > 1e-9)
-        self._set_speeds([roads[k] for k in changed.tolist()], speeds[changed].tolist())
-        m.applied[idx[changed]] = speeds[changed]
-        self._stats.speed_edits += len(changed)
-        if self._view is not None and len(changed):
-            self._view.highlight("slowed", slowed_roads(m.roads, m.applied, m.base_speed))
+        self._set_speeds(m, idx[changed], speeds[changed])
 
     def current_edge_times(self) -> NDArray[np.float64]:  # noqa: D102
         if self._edge_times is not None and self._edge_times[0] == self._time:
