@@ -134,3 +134,25 @@ def test_noisy_prior_statistics() -> None:
     assert noisy_prior(prior, 0.4, np.random.default_rng(1)).weights == pytest.approx(
         noisy_prior(prior, 0.4, np.random.default_rng(1)).weights
     )
+
+
+@pytest.mark.parametrize("make", [lambda c: SimpleBelief(NoParams(), c), lambda c: DecayBelief(DecayParams(), c)])
+def test_a_received_batch_equals_the_observations_one_by_one(make) -> None:  # type: ignore[no-untyped-def]
+    from patrol_sumo.beliefs.base import Observation
+
+    rng = np.random.default_rng(3)
+    edges = [(0, 1), (1, 2), (2, 3), (3, 2), (1, 0)]
+    received = [(Observation(edges[i], float(rng.choice([10.0, 20.0, 25.0, 30.0])), 1.0 + k), 2.0 + k)
+                for k, i in enumerate(rng.integers(0, len(edges), 40))]
+    for symmetric in (True, False):
+        batch, single = make(ctx(path3(), symmetric)), make(ctx(path3(), symmetric))
+        before = batch.weights(0.0)
+        batch.observe_received(received)
+        for obs, at in received:
+            single.observe_measured(obs.edge, obs.weight, obs.time, at, own=False)
+        assert np.array_equal(batch.weights(50.0), single.weights(50.0))
+        assert batch.weights(50.0) is not before and not batch.weights(50.0).flags.writeable
+        assert beliefs_of(before) == [10, 20, 30]  # copy on write: the old array is untouched
+        unchanged = batch.weights(50.0)
+        batch.observe_received([(Observation((0, 1), float(unchanged[0, 1]), 60.0), 61.0)])
+        assert batch.weights(61.0) is unchanged  # nothing changed: the same array

@@ -321,3 +321,35 @@ def test_coordination_stays_among_neighbours_when_every_one_is_crowded() -> None
     assert coordinate(y, (1, 3), np.array([0, 1, 0, 0])) == 3  # a teammate heads for 1
     # twelve teammates on each neighbour: 12 x 9999 below MAGESim's -99999 non-neighbour mark
     assert coordinate(y, (1, 3), np.array([0, 12, 0, 13])) == 1
+
+
+def test_shortest_paths_equal_networkx_and_follow_a_changed_edge_set() -> None:
+    import networkx as nx
+
+    from patrol_sumo.strategies.paths import ShortestPaths, dijkstra, out_edges, path_to
+
+    rng = np.random.default_rng(11)
+    paths = ShortestPaths()
+    for trial in range(30):
+        n = int(rng.integers(2, 25))
+        w = np.where(rng.random((n, n)) < 0.3, rng.integers(1, 6, (n, n)).astype(float), 0.0)
+        np.fill_diagonal(w, 0.0)
+        g = nx.DiGraph()
+        g.add_nodes_from(range(n))
+        g.add_weighted_edges_from((u, v, w[u, v]) for u, v in zip(*np.nonzero(w), strict=True))
+        want = nx.single_source_dijkstra_path_length(g, 0)
+        got = paths.distances(w, 0)  # same ShortestPaths on graphs of changing size and edge set
+        assert [got[v] for v in range(n)] == [want.get(v, np.inf) for v in range(n)]
+        dist, pred = dijkstra(out_edges(w), 0)
+        for v in want:
+            p = path_to(pred, 0, v)  # a real path of the shortest length
+            assert p[0] == 0 and sum(w[a, b] for a, b in zip(p, p[1:], strict=False)) == want[v]
+        if trial == 0:
+            w2 = w.copy()
+            w2[w2 > 0] *= 2.0  # same edges, new weights: the cached edge set is reused
+            assert np.array_equal(paths.distances(w2, 0), 2.0 * paths.distances(w, 0))
+    # ties between equal-length paths go to the lower vertex id: 0->1->3 and 0->2->3 both cost 2
+    tie = np.zeros((4, 4))
+    tie[0, 1] = tie[0, 2] = tie[1, 3] = tie[2, 3] = 1.0
+    assert paths.path(tie, 0, 3) == [0, 1, 3]
+    assert out_edges(tie, tie >= 0).indptr[-1] == 16  # an explicit edge set may include zero weights

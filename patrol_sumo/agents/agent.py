@@ -62,9 +62,9 @@ class Agent:
         if not len(inbox):
             return
         # beliefs and strategies keep separate state, so each may take its messages on its own
-        for msg in inbox.of(Observation).messages:
-            obs = msg.payload
-            self.belief.observe_measured(obs.edge, obs.weight, obs.time, msg.delivered_at, own=False)
+        observations = inbox.of(Observation).messages
+        if observations:
+            self.belief.observe_received([(msg.payload, msg.delivered_at) for msg in observations])
         self.strategy.receive_inbox(inbox.excluding(Observation), self.idleness)
 
     def _decide(self, t: float, vertex: int, previous: int) -> int:

@@ -86,6 +86,15 @@ class Belief(ABC):
         """
         self.observe(edge, weight, t, own)
 
+    def observe_received(self, received: list[tuple[Observation, float]]) -> None:
+        """Take teammates' observations, each with the time it was delivered, in delivery order.
+
+        The default hands them to :meth:`observe_measured` one by one; a belief may take them as a
+        batch instead, with the same result.
+        """
+        for obs, delivered_at in received:
+            self.observe_measured(obs.edge, obs.weight, obs.time, delivered_at, own=False)
+
     @abstractmethod
     def weights(self, t: float) -> NDArray[np.float64]:
         """The believed travel times at time ``t`` (``n × n``, 0 where there is no edge).
@@ -137,6 +146,25 @@ class MatrixBelief(Belief):
         w = self._weights.copy()
         self.write_edge(w, edge, weight)
         self.set_weights(w)
+
+    def overwrite_many(self, received: list[tuple[Observation, float]]) -> None:
+        """:meth:`overwrite` with each observation's weight in turn, copying the matrix at most once."""
+        w = self._weights
+        changed = False
+        symmetric, mask = self.context.symmetric, self.edge_mask
+        for obs, _ in received:
+            u, v = obs.edge
+            weight = obs.weight
+            both = symmetric and mask[v, u]
+            if w[u, v] == weight and (not both or w[v, u] == weight):
+                continue
+            if not changed:
+                w, changed = w.copy(), True
+            w[u, v] = weight
+            if both:
+                w[v, u] = weight
+        if changed:
+            self.set_weights(w)
 
 
 def _frozen(a: NDArray[np.float64]) -> NDArray[np.float64]:

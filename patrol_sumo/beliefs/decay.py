@@ -8,7 +8,7 @@ from typing import Annotated, Any, Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from patrol_sumo.beliefs.base import BELIEFS, BeliefContext, MatrixBelief
+from patrol_sumo.beliefs.base import BELIEFS, BeliefContext, MatrixBelief, Observation
 from patrol_sumo.params import Range
 
 
@@ -85,6 +85,12 @@ class DecayBelief(MatrixBelief):
             w = w.copy() if w is self._weights else w
         self.write_edge(w, edge, weight)
         self.set_weights(w)
+
+    def observe_received(self, received: list[tuple[Observation, float]]) -> None:  # noqa: D102
+        if self.params.mode == "code":
+            self.overwrite_many(received)  # received observations only overwrite: one copy per inbox
+        else:
+            super().observe_received(received)
 
     def weights(self, t: float) -> NDArray[np.float64]:  # noqa: D102
         if self.params.mode == "paper" and self.last_update is not None and t > self.last_update:

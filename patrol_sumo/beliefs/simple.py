@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from patrol_sumo.beliefs.base import BELIEFS, MatrixBelief
+from patrol_sumo.beliefs.base import BELIEFS, MatrixBelief, Observation
 
 
 @BELIEFS.register("simple")
@@ -16,3 +16,6 @@ class SimpleBelief(MatrixBelief):
 
     def observe(self, edge: tuple[int, int], weight: float, t: float, own: bool) -> None:  # noqa: D102
         self.overwrite(edge, weight)
+
+    def observe_received(self, received: list[tuple[Observation, float]]) -> None:  # noqa: D102
+        self.overwrite_many(received)  # one copy of the matrix per inbox, not one per message

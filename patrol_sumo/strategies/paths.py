@@ -4,43 +4,76 @@ from __future__ import annotations
 
 import heapq
 import math
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
 
 
-def out_edges(
-    weights: NDArray[np.float64], edges: NDArray[np.bool_] | None = None
-) -> list[list[tuple[int, float]]]:
-    """Adjacency lists ``[(v, w_uv), ...]`` of the edges (default: the positive entries of ``weights``)."""
-    rows, cols = np.nonzero(weights > 0 if edges is None else edges)
-    adj: list[list[tuple[int, float]]] = [[] for _ in range(len(weights))]
-    for u, v in zip(rows.tolist(), cols.tolist(), strict=True):
-        adj[u].append((v, float(weights[u, v])))
-    return adj
+class Adjacency(NamedTuple):
+    """Out-edges of every vertex in compressed rows: vertex ``u``'s edges are ``indptr[u]:indptr[u+1]``.
+
+    Attributes:
+        indptr: Where each vertex's edges start (``n + 1`` entries).
+        targets: Each edge's head, by tail then head.
+        weights: Each edge's weight, in the same order.
+    """
+
+    indptr: list[int]
+    targets: list[int]
+    weights: list[float]
 
 
-def dijkstra(adj: list[list[tuple[int, float]]], source: int) -> tuple[list[float], list[int]]:
+def out_edges(weights: NDArray[np.float64], edges: NDArray[np.bool_] | None = None) -> Adjacency:
+    """The edges (default: the positive entries of ``weights``) with their weights, by tail then head."""
+    mask = weights > 0 if edges is None else edges
+    return _structure(mask).weighted(weights)
+
+
+class _Structure:
+    """The edge set's compressed rows, kept while the edge set stays the same (only weights change)."""
+
+    def __init__(self, mask: NDArray[np.bool_]) -> None:
+        self.mask = mask.copy()
+        self.flat = np.flatnonzero(mask)
+        rows, cols = np.divmod(self.flat, mask.shape[1])
+        self.indptr = [0, *np.cumsum(np.bincount(rows, minlength=len(mask))).tolist()]
+        self.targets = cols.tolist()
+
+    def weighted(self, weights: NDArray[np.float64]) -> Adjacency:
+        return Adjacency(self.indptr, self.targets, weights.take(self.flat).tolist())
+
+
+def _structure(mask: NDArray[np.bool_], cached: _Structure | None = None) -> _Structure:
+    if cached is not None and cached.mask.shape == mask.shape and np.array_equal(cached.mask, mask):
+        return cached
+    return _Structure(mask)
+
+
+def dijkstra(adj: Adjacency, source: int) -> tuple[list[float], list[int]]:
     """Distances from ``source`` along out-edges, and each vertex's predecessor (-1 for none).
 
     Ties between equal-length paths go to the lower vertex id (heap order), so paths are deterministic.
     """
-    n = len(adj)
+    indptr, targets, weights = adj
+    n = len(indptr) - 1
     dist = [math.inf] * n
     pred = [-1] * n
     dist[source] = 0.0
     heap = [(0.0, source)]
     done = [False] * n
+    pop, push = heapq.heappop, heapq.heappush
     while heap:
-        d, u = heapq.heappop(heap)
+        d, u = pop(heap)
         if done[u]:
             continue
         done[u] = True
-        for v, w in adj[u]:
-            nd = d + w
+        for i in range(indptr[u], indptr[u + 1]):
+            v = targets[i]
+            nd = d + weights[i]
             if nd < dist[v] - 1e-12:
                 dist[v], pred[v] = nd, u
-                heapq.heappush(heap, (nd, v))
+                push(heap, (nd, v))
     return dist, pred
 
 
@@ -64,16 +97,19 @@ class ShortestPaths:
 
     def __init__(self) -> None:
         self._weights: NDArray[np.float64] | None = None
-        self._adj: list[list[tuple[int, float]]] = []
+        self._structure: _Structure | None = None
+        self._adj = Adjacency([0], [], [])
         self._from: dict[int, tuple[list[float], list[int]]] = {}
 
     def _sync(self, weights: NDArray[np.float64]) -> None:
         if weights is not self._weights:
             self._weights = weights
-            self._adj = out_edges(weights)
+            # beliefs change weights far more often than which entries are edges
+            self._structure = _structure(weights > 0, self._structure)
+            self._adj = self._structure.weighted(weights)
             self._from = {}
 
-    def adjacency(self, weights: NDArray[np.float64]) -> list[list[tuple[int, float]]]:
+    def adjacency(self, weights: NDArray[np.float64]) -> Adjacency:
         """The adjacency lists of ``weights``."""
         self._sync(weights)
         return self._adj
