@@ -136,14 +136,18 @@ def test_noisy_prior_statistics() -> None:
     )
 
 
-@pytest.mark.parametrize("make", [lambda c: SimpleBelief(NoParams(), c), lambda c: DecayBelief(DecayParams(), c)])
+@pytest.mark.parametrize(
+    "make", [lambda c: SimpleBelief(NoParams(), c), lambda c: DecayBelief(DecayParams(), c)]
+)
 def test_a_received_batch_equals_the_observations_one_by_one(make) -> None:  # type: ignore[no-untyped-def]
     from patrol_sumo.beliefs.base import Observation
 
     rng = np.random.default_rng(3)
     edges = [(0, 1), (1, 2), (2, 3), (3, 2), (1, 0)]
-    received = [(Observation(edges[i], float(rng.choice([10.0, 20.0, 25.0, 30.0])), 1.0 + k), 2.0 + k)
-                for k, i in enumerate(rng.integers(0, len(edges), 40))]
+    received = [
+        (Observation(edges[i], float(rng.choice([10.0, 20.0, 25.0, 30.0])), 1.0 + k), 2.0 + k)
+        for k, i in enumerate(rng.integers(0, len(edges), 40))
+    ]
     for symmetric in (True, False):
         batch, single = make(ctx(path3(), symmetric)), make(ctx(path3(), symmetric))
         before = batch.weights(0.0)

@@ -230,3 +230,23 @@ def test_plot_profile_shows_the_profile_the_run_applies(
     overrides = dict(parse_setting(s) for s in settings) | {"scenario.duration": 600.0}
     run = run_scenario(load_scenario(scenario_dir, catalog(), overrides))
     assert f"digest {run.summary['profile_digest']}" in printed
+
+
+@pytest.mark.parametrize("folder", [GRID, REPO / "scenarios" / "bristol" / "roads"])
+def test_speeds_written_only_for_used_roads_give_the_same_run(folder: Path) -> None:
+    from patrol_sumo.run.simulation import Simulation
+
+    faults = [{"kind": "breakdown", "agent": 1, "at": 300.5, "until": 700.0}]
+    over: dict[str, Any] = {"scenario.duration": 1200.0, "faults": faults}
+    if folder == GRID:
+        over |= {"strategy.name": "sebs", "dynamics.source": "smooth-walk", "dynamics.seed": 2}
+    runs = []
+    for extra in ((), ("--max-depart-delay", "-1")):  # any extra SUMO argument: every road's speed written
+        with Simulation(load_scenario(folder, catalog(), over | {"sumo.extra_args": list(extra)})) as sim:
+            sim.run()
+            stats = sim._world._stats  # type: ignore[union-attr]
+            runs.append((sim.result(), stats.speed_edits, stats.speed_calls))
+    (deferred, edits, calls), (everywhere, edits_all, calls_all) = runs
+    assert edits == edits_all == calls_all > 0 and calls < edits * (0.5 if folder == GRID else 0.8)
+    pd.testing.assert_frame_equal(deferred.visits, everywhere.visits)
+    assert deferred.summary["mean_idleness"] == everywhere.summary["mean_idleness"]

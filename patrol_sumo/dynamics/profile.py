@@ -121,6 +121,12 @@ class SpeedProfile:
 
     def save(self, path: Path) -> None:
         """Write a Parquet file (atomically); ``interpolation`` and ``kind`` go in its metadata."""
+        data = self.to_parquet_bytes()
+        with atomic_path(path) as tmp:
+            tmp.write_bytes(data)
+
+    def to_parquet_bytes(self) -> bytes:
+        """The Parquet file :meth:`save` writes, as bytes."""
         table = pa.Table.from_pandas(self.to_frame(), preserve_index=False)
         meta = {
             b"patrol_sumo.profile": json.dumps(
@@ -128,8 +134,9 @@ class SpeedProfile:
             ).encode()
         }
         table = table.replace_schema_metadata({**(table.schema.metadata or {}), **meta})
-        with atomic_path(path) as tmp:
-            pq.write_table(table, tmp)
+        sink = pa.BufferOutputStream()
+        pq.write_table(table, sink)
+        return bytes(sink.getvalue().to_pybytes())
 
     @classmethod
     def load(cls, path: Path) -> SpeedProfile:

@@ -127,6 +127,16 @@ class PatrolGraph:
         """Nominal (no-dynamics) travel time of edge (u, v) in seconds."""
         return float(self._g.edges[u, v]["nominal_time"])
 
+    @cached_property
+    def edge_lengths(self) -> NDArray[np.float64]:
+        """Every edge's length in metres, in :attr:`edges` order (read-only)."""
+        return _read_only(np.array([self.length(u, v) for u, v in self.edges], dtype=float))
+
+    @cached_property
+    def edge_nominal_times(self) -> NDArray[np.float64]:
+        """Every edge's nominal travel time in seconds, in :attr:`edges` order (read-only)."""
+        return _read_only(np.array([self.nominal_time(u, v) for u, v in self.edges], dtype=float))
+
     def has_edge(self, u: int, v: int) -> bool:
         """Whether the directed edge (u, v) exists."""
         return bool(self._g.has_edge(u, v))
@@ -193,3 +203,8 @@ class PatrolGraph:
 
     def __repr__(self) -> str:
         return f"PatrolGraph({self.name!r}, n={self.n}, edges={len(self.edges)})"
+
+
+def _read_only(a: NDArray[np.float64]) -> NDArray[np.float64]:
+    a.setflags(write=False)
+    return a

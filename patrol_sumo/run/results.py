@@ -7,6 +7,7 @@ module turns it into tidy tables and metrics, and writes ``<root>/<scenario>/<ru
 from __future__ import annotations
 
 import json
+from collections import OrderedDict
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -200,6 +201,23 @@ def _json(data: Any) -> str:
     return json.dumps(data, indent=2, sort_keys=True, default=str) + "\n"
 
 
+#: Parquet files of recently written profiles by digest: a sweep's runs share a few instances.
+_PROFILE_FILES: OrderedDict[str, bytes] = OrderedDict()
+
+
+def _profile_file(profile: SpeedProfile) -> bytes:
+    """``profile.parquet``'s bytes, encoded once per profile instance (content digest) per process."""
+    digest = profile.digest()
+    data = _PROFILE_FILES.get(digest)
+    if data is None:
+        data = _PROFILE_FILES[digest] = profile.to_parquet_bytes()
+        while len(_PROFILE_FILES) > 16:
+            _PROFILE_FILES.popitem(last=False)
+    else:
+        _PROFILE_FILES.move_to_end(digest)
+    return data
+
+
 def write_run(result: RunResult, root: Path, *, plot: bool = False) -> Path:
     """Write ``config.json``, ``manifest.json``, ``summary.json``, ``visits.parquet``, ``idleness.parquet``.
 
@@ -222,7 +240,7 @@ def write_run(result: RunResult, root: Path, *, plot: bool = False) -> Path:
         result.visits.to_parquet(tmp / "visits.parquet", index=False)
         result.idleness.to_parquet(tmp / "idleness.parquet", index=False)
         if result.profile is not None:
-            result.profile.save(tmp / "profile.parquet")
+            (tmp / "profile.parquet").write_bytes(_profile_file(result.profile))
         if len(result.weights):
             result.weights.to_parquet(tmp / "weights.parquet", index=False)
         if plot and len(result.weights):

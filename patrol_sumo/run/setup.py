@@ -155,6 +155,8 @@ def sumo_options(
         time_to_teleport=sc.sumo.time_to_teleport,
         extra_args=(*extra, *sc.sumo.extra_args),
         log_file=sumo_log,
+        # files or arguments of the user's may bring vehicles of their own
+        other_vehicles=plan.traffic or bool(extra or sc.sumo.extra_args),
         speed_headroom=max(
             1.0,
             float(fit.factors.max()) if fit is not None else 1.0,

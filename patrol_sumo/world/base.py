@@ -49,7 +49,9 @@ class WorldStats:
         patrol_reinserted: Patrol vehicles that left the network and were put back.
         lost: Agents whose vehicle left the network and could not be put back, with the time.
         steps: Simulation steps taken.
-        speed_edits: SUMO edge speed changes applied for the dynamics.
+        speed_edits: Road speed changes the dynamics made.
+        speed_calls: Road speeds actually written to SUMO: fewer than ``speed_edits`` where only
+            the roads a vehicle is about to drive need their current speed (see ``SumoWorld``).
     """
 
     teleports: int = 0
@@ -58,6 +60,7 @@ class WorldStats:
     patrol_reinserted: int = 0
     steps: int = 0
     speed_edits: int = 0
+    speed_calls: int = 0
     lost: dict[int, float] = field(default_factory=dict)
 
 

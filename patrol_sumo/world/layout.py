@@ -94,7 +94,7 @@ class JunctionLayout(Layout):
     def free_flow_times(  # noqa: D102
         self, vehicle: VehicleSpec, step: float, factors: NDArray[np.float64] | None = None
     ) -> NDArray[np.float64]:
-        lengths = np.array([self.graph.length(u, v) for u, v in self.graph.edges])
+        lengths = self.graph.edge_lengths
         speed = vehicle.max_speed * (np.ones_like(lengths) if factors is None else np.asarray(factors))
         return whole_steps(rest_to_rest(lengths, speed, vehicle.accel, vehicle.decel), step)
 
@@ -133,7 +133,7 @@ class RoadLayout(Layout):
         self, vehicle: VehicleSpec, step: float, factors: NDArray[np.float64] | None = None
     ) -> NDArray[np.float64]:
         # the routed free-flow time at the slowed speed, plus one acceleration and one braking
-        cruise = np.array([self.graph.nominal_time(u, v) for u, v in self.graph.edges])
+        cruise = self.graph.edge_nominal_times
         f = np.ones_like(cruise) if factors is None else np.asarray(factors)
         v = vehicle.max_speed * f
         return whole_steps(cruise / f + ramp_time(v, vehicle.accel, vehicle.decel), step)

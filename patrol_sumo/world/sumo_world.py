@@ -72,6 +72,10 @@ class SumoOptions:
         speed_headroom: Patrol vehicles may drive this many times their nominal maximum speed where
             a speed factor above 1 raises an edge's limit (1: never faster than nominal).
         view: How sumo-gui shows the patrol (with ``gui``; default :class:`GuiOptions`).
+        other_vehicles: Whether vehicles other than the patrol may drive (route or additional files,
+            extra arguments): every road's speed then matters. Without them a speed change is
+            written to SUMO only for roads on a patrol vehicle's current route, the others when a
+            route first includes them (the same simulation: an empty road's speed moves nobody).
     """
 
     step_length: float = 1.0
@@ -83,6 +87,7 @@ class SumoOptions:
     log_file: Path | None = None
     speed_headroom: float = 1.0
     view: GuiOptions | None = None
+    other_vehicles: bool = True
 
 
 @dataclass
@@ -96,8 +101,11 @@ class _EdgeMap:
     count: NDArray[np.float64]  # patrol edges per road
     base_speed: NDArray[np.float64]
     length: NDArray[np.float64]
-    applied: NDArray[np.float64]
+    applied: NDArray[np.float64]  # the speeds the dynamics set (each road has it while it is used)
     cruise: NDArray[np.float64]  # per patrol edge: nominal cruise time of its roads
+    index: dict[str, int] = field(default_factory=dict)  # road -> row
+    in_sumo: NDArray[np.float64] = field(default_factory=lambda: np.zeros(0))  # what SUMO has now
+    users: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, dtype=np.int64))  # routes on it
 
     @classmethod
     def build(cls, layout: Layout, api: Any) -> _EdgeMap:
@@ -124,7 +132,15 @@ class _EdgeMap:
             length,
             base.copy(),
             cruise,
+            index,
+            base.copy(),
+            np.zeros(len(roads), dtype=np.int64),
         )
+
+    def rows(self, edges: Sequence[str]) -> NDArray[np.int64]:
+        """The rows of the roads among ``edges`` (each once; roads no patrol edge uses are left out)."""
+        index = self.index
+        return np.unique(np.array([index[r] for r in edges if r in index], dtype=np.int64))
 
     def slowdown(self, n_edges: int) -> NDArray[np.float64]:
         """Per patrol edge, cruise time at the applied speeds over cruise time at nominal (1 = nominal)."""
@@ -144,6 +160,7 @@ class _Vehicle:
     interrupted: bool = False  # the trip under way was broken off and resumed
     back_at: float | None = None  # re-inserted at this time; must be on the road within a few steps
     lost: bool = False
+    route: tuple[str, ...] = ()  # the roads of its current route (it may drive on them)
 
 
 #: How long a re-inserted patrol vehicle may wait to get back on the road before it counts as lost (s).
@@ -179,6 +196,9 @@ class SumoWorld(World):
         self._view: GuiView | None = None
         self._view_options = options.view or GuiOptions()  # used only with gui
         self._road_rows: tuple[tuple[str, ...], NDArray[np.int64]] | None = None  # apply_road_factors' rows
+        self._route_rows: dict[tuple[str, ...], NDArray[np.int64]] = {}
+        # speed changes wait for a road to be on a route (exact only when nobody else drives)
+        self._defer_speeds = not (options.gui or options.other_vehicles)
         self._settings_dir: tempfile.TemporaryDirectory[str] | None = None
         self._next_view = math.inf
 
@@ -323,6 +343,7 @@ class SumoWorld(World):
                 trip = self.layout.trip(veh.edge, veh.at, vertex)
                 known = self._trips[key] = (trip, self._route_id(trip.edges))
             trip = known[0]
+            self._drive(veh, trip.edges)
             v.setRouteID(veh.vid, known[1])
         self._stop_at(veh, trip)
         veh.target = vertex
@@ -338,6 +359,7 @@ class SumoWorld(World):
 
     def _insert(self, veh: _Vehicle, route_id: str, edges: Sequence[str], depart_pos: str) -> None:
         """Add ``veh`` to the network now, at rest on ``edges[0]`` at ``depart_pos``."""
+        self._drive(veh, tuple(edges))
         self._api.route.add(route_id, list(edges))
         self._api.vehicle.add(
             veh.vid,
@@ -348,6 +370,26 @@ class SumoWorld(World):
             departSpeed="0",
             departLane="0",
         )
+
+    def _drive(self, veh: _Vehicle, route: tuple[str, ...]) -> None:
+        """``veh`` is given ``route`` (() when it leaves the network): keep the used roads' speeds current."""
+        old, veh.route = veh.route, route
+        m = self._edges
+        if m is None or not self._defer_speeds:
+            return
+        if old:
+            m.users[self._rows_of(old)] -= 1
+        if route:
+            rows = self._rows_of(route)
+            m.users[rows] += 1
+            self._write_speeds(m, rows[m.in_sumo[rows] != m.applied[rows]])
+
+    def _rows_of(self, route: tuple[str, ...]) -> NDArray[np.int64]:
+        rows = self._route_rows.get(route)
+        if rows is None:
+            assert self._edges is not None
+            rows = self._route_rows[route] = self._edges.rows(route)
+        return rows
 
     def _stop_at(self, veh: _Vehicle, trip: Trip) -> None:
         """Give ``veh`` its pending stop at the end of ``trip`` (so it never runs off its route)."""
@@ -455,6 +497,7 @@ class SumoWorld(World):
         """Give up on ``agent``'s vehicle; it is off patrol from ``since`` (default: now)."""
         veh = self._vehicles[agent]
         veh.lost, veh.target, veh.trip, veh.back_at = True, None, None, None
+        self._drive(veh, ())
         self._stats.lost[agent] = self._time if since is None else since
         log.warning("patrol vehicle %s %s at t=%.1f: agent %d is lost", veh.vid, why, self._time, agent)
         with contextlib.suppress(Exception):  # it may be in SUMO's insertion queue, or gone
@@ -484,6 +527,7 @@ class SumoWorld(World):
             veh.down = (tuple(edges[max(index + on_junction, 0) :]), pos)
         with contextlib.suppress(Exception):
             v.remove(veh.vid)
+        self._drive(veh, ())
 
     def restore(self, agent: int) -> None:  # noqa: D102
         veh = self._vehicles[agent]
@@ -504,7 +548,11 @@ class SumoWorld(World):
     # --- dynamics ------------------------------------------------------------------------
     def _edge_map(self) -> _EdgeMap:
         if self._edges is None:
-            self._edges = _EdgeMap.build(self.layout, self._api)
+            m = self._edges = _EdgeMap.build(self.layout, self._api)
+            if self._defer_speeds:  # routes given before the map existed
+                for veh in self._vehicles:
+                    if veh.route:
+                        m.users[self._rows_of(veh.route)] += 1
         return self._edges
 
     def apply_speed_factors(self, factors: NDArray[np.float64]) -> None:  # noqa: D102
@@ -517,12 +565,21 @@ class SumoWorld(World):
 
     def _set_speeds(self, m: _EdgeMap, rows: NDArray[np.int64], speeds: NDArray[np.float64]) -> None:
         """Set the maximum speed of the roads at ``rows`` of ``m`` (hundreds a step: no Python loop)."""
-        assert self._conn is not None
-        deque(map(self._conn.edge_speed_setter(), m.names[rows].tolist(), speeds.tolist()), maxlen=0)
         m.applied[rows] = speeds
         self._stats.speed_edits += len(rows)
+        self._write_speeds(m, rows[m.users[rows] > 0] if self._defer_speeds else rows)
         if self._view is not None and len(rows):
             self._view.highlight("slowed", slowed_roads(m.roads, m.applied, m.base_speed))
+
+    def _write_speeds(self, m: _EdgeMap, rows: NDArray[np.int64]) -> None:
+        """Give the roads at ``rows`` their applied speeds in SUMO."""
+        if not len(rows):
+            return
+        assert self._conn is not None
+        speeds = m.applied[rows]
+        deque(map(self._conn.edge_speed_setter(), m.names[rows].tolist(), speeds.tolist()), maxlen=0)
+        m.in_sumo[rows] = speeds
+        self._stats.speed_calls += len(rows)
 
     def apply_road_factors(self, roads: tuple[str, ...], factors: NDArray[np.float64]) -> None:  # noqa: D102
         m = self._edge_map()
