@@ -223,7 +223,7 @@ class CommsBus:
         self._rng = rng
         self._positions = positions
         self._log = _Log()
-        self._cursor = np.zeros(n_agents, dtype=np.int64)  # per receiver: log index of its next message
+        self._cursor = [0] * n_agents  # per receiver: log index of its next message
         self._last_sent = -math.inf
         self._trim_at = 4096  # trim the log when it grows past this many messages
         self.sent = 0  #: broadcasts
@@ -287,7 +287,7 @@ class CommsBus:
         log = self._log
         if len(log.messages) > self._trim_at:
             self._trim()
-        lo = int(self._cursor[receiver]) - log.base
+        lo = self._cursor[receiver] - log.base
         hi = bisect.bisect_right(log.lists["delivered_at"], t + 1e-9, lo)
         self._cursor[receiver] = log.base + max(hi, lo)
         if hi <= lo:
@@ -317,7 +317,7 @@ class CommsBus:
 
     def _trim(self) -> None:
         """Drop the log's messages every receiver has read (those nobody reads are kept)."""
-        self._log.trim(int(self._cursor.min()))
+        self._log.trim(min(self._cursor))
         self._trim_at = max(4096, 2 * len(self._log.messages))
 
     def receive(self, receiver: int, t: float) -> list[Message]:

@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+import bisect
 import hashlib
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
@@ -41,6 +42,7 @@ class SpeedProfile:
     factors: NDArray[np.float64]
     interpolation: Interpolation = "hold"
     kind: str = ""
+    _times: list[float] = field(init=False, repr=False, compare=False)  # times as a list, for slot()
 
     def __post_init__(self) -> None:
         if self.factors.shape != (len(self.edges), len(self.times)):
@@ -51,6 +53,7 @@ class SpeedProfile:
             raise ValueError("speed factors must be > 0")
         self.times.setflags(write=False)
         self.factors.setflags(write=False)
+        object.__setattr__(self, "_times", self.times.tolist())
 
     @property
     def index(self) -> dict[tuple[int, int], int]:
@@ -59,7 +62,7 @@ class SpeedProfile:
 
     def slot(self, t: float) -> int:
         """Index of the last sample at or before ``t``."""
-        return max(int(np.searchsorted(self.times, t + 1e-9, side="right")) - 1, 0)
+        return max(bisect.bisect_right(self._times, t + 1e-9) - 1, 0)  # as np.searchsorted(side="right")
 
     def at(self, t: float) -> NDArray[np.float64]:
         """Factors of every edge at time ``t``."""

@@ -106,6 +106,8 @@ class _EdgeMap:
     index: dict[str, int] = field(default_factory=dict)  # road -> row
     in_sumo: NDArray[np.float64] = field(default_factory=lambda: np.zeros(0))  # what SUMO has now
     users: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, dtype=np.int64))  # routes on it
+    stale: NDArray[np.bool_] = field(default_factory=lambda: np.zeros(0, dtype=bool))  # in_sumo != applied
+    one_to_one: bool = False  # pair i is road i of patrol edge i
 
     @classmethod
     def build(cls, layout: Layout, api: Any) -> _EdgeMap:
@@ -135,6 +137,8 @@ class _EdgeMap:
             index,
             base.copy(),
             np.zeros(len(roads), dtype=np.int64),
+            np.zeros(len(roads), dtype=bool),
+            bool(len(roads) == len(o) and np.array_equal(o, np.arange(len(o))) and np.array_equal(p, o)),
         )
 
     def rows(self, edges: Sequence[str]) -> NDArray[np.int64]:
@@ -382,7 +386,7 @@ class SumoWorld(World):
         if route:
             rows = self._rows_of(route)
             m.users[rows] += 1
-            self._write_speeds(m, rows[m.in_sumo[rows] != m.applied[rows]])
+            self._write_speeds(m, rows[m.stale[rows]])
 
     def _rows_of(self, route: tuple[str, ...]) -> NDArray[np.int64]:
         rows = self._route_rows.get(route)
@@ -558,8 +562,11 @@ class SumoWorld(World):
     def apply_speed_factors(self, factors: NDArray[np.float64]) -> None:  # noqa: D102
         m = self._edge_map()
         # a road shared by several patrol edges' routes takes the mean of their factors
-        per_road = np.bincount(m.owner, weights=np.asarray(factors)[m.patrol], minlength=len(m.roads))
-        speeds = m.base_speed * per_road / m.count
+        if m.one_to_one:  # every road is one patrol edge's (a junction layout): no mean to take
+            speeds = m.base_speed * np.asarray(factors)[m.patrol]
+        else:
+            per_road = np.bincount(m.owner, weights=np.asarray(factors)[m.patrol], minlength=len(m.roads))
+            speeds = m.base_speed * per_road / m.count
         changed = np.flatnonzero(np.abs(speeds - m.applied) > 1e-9)
         self._set_speeds(m, changed, speeds[changed])
 
@@ -567,7 +574,11 @@ class SumoWorld(World):
         """Set the maximum speed of the roads at ``rows`` of ``m`` (hundreds a step: no Python loop)."""
         m.applied[rows] = speeds
         self._stats.speed_edits += len(rows)
-        self._write_speeds(m, rows[m.users[rows] > 0] if self._defer_speeds else rows)
+        if self._defer_speeds:
+            used = m.users[rows] > 0
+            m.stale[rows[~used]] = True
+            rows = rows[used]
+        self._write_speeds(m, rows)
         if self._view is not None and len(rows):
             self._view.highlight("slowed", slowed_roads(m.roads, m.applied, m.base_speed))
 
@@ -579,6 +590,7 @@ class SumoWorld(World):
         speeds = m.applied[rows]
         deque(map(self._conn.edge_speed_setter(), m.names[rows].tolist(), speeds.tolist()), maxlen=0)
         m.in_sumo[rows] = speeds
+        m.stale[rows] = False
         self._stats.speed_calls += len(rows)
 
     def apply_road_factors(self, roads: tuple[str, ...], factors: NDArray[np.float64]) -> None:  # noqa: D102
