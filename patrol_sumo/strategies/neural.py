@@ -30,15 +30,15 @@ class MinimalNetworkStrategy(PooledTableStrategy):
         self._torch, self._dtype = torch, DTYPE
         self.network = MinimalNetwork().eval()
         self._linear = torch.nn.functional.linear
+        # the layer's weight without autograd, so a call needs no inference-mode context
+        self._weight = self.network.hidden.weight.detach()
         self._slopes = self.network.get_buffer("slopes").numpy()
 
     def priorities(self, view: DecisionView) -> NDArray[np.float64]:  # noqa: D102
         # The network's own hidden layer (torch's kernel, so the same rounding), then its leaky units
         # and their sum in numpy: the same operations in the same order, without torch's per-op cost
         # (tests/test_strategies.py checks this against MinimalNetwork.forward bit for bit).
-        torch = self._torch
-        with torch.inference_mode():
-            z = self._linear(torch.from_numpy(self.features(view)), self.network.hidden.weight).numpy()
+        z = self._linear(self._torch.from_numpy(self.features(view)), self._weight).numpy()
         z = np.where(z > 0, z, z * self._slopes)
         return np.asarray((z[:, 0] + z[:, 1]) + z[:, 2])
 

@@ -23,18 +23,30 @@ def normalised_features(idleness: NDArray[np.float64], distances: NDArray[np.flo
 
     A zero maximum gives all-zero features; unreachable vertices count as the farthest reachable one.
     """
+    return with_idleness(idleness, normalised_distances(distances))
+
+
+def with_idleness(idleness: NDArray[np.float64], delta: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``(ι, δ)`` from the idleness and the already normalised distances ``δ``."""
+    out = np.empty((len(delta), 2))
+    out[:, 1] = delta
+    imax = float(idleness.max())
+    if imax > 0:
+        np.divide(idleness, imax, out=out[:, 0])
+    else:
+        out[:, 0] = 0.0
+    return out
+
+
+def normalised_distances(distances: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``δ`` of :func:`normalised_features`: distances over their maximum, unreachable as the farthest."""
     d = np.asarray(distances, dtype=float)
     finite = np.isfinite(d)
     if not finite.all():
         d = d.copy()
         d[~finite] = d[finite].max() if finite.any() else 0.0
-    imax, dmax = float(idleness.max()), float(d.max())
-    out = np.zeros((len(d), 2))
-    if imax > 0:
-        np.divide(idleness, imax, out=out[:, 0])
-    if dmax > 0:
-        np.divide(d, dmax, out=out[:, 1])
-    return out
+    dmax = float(d.max())
+    return d / dmax if dmax > 0 else np.zeros(len(d))
 
 
 def coordinate(
@@ -64,6 +76,7 @@ class PooledTableStrategy(Strategy):
         super().__init__(params, context)
         self.targets = TargetBook(context.team_size, context.agent, context.intention_timeout)
         self.paths = ShortestPaths()
+        self._delta_of: tuple[NDArray[np.float64] | None, dict[int, NDArray[np.float64]]] = (None, {})
 
     def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: D102
         p = message.payload
@@ -99,9 +112,14 @@ class PooledTableStrategy(Strategy):
 
     def features(self, view: DecisionView) -> NDArray[np.float64]:
         """``(ι, δ)`` of every vertex from the agent's idleness and believed distances."""
-        return normalised_features(
-            view.idleness.at(view.time), self.paths.distances(view.weights, view.vertex)
-        )
+        # δ depends only on the belief matrix and the vertex: kept per vertex until the matrix changes
+        if view.weights is not self._delta_of[0]:
+            self._delta_of = (view.weights, {})
+        delta = self._delta_of[1].get(view.vertex)
+        if delta is None:
+            d = self.paths.distances(view.weights, view.vertex)
+            delta = self._delta_of[1][view.vertex] = normalised_distances(d)
+        return with_idleness(view.idleness.at(view.time), delta)
 
     def decide(self, view: DecisionView) -> Decision:  # noqa: D102
         y = self.priorities(view)

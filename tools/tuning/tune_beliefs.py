@@ -1,13 +1,15 @@
 """Tune our belief layers' constants on generated maps that the evaluation never uses.
 
-The constructed study runs on the grid and DIAG; like the paper, which tuned its decay rate on
-maps it did not test on, we tune on random Delaunay maps (POIs drawn uniformly in a box, at least
-``--min-gap`` metres apart, robots at 1 m/s) with profile instances of other seeds than the study's.
-For each candidate setting every (map, profile, strategy, team size) run is compared with lazy on
-the same run; the mean of those ratios under the profiles is printed (lowest wins) beside the mean
-with no dynamics (where a layer should not be worse than lazy).
+The constructed study runs on the grid (5 x 5 lattice, 5.7 m) and DIAG; like the paper, which tuned
+its decay rate on maps it did not test on, we tune on generated maps with profile instances of other
+seeds than the study's: ``--kind lattice`` (lattices of other shapes and spacings than the grid's:
+4 x 7 at 8 m, 6 x 4 at 4.5 m, 3 x 9 at 6.5 m) or ``--kind delaunay`` (random Delaunay maps: POIs
+drawn uniformly in a box, at least ``--min-gap`` metres apart). Robots at 1 m/s. For each candidate
+setting every (map, profile, strategy, team size) run is compared with lazy on the same run; the
+mean of those ratios under the profiles is printed (lowest wins) beside the mean with no dynamics
+(where a layer should not be worse than lazy).
 
-    .venv/bin/python tools/tuning/tune_beliefs.py [--maps 2] [--duration 1500] [--jobs 2]
+    .venv/bin/python tools/tuning/tune_beliefs.py [--kind lattice] [--maps 3] [--duration 2500] [--jobs 2]
 """
 
 from __future__ import annotations
@@ -33,15 +35,14 @@ CANDIDATES: dict[str, list[dict[str, Any]]] = {
     "decay": [{}],
     "omniscient": [{}],
     "oracle": [{}],
-    "decay-prior": [{"factor": f} for f in (0.5, 0.7, 0.8, 0.9, 0.95)]
-    + [{"mode": "paper", "phi": phi} for phi in (0.001, 0.0025, 0.005, 0.01, 0.02)],
+    "decay-prior": [{"mode": "code", "factor": f} for f in (0.9, 0.95, 0.975)]
+    + [{"mode": "paper", "phi": phi} for phi in (0.001, 0.0015, 0.0025, 0.0035, 0.005, 0.01)],
     "kalman": [
-        {"tau": tau, "sigma": sigma, "noise": noise, "jump": jump, "expected": False}
+        {"tau": tau, "sigma": sigma, "noise": noise, "jump": jump}
         for tau, sigma, noise, jump in itertools.product(
-            (100.0, 300.0, 600.0), (0.5, 1.0), (0.1, 0.3), (0.0, 2.0)
+            (100.0, 200.0, 300.0, 600.0), (0.5, 1.0), (0.1, 0.3), (0.0, 2.0)
         )
-    ]
-    + [{"tau": 100.0, "sigma": 0.5, "noise": 0.3}],
+    ],
 }
 PROFILES = ("none", "blockages", "fast-walk", "smooth-walk")  # none: a layer must not hurt there
 STRATEGIES = ("sebs", "er", "mns")
@@ -72,6 +73,23 @@ def make_map(folder: Path, seed: int, vertices: int, min_gap: float) -> Path:
     return d
 
 
+#: The lattice tuning maps: rows, columns, spacing (m); none is the study's 5 x 5 grid at 5.7 m.
+LATTICES = ((4, 7, 8.0), (6, 4, 4.5), (3, 9, 6.5))
+
+
+def make_lattice(folder: Path, k: int) -> Path:
+    """A scenario folder with the ``k``-th lattice of :data:`LATTICES`."""
+    rows, cols, spacing = LATTICES[k % len(LATTICES)]
+    d = folder / f"lattice{rows}x{cols}"
+    d.mkdir()
+    (d / "scenario.toml").write_text(
+        f'[scenario]\nname = "lattice{rows}x{cols}"\nduration = 2500.0\nseed = 1\n'
+        f'[graph]\nsource = "grid"\nrows = {rows}\ncols = {cols}\nspacing = {spacing}\n'
+        '[vehicle]\ntype = "robot"\n[team]\nsize = 4\n[comms]\nlatency = 1.0\n'
+    )
+    return d
+
+
 def one_run(job: tuple[str, dict[str, Any]]) -> float:
     """Mean idleness of one run."""
     from patrol_sumo.run import catalog, run_scenario
@@ -85,14 +103,19 @@ def one_run(job: tuple[str, dict[str, Any]]) -> float:
 def main() -> int:
     """Print the mean idleness relative to lazy of every candidate setting."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--kind", choices=("lattice", "delaunay"), default="lattice")
     ap.add_argument("--maps", type=int, default=3)
     ap.add_argument("--vertices", type=int, default=30)
     ap.add_argument("--min-gap", type=float, default=5.0)
-    ap.add_argument("--duration", type=float, default=1500.0)
+    ap.add_argument("--duration", type=float, default=2500.0)
+    ap.add_argument("--only", nargs="*", default=None, help="tune only these beliefs (lazy is always run)")
     ap.add_argument("--jobs", type=int, default=2)
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
-        maps = [make_map(Path(tmp), s, args.vertices, args.min_gap) for s in range(1, args.maps + 1)]
+        if args.kind == "lattice":
+            maps = [make_lattice(Path(tmp), k) for k in range(args.maps)]
+        else:
+            maps = [make_map(Path(tmp), s, args.vertices, args.min_gap) for s in range(1, args.maps + 1)]
         cases = [
             {
                 "scenario.duration": args.duration,
@@ -105,7 +128,9 @@ def main() -> int:
             for strategy in STRATEGIES
             for n in TEAMS
         ]
-        settings = [("lazy", {})] + [(b, p) for b, ps in CANDIDATES.items() for p in ps]
+        settings = [("lazy", {})] + [
+            (b, p) for b, ps in CANDIDATES.items() if args.only is None or b in args.only for p in ps
+        ]
         jobs = [
             (str(m), case | {"belief.name": belief} | {f"belief.params.{k}": v for k, v in params.items()})
             for belief, params in settings
@@ -117,7 +142,8 @@ def main() -> int:
     per = len(maps) * len(cases)
     lazy = np.array(idle[:per])
     dynamic = np.array([case["dynamics.source"] != "none" for _ in maps for case in cases])
-    print(f"{len(maps)} random Delaunay maps x {len(cases)} runs, {args.duration:g} s; mean idleness / lazy")
+    what = "lattice" if args.kind == "lattice" else "random Delaunay"
+    print(f"{len(maps)} {what} maps x {len(cases)} runs, {args.duration:g} s; mean idleness / lazy")
     print(f"{'belief':<12} {'dynamics':>8} {'none':>7}  params")
     for k, (belief, params) in enumerate(settings[1:], start=1):
         ratio = np.array(idle[k * per : (k + 1) * per]) / lazy
