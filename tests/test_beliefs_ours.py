@@ -123,7 +123,7 @@ def test_scale_free_omniscient_sees_only_which_edges_are_slower() -> None:
 
 
 def test_kalman_jumps_to_an_observation_far_outside_what_it_expects() -> None:
-    smooth = KalmanBelief(KalmanParams(tau=300.0, sigma=0.5, noise=0.3), ctx(path3()))
+    smooth = KalmanBelief(KalmanParams(tau=300.0, sigma=0.5, noise=0.3, jump=0.0), ctx(path3()))
     jumpy = KalmanBelief(KalmanParams(tau=300.0, sigma=0.5, noise=0.3, jump=2.0), ctx(path3()))
     for b in (smooth, jumpy):
         b.observe((0, 1), 80.0, 10.0, own=True)  # 8x the prior: log 2.08, 3.6 sd away

@@ -100,18 +100,18 @@ class DecayBelief(MatrixBelief):
 
 @dataclass(frozen=True)
 class DecayPriorParams(DecayParams):
-    """Parameters of the decay-to-prior belief (tuned on random Delaunay maps, see the README).
+    """Parameters of the decay-to-prior belief (tuned on generated lattice maps, see the README).
 
     Attributes:
         mode: As for decay: ``"paper"`` (per second of time, the default here) or ``"code"`` (per own
             arrival).
         factor: Per-arrival retention of the code mode.
-        phi: Decay rate per second of the paper mode (0.005: an observation's excess halves in 139 s).
+        phi: Decay rate per second of the paper mode (0.0015: an observation's excess halves in 462 s).
     """
 
     mode: Literal["code", "paper"] = "paper"
     factor: Annotated[float, Range(gt=0, le=1)] = 0.975
-    phi: Annotated[float, Range(ge=0, lt=1)] = 0.005
+    phi: Annotated[float, Range(ge=0, lt=1)] = 0.0015
 
 
 @BELIEFS.register("decay-prior")

@@ -15,7 +15,7 @@ from patrol_sumo.params import NON_NEGATIVE, POSITIVE
 
 @dataclass(frozen=True)
 class KalmanParams:
-    """Parameters of the Kalman belief (tuned on generated maps, see the README).
+    """Parameters of the Kalman belief (tuned on generated lattice maps, see the README).
 
     Attributes:
         tau: Time constant (s) with which an edge's log slowdown forgets its last observation and
@@ -30,11 +30,11 @@ class KalmanParams:
             instead of moving part of the way (0: never).
     """
 
-    tau: Annotated[float, POSITIVE] = 100.0
-    sigma: Annotated[float, POSITIVE] = 0.5
+    tau: Annotated[float, POSITIVE] = 600.0
+    sigma: Annotated[float, POSITIVE] = 1.0
     noise: Annotated[float, NON_NEGATIVE] = 0.3
     expected: bool = True
-    jump: Annotated[float, NON_NEGATIVE] = 0.0
+    jump: Annotated[float, NON_NEGATIVE] = 2.0
 
 
 @BELIEFS.register("kalman")
