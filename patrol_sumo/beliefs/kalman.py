@@ -30,9 +30,9 @@ class KalmanParams:
             instead of moving part of the way (0: never).
     """
 
-    tau: Annotated[float, POSITIVE] = 600.0
-    sigma: Annotated[float, POSITIVE] = 1.0
-    noise: Annotated[float, NON_NEGATIVE] = 0.3
+    tau: Annotated[float, POSITIVE] = 300.0
+    sigma: Annotated[float, POSITIVE] = 1.5
+    noise: Annotated[float, NON_NEGATIVE] = 0.1
     expected: bool = True
     jump: Annotated[float, NON_NEGATIVE] = 2.0
 

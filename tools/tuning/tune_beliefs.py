@@ -40,7 +40,7 @@ CANDIDATES: dict[str, list[dict[str, Any]]] = {
     "kalman": [
         {"tau": tau, "sigma": sigma, "noise": noise, "jump": jump}
         for tau, sigma, noise, jump in itertools.product(
-            (100.0, 200.0, 300.0, 600.0), (0.5, 1.0), (0.1, 0.3), (0.0, 2.0)
+            (100.0, 200.0, 300.0, 600.0, 1000.0, 2000.0), (0.5, 1.0, 1.5, 2.0), (0.1, 0.3), (0.0, 2.0)
         )
     ],
 }
@@ -109,6 +109,9 @@ def main() -> int:
     ap.add_argument("--min-gap", type=float, default=5.0)
     ap.add_argument("--duration", type=float, default=2500.0)
     ap.add_argument("--only", nargs="*", default=None, help="tune only these beliefs (lazy is always run)")
+    ap.add_argument(
+        "--where", nargs="*", default=[], metavar="KEY=VALUE", help="only settings with these values"
+    )
     ap.add_argument("--jobs", type=int, default=2)
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
@@ -129,7 +132,11 @@ def main() -> int:
             for n in TEAMS
         ]
         settings = [("lazy", {})] + [
-            (b, p) for b, ps in CANDIDATES.items() if args.only is None or b in args.only for p in ps
+            (b, p)
+            for b, ps in CANDIDATES.items()
+            if args.only is None or b in args.only
+            for p in ps
+            if all(str(p.get(k)) == v for k, v in (w.split("=", 1) for w in args.where))
         ]
         jobs = [
             (str(m), case | {"belief.name": belief} | {f"belief.params.{k}": v for k, v in params.items()})
