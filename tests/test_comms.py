@@ -133,6 +133,37 @@ def test_inbox_is_the_messages_in_order_without_own_or_unheard(n_messages: int) 
     assert all(m.sent_at >= t - 1.0 for m in later) and len(later) > 0
 
 
+@pytest.mark.parametrize("n_messages", [9, 300])  # the list path and the array path
+@pytest.mark.parametrize("kinds", [1, 2, 3])
+def test_inbox_split_is_of_and_excluding(n_messages: int, kinds: int) -> None:
+    from dataclasses import dataclass
+
+    @dataclass(frozen=True)
+    class A:
+        k: int
+
+    @dataclass(frozen=True)
+    class B:
+        k: int
+
+    @dataclass(frozen=True)
+    class C:
+        k: int
+
+    types = (A, B, C)[:kinds]
+    bus = CommsBus(4, latency=0.0)
+    for k in range(n_messages):
+        bus.broadcast(k % 4, float(k), types[k % kinds](k))
+    inbox = bus.collect(0, 1e9)
+    for kind in (A, B, C):
+        mine, rest = inbox.split(kind)
+        assert [m.payload for m in mine.messages] == [m.payload for m in inbox.of(kind).messages]
+        assert [m.payload for m in rest.messages] == [m.payload for m in inbox.excluding(kind).messages]
+        assert len(mine) + len(rest) == len(inbox)
+        assert all(type(m.payload) is kind for m in mine.messages)
+        assert not any(type(m.payload) is kind for m in rest.messages)
+
+
 def test_array_receipt_equals_one_by_one() -> None:
     """SEBS merges a large inbox with arrays: the same idleness and intentions as receive() per message."""
     from patrol_sumo.strategies import AgentContext, IdlenessEstimate

@@ -83,6 +83,20 @@ def test_intentions_of_a_silent_teammate_expire_after_the_timeout() -> None:
     assert forever.count(8, now=1e9)[5] == 1
 
 
+@pytest.mark.parametrize("team", [9, 300])  # the list count and the bincount
+def test_count_at_is_count_at_those_vertices(team: int) -> None:
+    import numpy as np
+
+    rng = np.random.default_rng(team)
+    book = TargetBook(team, me=0, timeout=60.0)
+    for k in range(4 * team):
+        book.announce(int(rng.integers(team)), int(rng.integers(12)), t=k / team * 100.0)
+    for now in (50.0, 120.0, 400.0):
+        for vertices in ((3,), (0, 11), (5, 2, 7, 9), tuple(range(12))):
+            assert np.array_equal(book.count_at(vertices, now), book.count(12, now)[list(vertices)])
+    assert book.count_at(tuple(range(12)), 120.0).sum() > 0
+
+
 def test_sebs_stops_avoiding_a_broken_down_teammates_target_with_a_timeout() -> None:
     fault = {"kind": "breakdown", "agent": 1, "at": 300.0}
     base = {"strategy.name": "sebs", "faults": [fault], "scenario.duration": 2500.0}

@@ -291,6 +291,14 @@ def test_mns_priorities_equal_the_torch_network_bit_for_bit() -> None:
         with torch.inference_mode():
             expected = mns.network.forward(torch.from_numpy(x)).numpy()
         assert np.array_equal(mns.priorities(None), expected)  # type: ignore[arg-type]
+    # the layer's buffers are reused per size: an earlier result must not change with the next call
+    x1, x2 = rng.random((7, 2)), rng.random((7, 2))
+    mns.features = lambda view: x1  # type: ignore[method-assign]
+    first = mns.priorities(None)  # type: ignore[arg-type]
+    kept = first.copy()
+    mns.features = lambda view: x2  # type: ignore[method-assign]
+    second = mns.priorities(None)  # type: ignore[arg-type]
+    assert np.array_equal(first, kept) and not np.array_equal(first, second)
 
 
 def test_pooled_inbox_equals_one_by_one() -> None:

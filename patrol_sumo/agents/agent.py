@@ -62,10 +62,10 @@ class Agent:
         if not len(inbox):
             return
         # beliefs and strategies keep separate state, so each may take its messages on its own
-        observations = inbox.of(Observation).messages
-        if observations:
-            self.belief.observe_received([(msg.payload, msg.delivered_at) for msg in observations])
-        self.strategy.receive_inbox(inbox.excluding(Observation), self.idleness)
+        observed, rest = inbox.split(Observation)
+        if len(observed):
+            self.belief.observe_received([(msg.payload, msg.delivered_at) for msg in observed.messages])
+        self.strategy.receive_inbox(rest, self.idleness)
 
     def _decide(self, t: float, vertex: int, previous: int) -> int:
         view = DecisionView(

@@ -152,6 +152,17 @@ class Inbox:
         rows = self._rows
         return Inbox(log, rows=rows[(log.array("kind")[rows] == k) == keep])
 
+    def split(self, kind: type) -> tuple[Inbox, Inbox]:
+        """``(of(kind), excluding(kind))`` in one pass over the messages."""
+        log = self._log
+        if self._messages is None or len(log.kinds) == 1 or kind not in log.kinds:
+            return self._select(kind, True), self._select(kind, False)
+        mine: list[Message] = []
+        others: list[Message] = []
+        for m in self._messages:
+            (mine if type(m.payload) is kind else others).append(m)
+        return Inbox(log, mine), Inbox(log, others)
+
     def of(self, kind: type) -> Inbox:
         """Only the messages whose payload is a ``kind``."""
         return self._select(kind, True)

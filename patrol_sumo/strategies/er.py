@@ -150,7 +150,7 @@ class ExpectedReactiveStrategy(Strategy):
 
     def decide(self, view: DecisionView) -> Decision:  # noqa: D102
         nbrs = view.neighbours
-        target = nbrs[0] if len(nbrs) == 1 else nbrs[int(np.argmax(self.utilities(view)))]
+        target = nbrs[0] if len(nbrs) == 1 else nbrs[int(self.utilities(view).argmax())]
         reset = target if self.params.er_reset_on_commit else view.vertex
         eta = view.time + math.ceil(view.weights[view.vertex, target] - 1e-9)
         return Decision(target, [Visited(reset), Eta(target, eta)])

@@ -106,6 +106,14 @@ class TargetBook:
             return self.targets
         return np.where(now - self.times <= self.timeout, self.targets, -1)
 
+    def count_at(self, vertices: tuple[int, ...], now: float = 0.0) -> NDArray[np.int64]:
+        """How many other agents target each of ``vertices``: :meth:`count` at those vertices."""
+        targets = self.current(now)
+        if len(targets) <= 64:  # a small team: counting a list beats a bincount of every vertex
+            listed = targets.tolist()
+            return np.array([listed.count(v) for v in vertices], dtype=np.int64)
+        return np.bincount(targets[targets >= 0], minlength=max(vertices) + 1)[list(vertices)]
+
     def count(self, n: int, now: float = 0.0) -> NDArray[np.int64]:
         """How many other agents target each of the ``n`` vertices (announcements in force at ``now``)."""
         targets = self.current(now)

@@ -29,17 +29,35 @@ class MinimalNetworkStrategy(PooledTableStrategy):
 
         self._torch, self._dtype = torch, DTYPE
         self.network = MinimalNetwork().eval()
-        self._linear = torch.nn.functional.linear
-        # the layer's weight without autograd, so a call needs no inference-mode context
-        self._weight = self.network.hidden.weight.detach()
+        # the layer's weight without autograd, transposed: x @ W^T is what the layer computes
+        self._weight_t = self.network.hidden.weight.detach().t()
         self._slopes = self.network.get_buffer("slopes").numpy()
+        self._buffers: dict[int, tuple[NDArray[np.float64], Any, NDArray[np.float64], Any]] = {}
+
+    def _hidden(self, x: NDArray[np.float64]) -> NDArray[np.float64]:
+        """The hidden layer's pre-activations ``x W^T`` by torch's kernel, in buffers kept per size.
+
+        The features are copied into a tensor that shares memory with a numpy array and the product
+        is written into another: no tensor is created per call (a decision is a few microseconds).
+        """
+        n = len(x)
+        buffers = self._buffers.get(n)
+        if buffers is None:
+            x_np = np.empty((n, 2))
+            z_np = np.empty((n, self._weight_t.shape[1]))
+            to_tensor = self._torch.from_numpy
+            buffers = self._buffers[n] = (x_np, to_tensor(x_np), z_np, to_tensor(z_np))
+        x_np, x_t, z_np, z_t = buffers
+        x_np[...] = x
+        self._torch.mm(x_t, self._weight_t, out=z_t)
+        return z_np
 
     def priorities(self, view: DecisionView) -> NDArray[np.float64]:  # noqa: D102
         # The network's own hidden layer (torch's kernel, so the same rounding), then its leaky units
         # and their sum in numpy: the same operations in the same order, without torch's per-op cost
         # (tests/test_strategies.py checks this against MinimalNetwork.forward bit for bit).
-        z = self._linear(self._torch.from_numpy(self.features(view)), self._weight).numpy()
-        z = np.where(z > 0, z, z * self._slopes)
+        z = self._hidden(self.features(view))
+        z = np.where(z > 0, z, z * self._slopes)  # a new array: the buffer is free for the next call
         return np.asarray((z[:, 0] + z[:, 1]) + z[:, 2])
 
 

@@ -60,9 +60,15 @@ def coordinate(
     pick a vertex that is not a neighbour (or the agent's own), so the choice stays among the
     neighbours here (large teams, e.g. 5,000 agents on 200 vertices, reach that case).
     """
-    idx = list(neighbours)
-    y = priority[idx] - TARGET_PENALTY * targeted[idx]
-    return neighbours[int(np.argmax(y))]
+    return choose_neighbour(priority, neighbours, targeted[list(neighbours)])
+
+
+def choose_neighbour(
+    priority: NDArray[np.float64], neighbours: tuple[int, ...], targeted: NDArray[np.int64]
+) -> int:
+    """:func:`coordinate` with ``targeted`` counted at the neighbours only (``neighbours[k]``'s at k)."""
+    y = priority[list(neighbours)] - TARGET_PENALTY * targeted
+    return neighbours[int(y.argmax())]  # the method: np.argmax's dispatch costs more than the argmax
 
 
 class PooledTableStrategy(Strategy):
@@ -103,7 +109,7 @@ class PooledTableStrategy(Strategy):
             else:
                 self.receive(m, idleness)
         if tables:
-            pooled = tables[0] if len(tables) == 1 else np.max(tables, axis=0)
+            pooled = tables[0] if len(tables) == 1 else np.maximum.reduce(tables)
             np.maximum(idleness.last_visit, pooled, out=idleness.last_visit)
 
     @abstractmethod
@@ -123,5 +129,5 @@ class PooledTableStrategy(Strategy):
 
     def decide(self, view: DecisionView) -> Decision:  # noqa: D102
         y = self.priorities(view)
-        target = coordinate(y, view.neighbours, self.targets.count(self.context.n, view.time))
+        target = choose_neighbour(y, view.neighbours, self.targets.count_at(view.neighbours, view.time))
         return Decision(target, [IdleTable.of(view.idleness, view.time), GoingTo(target)])

@@ -136,7 +136,7 @@ class SebsStrategy(Strategy):
         if len(nbrs) == 1:
             target = nbrs[0]
         elif self.params.variant == "magesim":
-            target = nbrs[int(np.argmax(self.scores(view)))]  # first maximum in neighbour order
+            target = nbrs[int(self.scores(view).argmax())]  # first maximum in neighbour order
         else:
             target = self.argmax_random_ties(nbrs, self.scores(view))
         return Decision(target, [Arrive(view.vertex, target)])
