@@ -226,6 +226,7 @@ def test_er_inbox_receipt_equals_one_by_one() -> None:
         assert np.array_equal(est_one.last_visit, est_merged.last_visit)
         assert one.queue == merged.queue and any(one.queue)
         assert np.array_equal(one.intent.targets, merged.intent.targets)
+        assert np.array_equal(one.intent.times, merged.intent.times) and np.isfinite(one.intent.times).any()
 
 
 def test_a_subclass_that_redefines_receive_still_gets_every_message() -> None:

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 
-@dataclass(frozen=True)
-class Message:
-    """A message on the comms bus.
+class Message(NamedTuple):
+    """A message on the comms bus (immutable: one object is shared by all its receivers).
+
+    A named tuple rather than a frozen dataclass: a run makes hundreds of thousands of them, and a
+    tuple is made in half the time.
 
     Attributes:
         sender: Sending agent's index.

@@ -11,14 +11,14 @@ from __future__ import annotations
 
 import bisect
 from dataclasses import asdict, dataclass
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
 
 
-@dataclass(frozen=True)
-class Visit:
-    """An agent reached a vertex.
+class Visit(NamedTuple):
+    """An agent reached a vertex (a named tuple: one per visit, made as cheaply as possible).
 
     Attributes:
         time: When (s).

@@ -68,7 +68,7 @@ class AgentContext:
         return len(self.neighbours)
 
 
-@dataclass
+@dataclass(slots=True)
 class DecisionView:
     """What the agent knows when it decides, at a vertex.
 
@@ -91,7 +91,7 @@ class DecisionView:
     weights: NDArray[np.float64]
 
 
-@dataclass
+@dataclass(slots=True)
 class Decision:
     """Where to go next and what to tell the others.
 

@@ -6,15 +6,14 @@ from abc import ABC, abstractmethod
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from types import TracebackType
-from typing import Self
+from typing import NamedTuple, Self
 
 import numpy as np
 from numpy.typing import NDArray
 
 
-@dataclass(frozen=True)
-class Arrival:
-    """An agent reached the stop of the vertex it was sent to.
+class Arrival(NamedTuple):
+    """An agent reached the stop of the vertex it was sent to (a named tuple: one per trip).
 
     Attributes:
         agent: Agent index.
