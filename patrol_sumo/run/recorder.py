@@ -9,6 +9,7 @@ import pandas as pd
 from numpy.typing import NDArray
 
 from patrol_sumo.agents import Agent
+from patrol_sumo.run.frames import typed_frame
 
 
 class WeightRecorder:
@@ -36,6 +37,14 @@ class WeightRecorder:
 
     def frame(self) -> pd.DataFrame:
         """The rows as a DataFrame."""
-        return pd.DataFrame(
-            self._rows, columns=["time", "agent", "from_vertex", "to_vertex", "believed", "true"]
-        ).astype({"agent": "int32", "from_vertex": "int32", "to_vertex": "int32"})
+        return typed_frame(
+            self._rows,
+            {
+                "time": "float64",
+                "agent": "int32",
+                "from_vertex": "int32",
+                "to_vertex": "int32",
+                "believed": "float64",
+                "true": "float64",
+            },
+        )

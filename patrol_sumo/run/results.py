@@ -21,6 +21,7 @@ from patrol_sumo.atomic import atomic_directory
 from patrol_sumo.dynamics import SpeedProfile, source_name
 from patrol_sumo.graph.patrol_graph import PatrolGraph
 from patrol_sumo.monitor import IdlenessMonitor
+from patrol_sumo.run.frames import typed_frame
 from patrol_sumo.run.manifest import environment_manifest
 from patrol_sumo.scenario import Scenario
 from patrol_sumo.world.base import WorldStats
@@ -56,17 +57,15 @@ class RunResult:
 
 def visits_frame(monitor: IdlenessMonitor) -> pd.DataFrame:
     """One row per visit: ``time, agent, vertex, from_vertex, trip_time``."""
-    return pd.DataFrame(
+    return typed_frame(
         [(v.time, v.agent, v.vertex, v.from_vertex, v.trip_time) for v in monitor.visits],
-        columns=["time", "agent", "vertex", "from_vertex", "trip_time"],
-    ).astype(
         {
             "time": "float64",
             "agent": "int32",
             "vertex": "int32",
             "from_vertex": "int32",
             "trip_time": "float64",
-        }
+        },
     )
 
 

@@ -1,0 +1,24 @@
+"""Run tables built column by column equal pandas' own construction from rows."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from patrol_sumo.run.frames import typed_frame
+
+DTYPES = {"time": "float64", "agent": "int32", "vertex": "int32", "trip_time": "float64"}
+
+
+@pytest.mark.parametrize("n", [0, 1, 2000])
+def test_typed_frame_is_pandas_frame_of_the_rows(n: int) -> None:
+    rng = np.random.default_rng(n)
+    rows = [
+        (float(rng.random() * 1e4), int(rng.integers(5000)), int(rng.integers(200)), float(rng.random()))
+        for _ in range(n)
+    ]
+    expected = pd.DataFrame(rows, columns=list(DTYPES)).astype(DTYPES)
+    got = typed_frame(rows, DTYPES)
+    pd.testing.assert_frame_equal(got, expected)
+    assert got.dtypes.astype(str).tolist() == list(DTYPES.values())
