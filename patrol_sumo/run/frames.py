@@ -17,8 +17,6 @@ def typed_frame(rows: Sequence[tuple[Any, ...]], dtypes: dict[str, str]) -> pd.D
     of a list of tuples.
     """
     names = list(dtypes)
-    if not rows:
-        return pd.DataFrame([], columns=names).astype(dtypes)
-    columns = zip(*rows, strict=True)
+    columns = list(zip(*rows, strict=True)) if rows else [()] * len(names)
     arrays = {name: np.array(values, dtype=dtypes[name]) for name, values in zip(names, columns, strict=True)}
     return pd.DataFrame(arrays)

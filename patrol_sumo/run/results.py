@@ -136,7 +136,8 @@ def summarise(rec: RunRecord, visits: pd.DataFrame) -> dict[str, Any]:
     """The run's metrics (``summary.json``): deterministic for a scenario and seed."""
     sc, graph, profile, road_fit, T = rec.scenario, rec.graph, rec.profile, rec.road_fit, rec.horizon
     idle = rec.monitor.summary(T)
-    trips = visits[visits["trip_time"] > 0]["trip_time"]
+    trip_time = visits["trip_time"]
+    trips = trip_time[trip_time > 0]  # a Series (its mean is pandas'), without copying the whole table
     stats, bus = rec.stats, rec.bus
     return {
         "scenario": sc.name,
