@@ -2,11 +2,16 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
 import pandas as pd
+
+
+def typed_columns(columns: Mapping[str, Sequence[Any]], dtypes: dict[str, str]) -> pd.DataFrame:
+    """A DataFrame with the columns of ``dtypes``, in its order, from ``columns`` (absent: empty)."""
+    return pd.DataFrame({name: np.array(columns.get(name, ()), dtype=dt) for name, dt in dtypes.items()})
 
 
 def typed_frame(rows: Sequence[tuple[Any, ...]], dtypes: dict[str, str]) -> pd.DataFrame:
@@ -16,7 +21,4 @@ def typed_frame(rows: Sequence[tuple[Any, ...]], dtypes: dict[str, str]) -> pd.D
     column: a run's thousands of visits in a fraction of the time pandas needs to infer the columns
     of a list of tuples.
     """
-    names = list(dtypes)
-    columns = list(zip(*rows, strict=True)) if rows else [()] * len(names)
-    arrays = {name: np.array(values, dtype=dtypes[name]) for name, values in zip(names, columns, strict=True)}
-    return pd.DataFrame(arrays)
+    return typed_columns(dict(zip(dtypes, zip(*rows, strict=True), strict=True)) if rows else {}, dtypes)

@@ -21,7 +21,8 @@ from patrol_sumo.atomic import atomic_directory
 from patrol_sumo.dynamics import SpeedProfile, source_name
 from patrol_sumo.graph.patrol_graph import PatrolGraph
 from patrol_sumo.monitor import IdlenessMonitor
-from patrol_sumo.run.frames import typed_frame
+from patrol_sumo.monitor.idleness import Visit
+from patrol_sumo.run.frames import typed_columns
 from patrol_sumo.run.manifest import environment_manifest
 from patrol_sumo.scenario import Scenario
 from patrol_sumo.world.base import WorldStats
@@ -57,8 +58,11 @@ class RunResult:
 
 def visits_frame(monitor: IdlenessMonitor) -> pd.DataFrame:
     """One row per visit: ``time, agent, vertex, from_vertex, trip_time``."""
-    return typed_frame(
-        [(v.time, v.agent, v.vertex, v.from_vertex, v.trip_time) for v in monitor.visits],
+    # visits are named tuples: their fields transposed are the columns
+    visits = monitor.visits
+    by_field = dict(zip(Visit._fields, zip(*visits, strict=True), strict=True)) if visits else {}
+    return typed_columns(
+        by_field,
         {
             "time": "float64",
             "agent": "int32",
