@@ -192,6 +192,29 @@ def test_array_receipt_equals_one_by_one() -> None:
         assert (merged.intent.targets >= 0).sum() > 40
 
 
+def test_every_inbox_is_the_others_messages_delivered_since_the_last_read() -> None:
+    """Small and large inboxes, own messages skipped, across log trims: against a brute-force list."""
+    rng = np.random.default_rng(8)
+    team = 5
+    bus = CommsBus(team, latency=1.5)
+    sent: list[tuple[int, float, int]] = []  # sender, delivered_at, payload
+    last_read = [-1.0] * team
+    t, checked = 0.0, 0
+    for k in range(12_000):
+        t += float(rng.choice([0.0, 0.05, 0.5]))
+        sender = int(rng.integers(team))
+        bus.broadcast(sender, t, k)
+        sent.append((sender, t + 1.5, k))
+        if rng.random() < (0.02 if k < 6000 else 0.4):  # sparse reads first: large inboxes
+            r = int(rng.integers(team))
+            got = [m.payload for m in bus.collect(r, t).messages]
+            expected = [p for s, d, p in sent if s != r and last_read[r] + 1e-9 < d <= t + 1e-9]
+            assert got == expected
+            last_read[r] = t
+            checked += len(got) > 0
+    assert checked > 500 and bus.delivered > 0
+
+
 def test_log_forgets_what_everybody_read() -> None:
     bus = CommsBus(3)
     got = [0, 0, 0]

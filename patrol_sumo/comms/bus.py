@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import bisect
 import math
+from collections import deque
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -235,6 +236,8 @@ class CommsBus:
         self._positions = positions
         self._log = _Log()
         self._cursor = [0] * n_agents  # per receiver: log index of its next message
+        # per agent: log indices of its own messages at or after its cursor (skipped when it reads)
+        self._own: list[deque[int]] = [deque() for _ in range(n_agents)]
         self._last_sent = -math.inf
         self._trim_at = 4096  # trim the log when it grows past this many messages
         self.sent = 0  #: broadcasts
@@ -256,7 +259,9 @@ class CommsBus:
         hears = self._in_range(sender)
         dark = self._dark(t) if self._blackouts else None
         if hears is None and dark is None:
-            self._log.append(Message(sender, t, payload, delivered_at=t + self.latency))
+            self._own[sender].append(
+                self._log.append(Message(sender, t, payload, delivered_at=t + self.latency))
+            )
             return
         deaf = np.zeros(self.n_agents, dtype=bool)
         if dark is not None:
@@ -273,6 +278,7 @@ class CommsBus:
         if int(deaf.sum()) == self.n_agents - 1:  # nobody hears it
             return
         index = self._log.append(Message(sender, t, payload, delivered_at=t + self.latency))
+        self._own[sender].append(index)
         if deaf.any():
             self._log.hidden[index] = deaf
 
@@ -301,18 +307,21 @@ class CommsBus:
         lo = self._cursor[receiver] - log.base
         hi = bisect.bisect_right(log.lists["delivered_at"], t + 1e-9, lo)
         self._cursor[receiver] = log.base + max(hi, lo)
+        own = self._own[receiver]
+        while own and own[0] < log.base + lo:  # read (or dropped) before: not in this inbox
+            own.popleft()
         if hi <= lo:
             return Inbox(log, [])
         if hi - lo <= _SMALL:
-            if log.hidden:
+            if not log.hidden:  # everybody hears everything: the range less the receiver's own
+                msgs = self._without_own(lo, hi, own)
+            else:
                 base, hidden = log.base, log.hidden
                 msgs = [
                     m
                     for i, m in zip(range(lo, hi), log.messages[lo:hi], strict=True)
                     if m.sender != receiver and ((h := hidden.get(base + i)) is None or not h[receiver])
                 ]
-            else:
-                msgs = [m for m in log.messages[lo:hi] if m.sender != receiver]
             self.delivered += len(msgs)
             return Inbox(log, msgs)
         rows = np.arange(lo, hi)
@@ -325,6 +334,25 @@ class CommsBus:
         rows = rows[keep]
         self.delivered += len(rows)
         return Inbox(log, rows=rows)
+
+    def _without_own(self, lo: int, hi: int, own: deque[int]) -> list[Message]:
+        """The log's messages ``lo:hi`` except those at the (absolute) indices in ``own``, taken off it.
+
+        A receiver's own messages are a few of the range (its last decision's), so the range is a
+        few slices joined, not a test of every message's sender.
+        """
+        log = self._log
+        messages, base = log.messages, log.base
+        if not own or own[0] >= base + hi:
+            return messages[lo:hi]
+        out: list[Message] = []
+        start = lo
+        while own and own[0] < base + hi:
+            skip = own.popleft() - base
+            out += messages[start:skip]
+            start = skip + 1
+        out += messages[start:hi]
+        return out
 
     def _trim(self) -> None:
         """Drop the log's messages every receiver has read (those nobody reads are kept)."""
