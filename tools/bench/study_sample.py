@@ -1,11 +1,13 @@
 """A random sample of a study's runs, this checkout against a baseline commit, side by side.
 
 The baseline is checked out into a temporary git worktree; each round runs the same sample of the
-sweep's runs (drawn by index with the round's seed) in two processes at once, one per core, one with
-each checkout's ``patrol_sumo`` on its path. Both see the same machine at the same moment, which on a
-shared machine matters more than anything else: the same sample can take a third longer at one hour
-than at another. The ratio is this checkout's CPU time over the baseline's, per round and as the
-median; below 1 is faster. Run folders are written as a sweep's worker writes them.
+sweep's runs (drawn by index with the round's seed) in two processes at once, one with each
+checkout's ``patrol_sumo`` on its path, each pinned to its own core (swapped every round). Both see
+the same machine at the same moment, which on a shared machine matters more than anything else: the
+same sample can take a third longer at one hour than at another, and single rounds still differ by
+±10 %, so take the median of several. The ratio is this checkout's CPU time over the baseline's,
+per round and as the median; below 1 is faster. Run folders are written as a sweep's worker
+writes them.
 
     .venv/bin/python tools/bench/study_sample.py --baseline HEAD~3
         [--sweep scenarios/synthetic/paper-constructed] [--runs 80] [--rounds 3] [--seed 1]
@@ -46,11 +48,19 @@ def child(sweep: Path, runs: int, seed: int) -> None:
     print(json.dumps({"cpu": cpu, "wall": wall, "runs": len(picked), "package": package}))
 
 
-def _start(code_root: Path, sweep: Path, runs: int, seed: int) -> subprocess.Popen[str]:
+def _start(code_root: Path, sweep: Path, runs: int, seed: int, core: int | None) -> subprocess.Popen[str]:
     env = os.environ | {"PYTHONPATH": str(code_root)}
     cmd = [sys.executable, str(Path(__file__).resolve()), "--child", "--sweep", str(sweep)]
     cmd += ["--runs", str(runs), "--seed", str(seed)]
-    return subprocess.Popen(cmd, env=env, cwd=tempfile.gettempdir(), stdout=subprocess.PIPE, text=True)
+    pin = None
+    if core is not None and hasattr(os, "sched_setaffinity"):
+
+        def pin() -> None:
+            os.sched_setaffinity(0, {core})
+
+    return subprocess.Popen(
+        cmd, env=env, cwd=tempfile.gettempdir(), stdout=subprocess.PIPE, text=True, preexec_fn=pin
+    )
 
 
 def _result(proc: subprocess.Popen[str], what: str, root: Path) -> dict[str, float]:
@@ -100,8 +110,12 @@ def main() -> int:
             ratios = []
             for r in range(args.rounds):
                 seed = args.seed + r
-                old = _start(base, sweep, args.runs, seed)
-                new = _start(REPO, sweep, args.runs, seed)
+                # each side on its own core, swapped every round (the cores of a shared machine differ)
+                cores = sorted(os.sched_getaffinity(0))[:2] if hasattr(os, "sched_getaffinity") else []
+                if len(cores) == 2 and r % 2:
+                    cores.reverse()
+                old = _start(base, sweep, args.runs, seed, cores[0] if len(cores) == 2 else None)
+                new = _start(REPO, sweep, args.runs, seed, cores[1] if len(cores) == 2 else None)
                 a, b = _result(old, "baseline", base), _result(new, "this checkout's", REPO)
                 ratios.append(b["cpu"] / a["cpu"])
                 print(f"{r + 1:>5} {a['cpu']:>14.2f} {b['cpu']:>10.2f} {ratios[-1]:>6.3f}")
