@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
@@ -138,31 +138,24 @@ class MatrixBelief(Belief):
 
     def overwrite(self, edge: tuple[int, int], weight: float) -> None:
         """Replace the belief of ``edge`` by ``weight`` (no-op if it already is)."""
-        u, v = edge
-        w = self._weights
-        both = self.context.symmetric and self.edge_mask[v, u]
-        if w[u, v] == weight and (not both or w[v, u] == weight):
-            return
-        w = self._weights.copy()
-        self.write_edge(w, edge, weight)
-        self.set_weights(w)
+        self._overwrite_all(((edge, weight),))
 
     def overwrite_many(self, received: list[tuple[Observation, float]]) -> None:
         """:meth:`overwrite` with each observation's weight in turn, copying the matrix at most once."""
+        self._overwrite_all((obs.edge, obs.weight) for obs, _ in received)
+
+    def _overwrite_all(self, writes: Iterable[tuple[tuple[int, int], float]]) -> None:
+        """Write each ``(edge, weight)`` in turn into one copy, made only if some weight changes."""
         w = self._weights
         changed = False
         symmetric, mask = self.context.symmetric, self.edge_mask
-        for obs, _ in received:
-            u, v = obs.edge
-            weight = obs.weight
-            both = symmetric and mask[v, u]
-            if w[u, v] == weight and (not both or w[v, u] == weight):
+        for edge, weight in writes:
+            u, v = edge
+            if w[u, v] == weight and (not (symmetric and mask[v, u]) or w[v, u] == weight):
                 continue
             if not changed:
                 w, changed = w.copy(), True
-            w[u, v] = weight
-            if both:
-                w[v, u] = weight
+            self.write_edge(w, edge, weight)
         if changed:
             self.set_weights(w)
 

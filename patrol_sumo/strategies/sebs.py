@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Annotated, Any, Literal
+from typing import Annotated, Literal
 
 import numpy as np
 
@@ -113,18 +113,12 @@ class SebsStrategy(Strategy):
         last = view.idleness.last_visit
         weights = view.weights[view.vertex]
         # this agent's own entry is always -1, so it never counts itself
-        targets = self.intent.current(t)
-        if len(targets) <= 64:
-            counts: Any = targets.tolist()
-            count = counts.count
-        else:
-            counts = np.bincount(targets[targets >= 0], minlength=self.context.n)
-            count = counts.__getitem__
+        counts = self.intent.count_at(view.neighbours, t).tolist()
         p, factors = self.params, self._factors
         out = np.empty(len(view.neighbours))
         for k, j in enumerate(view.neighbours):
             gain = (t - last[j]) / weights[j]
-            c = int(count(j))
+            c = counts[k]
             f = factors.get(c)
             if f is None:
                 f = factors[c] = intention_factor(c, self.context.team_size, p.variant)

@@ -104,9 +104,8 @@ class _EdgeMap:
     applied: NDArray[np.float64]  # the speeds the dynamics set (each road has it while it is used)
     cruise: NDArray[np.float64]  # per patrol edge: nominal cruise time of its roads
     index: dict[str, int] = field(default_factory=dict)  # road -> row
-    in_sumo: NDArray[np.float64] = field(default_factory=lambda: np.zeros(0))  # what SUMO has now
     users: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, dtype=np.int64))  # routes on it
-    stale: NDArray[np.bool_] = field(default_factory=lambda: np.zeros(0, dtype=bool))  # in_sumo != applied
+    stale: NDArray[np.bool_] = field(default_factory=lambda: np.zeros(0, dtype=bool))  # SUMO lacks applied
     one_to_one: bool = False  # pair i is road i of patrol edge i
 
     @classmethod
@@ -135,7 +134,6 @@ class _EdgeMap:
             base.copy(),
             cruise,
             index,
-            base.copy(),
             np.zeros(len(roads), dtype=np.int64),
             np.zeros(len(roads), dtype=bool),
             bool(len(roads) == len(o) and np.array_equal(o, np.arange(len(o))) and np.array_equal(p, o)),
@@ -589,7 +587,6 @@ class SumoWorld(World):
         assert self._conn is not None
         speeds = m.applied[rows]
         deque(map(self._conn.edge_speed_setter(), m.names[rows].tolist(), speeds.tolist()), maxlen=0)
-        m.in_sumo[rows] = speeds
         m.stale[rows] = False
         self._stats.speed_calls += len(rows)
 
