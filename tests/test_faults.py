@@ -94,6 +94,7 @@ def test_count_at_is_count_at_those_vertices(team: int) -> None:
     for now in (50.0, 120.0, 400.0):
         for vertices in ((3,), (0, 11), (5, 2, 7, 9), tuple(range(12))):
             assert np.array_equal(book.count_at(vertices, now), book.count(12, now)[list(vertices)])
+            assert book.counts_at(vertices, now) == book.count(12, now)[list(vertices)].tolist()
     assert book.count_at(tuple(range(12)), 120.0).sum() > 0
 
 

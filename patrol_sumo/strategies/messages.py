@@ -108,11 +108,18 @@ class TargetBook:
 
     def count_at(self, vertices: tuple[int, ...], now: float = 0.0) -> NDArray[np.int64]:
         """How many other agents target each of ``vertices``: :meth:`count` at those vertices."""
+        return np.array(self.counts_at(vertices, now), dtype=np.int64)
+
+    def counts_at(self, vertices: tuple[int, ...], now: float = 0.0) -> list[int]:
+        """:meth:`count_at` as a list (for a loop over the vertices, which reads ints faster)."""
         targets = self.current(now)
         if len(targets) <= 64:  # a small team: counting a list beats a bincount of every vertex
             listed = targets.tolist()
-            return np.array([listed.count(v) for v in vertices], dtype=np.int64)
-        return np.bincount(targets[targets >= 0], minlength=max(vertices) + 1)[list(vertices)]
+            return [listed.count(v) for v in vertices]
+        counts: list[int] = np.bincount(targets[targets >= 0], minlength=max(vertices) + 1)[
+            list(vertices)
+        ].tolist()
+        return counts
 
     def count(self, n: int, now: float = 0.0) -> NDArray[np.int64]:
         """How many other agents target each of the ``n`` vertices (announcements in force at ``now``)."""

@@ -113,7 +113,7 @@ class SebsStrategy(Strategy):
         last = view.idleness.last_visit
         weights = view.weights[view.vertex]
         # this agent's own entry is always -1, so it never counts itself
-        counts = self.intent.count_at(view.neighbours, t).tolist()
+        counts = self.intent.counts_at(view.neighbours, t)
         p, factors = self.params, self._factors
         out = np.empty(len(view.neighbours))
         for k, j in enumerate(view.neighbours):
