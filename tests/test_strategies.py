@@ -301,6 +301,76 @@ def test_mns_priorities_equal_the_torch_network_bit_for_bit() -> None:
     assert np.array_equal(first, kept) and not np.array_equal(first, second)
 
 
+def random_views(rng: np.random.Generator, graphs: int, per_graph: int):  # type: ignore[no-untyped-def]
+    """Random (directed or symmetric) graphs with views whose idleness often ties exactly."""
+    from patrol_sumo.strategies import DecisionView
+    from strategy_views import neighbours_of
+
+    for _ in range(graphs):
+        n = int(rng.integers(2, 30))
+        lengths = rng.choice([1.0, 2.0, float(rng.uniform(0.5, 30))], size=(n, n))
+        w = np.where(rng.random((n, n)) < 0.3, lengths, 0.0)
+        if rng.random() < 0.5:
+            w = np.maximum(w, w.T)
+        np.fill_diagonal(w, 0.0)
+        for i in range(n):  # every vertex has a way out
+            if not w[i].any():
+                w[i, (i + 1) % n] = 1.0
+        w.setflags(write=False)
+        team = int(rng.integers(1, 20))
+        for k in range(per_graph):
+            t, v = 100.0 + k, int(rng.integers(n))
+            est = IdlenessEstimate(n)
+            kind = k % 3  # coarse idleness (many exact ties), continuous, all zero (the start)
+            est.last_visit[:] = t - (
+                rng.integers(0, 4, n) * 10.0 if kind == 0 else rng.random(n) * 50 if kind == 1 else 0.0
+            )
+            targets = rng.integers(-1, n, team)
+            yield w, team, targets, DecisionView(t, v, v, neighbours_of(w)[v], est, w)
+
+
+@pytest.mark.parametrize("name", ["mns", "suns"])
+def test_certain_choice_is_the_full_networks_choice(name: str) -> None:
+    """The neighbours-only shortcut returns the torch network's choice, or None on a near tie."""
+    from patrol_sumo.strategies.neural import SunsStrategy
+    from patrol_sumo.strategies.pooled import choose_neighbour
+
+    cls = {"mns": MinimalNetworkStrategy, "suns": SunsStrategy}[name]
+    rng = np.random.default_rng(5)
+    certain = 0
+    built: dict[int, object] = {}
+    for w, team, targets, v in random_views(rng, 150, 30):
+        s = built.get(id(w))
+        if s is None:
+            built.clear()
+            s = built[id(w)] = build(cls, w, team=team)
+        s.targets.targets[:] = targets  # type: ignore[attr-defined]
+        counts = s.targets.counts_at(v.neighbours, v.time)  # type: ignore[attr-defined]
+        choice = s.certain_choice(v, v.idleness.at(v.time), counts)  # type: ignore[attr-defined]
+        full = choose_neighbour(s.priorities(v), v.neighbours, np.array(counts))  # type: ignore[attr-defined]
+        if choice is not None:
+            certain += 1
+            assert choice == full
+    assert certain > 0.95 * 150 * 30  # the shortcut is the rule, the full network the exception
+
+
+def test_certain_argmax_refuses_near_ties_and_keeps_exact_ones() -> None:
+    from patrol_sumo.strategies.pooled import TARGET_PENALTY, certain_argmax
+
+    same = lambda j, k: True  # noqa: E731
+    different = lambda j, k: False  # noqa: E731
+    assert certain_argmax([0.1, 0.5, 0.3], [0, 0, 0], 1e-9, different) == 1
+    assert certain_argmax([0.1, 0.5, 0.5 - 1e-10], [0, 0, 0], 1e-9, different) is None  # within 2 errors
+    assert certain_argmax([0.1, 0.5, 0.5 - 1e-8], [0, 0, 0], 1e-9, different) == 1
+    assert certain_argmax([0.5, 0.5], [0, 0], 1e-9, same) == 0  # an exact tie: the first, as argmax
+    assert certain_argmax([0.5, 0.5], [0, 0], 1e-9, different) is None
+    assert certain_argmax([0.5, 0.5], [1, 0], 1e-9, same) == 1  # the penalty decides
+    # a teammate on each: compared after the penalty, whose rounding counts in the margin
+    assert certain_argmax([0.5, 0.5 + 1e-13], [1, 1], 0.0, different) is None
+    assert certain_argmax([0.5, 0.7], [3, 3], 1e-9, different) == 1
+    assert TARGET_PENALTY > 1
+
+
 def test_pooled_inbox_equals_one_by_one() -> None:
     from patrol_sumo.comms import CommsBus
 

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from patrol_sumo.strategies.base import STRATEGIES, AgentContext, DecisionView
-from patrol_sumo.strategies.pooled import PooledTableStrategy
+from patrol_sumo.strategies.pooled import PooledTableStrategy, certain_argmax
 
 
 @STRATEGIES.register("mns")
@@ -33,6 +34,15 @@ class MinimalNetworkStrategy(PooledTableStrategy):
         self._weight_t = self.network.hidden.weight.detach().t()
         self._slopes = self.network.get_buffer("slopes").numpy()
         self._buffers: dict[int, tuple[NDArray[np.float64], Any, NDArray[np.float64], Any]] = {}
+        # the units as (w_ι, w_δ, slope) floats for scoring a few neighbours in plain arithmetic
+        units = [
+            (float(a), float(b), float(s))
+            for (a, b), s in zip(self._weight_t.t().tolist(), self._slopes, strict=True)
+        ]
+        self._units = units
+        # |y| for features of magnitude <= 1, times 2^-40: over 10^3 times the worst difference that
+        # rounding (plain multiply-add here, fused in torch's kernel) can make between the two
+        self._error_per_unit_input = sum(max(1.0, abs(s)) * (abs(a) + abs(b)) for a, b, s in units) * 2.0**-40
 
     def _hidden(self, x: NDArray[np.float64]) -> NDArray[np.float64]:
         """The hidden layer's pre-activations ``x W^T`` by torch's kernel, in buffers kept per size.
@@ -52,6 +62,28 @@ class MinimalNetworkStrategy(PooledTableStrategy):
         self._torch.mm(x_t, self._weight_t, out=z_t)
         return z_np
 
+    def certain_choice(  # noqa: D102
+        self, view: DecisionView, idleness: NDArray[np.float64], counts: list[int]
+    ) -> int | None:
+        # the network at the neighbours only, in Python floats: the choice when its margin is certain
+        delta = self.deltas(view)[1]
+        imax = float(idleness.max())
+        iota = (idleness[list(view.neighbours)] / imax).tolist() if imax > 0 else [0.0] * len(delta)
+        (a0, b0, s0), (a1, b1, s1), (a2, b2, s2) = self._units
+        scores = []
+        for i, d in zip(iota, delta, strict=True):
+            z0, z1, z2 = i * a0 + d * b0, i * a1 + d * b1, i * a2 + d * b2
+            scores.append(
+                (z0 if z0 > 0 else z0 * s0) + (z1 if z1 > 0 else z1 * s1) + (z2 if z2 > 0 else z2 * s2)
+            )
+        error = self._error_per_unit_input * max(1.0, -min(iota))  # ι <= 1: divided by the largest
+
+        def same_inputs(j: int, k: int) -> bool:
+            return iota[j] == iota[k] and delta[j] == delta[k]
+
+        k = certain_argmax(scores, counts, error, same_inputs)
+        return None if k is None else view.neighbours[k]
+
     def priorities(self, view: DecisionView) -> NDArray[np.float64]:  # noqa: D102
         # The network's own hidden layer (torch's kernel, so the same rounding), then its leaky units
         # and their sum in numpy: the same operations in the same order, without torch's per-op cost
@@ -59,6 +91,31 @@ class MinimalNetworkStrategy(PooledTableStrategy):
         z = self._hidden(self.features(view))
         z = np.where(z > 0, z, z * self._slopes)  # a new array: the buffer is free for the next call
         return np.asarray((z[:, 0] + z[:, 1]) + z[:, 2])
+
+
+@dataclass(frozen=True)
+class _SunsLocal:
+    """What SUNS needs to score the neighbours of one vertex under one belief matrix.
+
+    Rows are the ``k`` neighbours' self terms, then one row per message into a neighbour, grouped
+    by neighbour in the order the network sums them. Each row's hidden pre-activations are
+    ``ι_row · slope + offset``: everything but the idleness is fixed until the matrix changes.
+    """
+
+    rows: NDArray[np.int64]  # the vertex whose idleness enters each row
+    slope: NDArray[np.float64]  # (rows, 6): the hidden units' weights on ι
+    offset: NDArray[np.float64]  # (rows, 6): the rest of their pre-activations
+    out: NDArray[np.float64]  # (rows, 6): each row's output weights (self rows padded with 0)
+    messages: list[tuple[int, int]]  # per neighbour: its message rows, a slice (start, stop)
+    fixed: NDArray[np.float64]  # (rows, 2): each row's inputs other than ι, (δ, A) (A = 0: self)
+    magnitude: float  # bound on |y| over the neighbours for ι in [0, 1] (for the error bound)
+
+    def same_inputs(self, iota: NDArray[np.float64], i: int, j: int) -> bool:
+        """Whether neighbours ``i`` and ``j`` are scored from the same numbers (an exact tie)."""
+        (a, b), (c, d) = self.messages[i], self.messages[j]
+        if b - a != d - c or iota[i] != iota[j] or (self.fixed[i] != self.fixed[j]).any():
+            return False
+        return bool((iota[a:b] == iota[c:d]).all() and (self.fixed[a:b] == self.fixed[c:d]).all())
 
 
 @STRATEGIES.register("suns")
@@ -79,14 +136,90 @@ class SunsStrategy(PooledTableStrategy):
         self._torch, self._dtype, self._message_edges = torch, DTYPE, message_edges
         self.network = SunsNetwork().eval()
         self._edges_of: tuple[NDArray[np.float64], Any] | None = None
+        self._local_of: tuple[NDArray[np.float64] | None, dict[int, _SunsLocal]] = (None, {})
+        self._scale_of = 1.0
+        net = self.network
+
+        def weight(layer: Any) -> NDArray[np.float64]:
+            return np.asarray(layer.weight.detach().numpy(), dtype=float)
+
+        self._self_hidden, self._self_out = weight(net.self_hidden), weight(net.self_out)[0]
+        self._edge_hidden, self._edge_out = weight(net.edge_hidden), weight(net.edge_out)[0]
+        self._combine = tuple(float(c) for c in weight(net.combine)[0])
+        # |output| per unit of input magnitude (leaky units never grow a value: slope 0.3 < 1)
+        # a row's weights on ι and δ (and A), and its output weights; the self branch's 4 units padded to 6
+        self._self_rows = tuple(np.pad(u, (0, 2)) for u in (*self._self_hidden.T, self._self_out))
+        self._edge_rows = (*self._edge_hidden.T, self._edge_out)
+        self._self_gain = float(np.abs(self._self_out) @ np.abs(self._self_hidden).sum(axis=1))
+        self._edge_gain = float(np.abs(self._edge_out) @ np.abs(self._edge_hidden).sum(axis=1))
+
+    @staticmethod
+    def _scale(weights: NDArray[np.float64]) -> float:
+        nonzero = weights[weights > 0]
+        return float(nonzero.mean()) if nonzero.size else 1.0
 
     def edges(self, weights: NDArray[np.float64]) -> Any:
         """SUNS's message edges of ``A = Ŵ / mean non-zero Ŵ``, rebuilt only when the belief changes."""
         if self._edges_of is None or self._edges_of[0] is not weights:
-            nonzero = weights[weights > 0]
-            scale = float(nonzero.mean()) if nonzero.size else 1.0
+            scale = self._scale(weights)
             self._edges_of = (weights, self._message_edges(self._torch.from_numpy(weights / scale)))
         return self._edges_of[1]
+
+    def _local(self, view: DecisionView) -> _SunsLocal:
+        """The neighbours' rows for ``view.vertex`` (kept until the belief matrix changes)."""
+        w = view.weights
+        if w is not self._local_of[0]:
+            self._local_of = (w, {})
+            self._scale_of = self._scale(w)
+        local = self._local_of[1].get(view.vertex)
+        if local is not None:
+            return local
+        delta, nbrs = self.deltas(view)[0], np.array(view.neighbours, dtype=np.int64)
+        k = len(nbrs)
+        # n_v = Σ_q B_vq e_qv with f_qv = (ι_q, δ_q, A_qv): the pairs in the network's order
+        # (torch.nonzero of A, row-major: by receiver, then sender), A as the network divides it
+        group, senders = np.nonzero(w[nbrs] / self._scale_of)
+        a_in = w[senders, nbrs[group]] / self._scale_of
+        m = len(senders)
+        rows = np.concatenate([nbrs, senders])
+        slope, offset, out = np.empty((k + m, 6)), np.empty((k + m, 6)), np.empty((k + m, 6))
+        (s_iota, s_delta, s_out), (e_iota, e_delta, e_a, e_out) = self._self_rows, self._edge_rows
+        slope[:k], slope[k:] = s_iota, e_iota
+        np.multiply(delta[nbrs][:, None], s_delta, out=offset[:k])
+        offset[k:] = delta[senders][:, None] * e_delta + a_in[:, None] * e_a
+        out[:k], out[k:] = s_out, e_out
+        stops = k + np.cumsum(np.bincount(group, minlength=k))
+        messages = list(zip((stops - np.bincount(group, minlength=k)).tolist(), stops.tolist(), strict=True))
+        fixed = np.stack([delta[rows], np.concatenate([np.zeros(k), a_in])], axis=1)
+        c_self, c_in = (abs(c) for c in self._combine)
+        per_message = np.bincount(group, weights=np.maximum(1.0, a_in), minlength=k)
+        magnitude = float((c_self * self._self_gain + c_in * self._edge_gain * per_message).max())
+        local = self._local_of[1][view.vertex] = _SunsLocal(
+            rows, slope, offset, out, messages, fixed, magnitude
+        )
+        return local
+
+    def certain_choice(  # noqa: D102
+        self, view: DecisionView, idleness: NDArray[np.float64], counts: list[int]
+    ) -> int | None:
+        # the network at the neighbours only, in plain arithmetic: the choice if it is certain
+        local, slope = self._local(view), self.network.slope
+        imax = float(idleness.max())
+        iota = idleness[local.rows] / imax if imax > 0 else np.zeros(len(local.rows))
+        h = iota[:, None] * local.slope + local.offset
+        h = np.maximum(h, h * slope)  # leaky with slope 0.3 < 1 is the larger of the two
+        z = [x if x > 0 else x * slope for x in (h * local.out).sum(axis=1).tolist()]
+        c_self, c_in = self._combine
+        scores = []
+        for i, (start, stop) in enumerate(local.messages):
+            y = c_self * z[i] + c_in * sum(z[start:stop])
+            scores.append(y if y > 0 else y * slope)
+        # every operation's rounding is below 2^-52 of the magnitudes it works on; 2^-30 of the bound
+        # on |y| leaves a margin of over 10^4 for the few dozen operations on a score's way
+        scale = max(1.0, -float(iota.min()))
+        error = local.magnitude * scale * 2.0**-30
+        choice = certain_argmax(scores, counts, error, lambda i, j: local.same_inputs(iota, i, j))
+        return None if choice is None else view.neighbours[choice]
 
     def priorities(self, view: DecisionView) -> NDArray[np.float64]:  # noqa: D102
         torch = self._torch

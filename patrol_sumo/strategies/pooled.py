@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from abc import abstractmethod
+from collections.abc import Callable
 
 import numpy as np
 from numpy.typing import NDArray
@@ -82,7 +83,12 @@ class PooledTableStrategy(Strategy):
         super().__init__(params, context)
         self.targets = TargetBook(context.team_size, context.agent, context.intention_timeout)
         self.paths = ShortestPaths()
-        self._delta_of: tuple[NDArray[np.float64] | None, dict[int, NDArray[np.float64]]] = (None, {})
+        self._delta_of: tuple[
+            NDArray[np.float64] | None, dict[int, tuple[NDArray[np.float64], list[float]]]
+        ] = (
+            None,
+            {},
+        )
 
     def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: D102
         p = message.payload
@@ -116,18 +122,69 @@ class PooledTableStrategy(Strategy):
     def priorities(self, view: DecisionView) -> NDArray[np.float64]:
         """Priority of every vertex (higher is better)."""
 
+    def certain_choice(
+        self, view: DecisionView, idleness: NDArray[np.float64], counts: list[int]
+    ) -> int | None:
+        """A shortcut to the decision, or ``None`` when only :meth:`priorities` can settle it.
+
+        Subclasses whose full priorities are costly may score the neighbours alone, in a cheaper
+        arithmetic, and return the choice only when its margin over every other neighbour exceeds
+        the cheaper arithmetic's error bound: the choice is then the one the full priorities make
+        (see :func:`certain_argmax`). The default has no shortcut.
+
+        Args:
+            view: The decision view.
+            idleness: ``view.idleness.at(view.time)``.
+            counts: Teammates heading for each neighbour (``view.neighbours[k]``'s at ``k``).
+        """
+        return None
+
     def features(self, view: DecisionView) -> NDArray[np.float64]:
         """``(ι, δ)`` of every vertex from the agent's idleness and believed distances."""
+        return with_idleness(view.idleness.at(view.time), self.deltas(view)[0])
+
+    def deltas(self, view: DecisionView) -> tuple[NDArray[np.float64], list[float]]:
+        """``δ`` of every vertex from ``view.vertex``, and the same at its neighbours as floats."""
         # δ depends only on the belief matrix and the vertex: kept per vertex until the matrix changes
         if view.weights is not self._delta_of[0]:
             self._delta_of = (view.weights, {})
         delta = self._delta_of[1].get(view.vertex)
         if delta is None:
-            d = self.paths.distances(view.weights, view.vertex)
-            delta = self._delta_of[1][view.vertex] = normalised_distances(d)
-        return with_idleness(view.idleness.at(view.time), delta)
+            d = normalised_distances(self.paths.distances(view.weights, view.vertex))
+            delta = self._delta_of[1][view.vertex] = (d, d[list(view.neighbours)].tolist())
+        return delta
 
     def decide(self, view: DecisionView) -> Decision:  # noqa: D102
-        y = self.priorities(view)
-        target = choose_neighbour(y, view.neighbours, self.targets.count_at(view.neighbours, view.time))
-        return Decision(target, [IdleTable.of(view.idleness, view.time), GoingTo(target)])
+        idleness = view.idleness.at(view.time)
+        counts = self.targets.counts_at(view.neighbours, view.time)
+        target = self.certain_choice(view, idleness, counts)
+        if target is None:
+            y = self.priorities(view)
+            target = choose_neighbour(y, view.neighbours, np.array(counts, dtype=np.int64))
+        idleness.setflags(write=False)  # the table sent is this snapshot (IdleTable.of)
+        return Decision(target, [IdleTable(idleness), GoingTo(target)])
+
+
+def certain_argmax(
+    scores: list[float], counts: list[int], error: float, same_inputs: Callable[[int, int], bool]
+) -> int | None:
+    """The index :func:`choose_neighbour` would pick, when ``scores`` are within ``error`` of its own.
+
+    ``scores`` approximate the priorities at the neighbours, each within ``error`` of the exact
+    value; ``same_inputs(j, k)`` says whether scores ``j`` and ``k`` come from the same inputs. The
+    penalised scores are compared as :func:`choose_neighbour` does. The first maximum is returned
+    if it beats every other neighbour by more than twice the error (plus the rounding of the
+    penalty), so that the exact priorities, wherever they are within the bound, rank it first as
+    well; a neighbour with the same inputs and count ties exactly in both arithmetics, and the
+    first maximum wins that tie in both. Otherwise ``None``: a near tie that only the exact
+    priorities can settle.
+    """
+    penalised = [y - TARGET_PENALTY * c for y, c in zip(scores, counts, strict=True)]
+    best = max(penalised)
+    k = penalised.index(best)
+    for j, u in enumerate(penalised):
+        # each side may be off by the error, and the penalty's subtraction rounds each by half an ulp
+        near = j != k and best - u <= 2.0 * error + 4e-16 * (abs(best) + abs(u))
+        if near and (counts[j] != counts[k] or not same_inputs(j, k)):
+            return None
+    return k
