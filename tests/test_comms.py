@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any, ClassVar
 
 import numpy as np
 import pytest
@@ -192,27 +194,47 @@ def test_array_receipt_equals_one_by_one() -> None:
         assert (merged.intent.targets >= 0).sum() > 40
 
 
+@dataclass(frozen=True)
+class _Numbered:
+    """A payload with a numeric column (appears only after the log has other messages)."""
+
+    value: int
+    columns: ClassVar[tuple[str, ...]] = ("value",)
+
+
 def test_every_inbox_is_the_others_messages_delivered_since_the_last_read() -> None:
-    """Small and large inboxes, own messages skipped, across log trims: against a brute-force list."""
+    """Small and large inboxes, own messages skipped, across log trims: against a brute-force list.
+
+    Large inboxes are also read by their columns (filled in from the messages only when a large
+    read first needs them, so across trims too) and by kind.
+    """
     rng = np.random.default_rng(8)
     team = 5
     bus = CommsBus(team, latency=1.5)
-    sent: list[tuple[int, float, int]] = []  # sender, delivered_at, payload
+    sent: list[tuple[int, float, Any]] = []  # sender, delivered_at, payload
     last_read = [-1.0] * team
-    t, checked = 0.0, 0
+    t, checked, by_columns = 0.0, 0, 0
     for k in range(12_000):
         t += float(rng.choice([0.0, 0.05, 0.5]))
         sender = int(rng.integers(team))
-        bus.broadcast(sender, t, k)
-        sent.append((sender, t + 1.5, k))
+        payload = _Numbered(k) if k > 300 and k % 3 == 0 else k
+        bus.broadcast(sender, t, payload)
+        sent.append((sender, t + 1.5, payload))
         if rng.random() < (0.02 if k < 6000 else 0.4):  # sparse reads first: large inboxes
             r = int(rng.integers(team))
-            got = [m.payload for m in bus.collect(r, t).messages]
-            expected = [p for s, d, p in sent if s != r and last_read[r] + 1e-9 < d <= t + 1e-9]
-            assert got == expected
+            inbox = bus.collect(r, t)
+            mine = [(s, d, p) for s, d, p in sent if s != r and last_read[r] + 1e-9 < d <= t + 1e-9]
+            assert [m.payload for m in inbox.messages] == [p for *_, p in mine]
+            numbered = inbox.of(_Numbered)
+            assert numbered.column("value", _Numbered).tolist() == [
+                p.value for *_, p in mine if isinstance(p, _Numbered)
+            ]
+            assert inbox.column("sender").tolist() == [s for s, *_ in mine]
+            assert inbox.column("delivered_at").tolist() == [d for _, d, _ in mine]
             last_read[r] = t
-            checked += len(got) > 0
-    assert checked > 500 and bus.delivered > 0
+            checked += len(mine) > 0
+            by_columns += len(mine) > 48  # the array path
+    assert checked > 500 and by_columns > 20 and bus.delivered > 0
 
 
 def test_log_forgets_what_everybody_read() -> None:

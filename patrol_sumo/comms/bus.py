@@ -31,59 +31,58 @@ _SMALL = 48
 class _Log:
     """The messages of a run, with a column per header field and per numeric payload field.
 
-    Columns are Python lists (cheap appends) mirrored into arrays when a large read needs them.
+    Only the messages and their delivery times are kept on every append; the other columns are
+    Python lists filled in from the messages when a large read first needs them (most inboxes
+    are small and read the messages themselves), and mirrored into arrays.
     """
 
     HEADER = ("kind", "sender", "sent_at", "delivered_at")
 
     def __init__(self) -> None:
         self.messages: list[Message] = []
+        self.delivered_at: list[float] = []  # kept on every append: reads bisect it
         self.base = 0  # log index of messages[0] (earlier ones were read by everybody and dropped)
         self.kinds: dict[type, int] = {}
-        self.lists: dict[str, list[Any]] = {name: [] for name in self.HEADER}
+        self._lists: dict[str, list[Any]] = {name: [] for name in self.HEADER if name != "delivered_at"}
+        self._filled = 0  # how many messages the lists hold
         self.hidden: dict[int, NDArray[np.bool_]] = {}  # log index -> receivers that must not read it
         self._arrays: dict[str, tuple[NDArray[Any], int]] = {}  # column -> (buffer, values filled in)
-        self._kind, self._sender = self.lists["kind"], self.lists["sender"]
-        self._sent_at, self._delivered_at = self.lists["sent_at"], self.lists["delivered_at"]
-        self._own_fields: dict[int, list[tuple[str, list[Any]]]] = {}  # per kind: its payload fields
-        self._other_fields: dict[int, list[list[Any]]] = {}  # per kind: the other kinds' field columns
 
     def append(self, msg: Message) -> int:
         payload_type = type(msg.payload)
-        kind = self.kinds.get(payload_type)
-        if kind is None:
-            kind = self._new_kind(payload_type)
-        index = self.base + len(self.messages)
+        if payload_type not in self.kinds:
+            self.kinds[payload_type] = len(self.kinds)
+            for name in getattr(payload_type, "columns", ()):  # a payload field: NaN in other kinds' rows
+                self._lists[f"{self.kinds[payload_type]}.{name}"] = [math.nan] * self._filled
         self.messages.append(msg)
-        self._kind.append(kind)
-        self._sender.append(msg.sender)
-        self._sent_at.append(msg.sent_at)
-        self._delivered_at.append(msg.delivered_at)
-        for name, values in self._own_fields[kind]:
-            values.append(getattr(msg.payload, name))
-        for values in self._other_fields[kind]:
-            values.append(math.nan)
-        return index
+        self.delivered_at.append(msg.delivered_at)
+        return self.base + len(self.messages) - 1
 
-    def _new_kind(self, payload_type: type) -> int:
-        kind = self.kinds[payload_type] = len(self.kinds)
-        own = []
-        for name in getattr(payload_type, "columns", ()):  # a payload field: NaN in other kinds' rows
-            values = self.lists[f"{kind}.{name}"] = [math.nan] * len(self.messages)
-            own.append((name, values))
-            for other in self._other_fields.values():
-                other.append(values)
-        self._own_fields[kind] = own
-        self._other_fields[kind] = [
-            values
-            for key, values in self.lists.items()
-            if key not in self.HEADER and not key.startswith(f"{kind}.")
-        ]
-        return kind
+    def column_list(self, name: str) -> list[Any]:
+        """The column ``name`` as a list, one value per message in the log."""
+        if name == "delivered_at":
+            return self.delivered_at
+        if self._filled < len(self.messages):
+            self._fill()
+        return self._lists[name]
+
+    def _fill(self) -> None:
+        """Append the messages not yet in the column lists to them."""
+        new = self.messages[self._filled :]
+        kinds = self.kinds
+        self._lists["kind"] += [kinds[type(m.payload)] for m in new]
+        self._lists["sender"] += [m.sender for m in new]
+        self._lists["sent_at"] += [m.sent_at for m in new]
+        for payload_type, kind in kinds.items():
+            for name in getattr(payload_type, "columns", ()):
+                self._lists[f"{kind}.{name}"] += [
+                    getattr(m.payload, name) if type(m.payload) is payload_type else math.nan for m in new
+                ]
+        self._filled = len(self.messages)
 
     def array(self, name: str) -> NDArray[Any]:
         """The whole column ``name`` as an array (filled in from its list as the log grows)."""
-        values = self.lists[name]
+        values = self.column_list(name)
         n = len(values)
         buf, filled = self._arrays.get(name, (None, 0))
         if buf is None or len(buf) < n:  # room for twice as many, so growing costs O(1) per message
@@ -102,8 +101,11 @@ class _Log:
         if k <= 0:
             return
         del self.messages[:k]
-        for values in self.lists.values():
-            del values[:k]
+        del self.delivered_at[:k]
+        gone = min(k, self._filled)  # the lists may not hold every dropped message yet
+        for values in self._lists.values():
+            del values[:gone]
+        self._filled -= gone
         self._arrays.clear()
         self.hidden = {i: h for i, h in self.hidden.items() if i >= upto}
         self.base = upto
@@ -305,7 +307,7 @@ class CommsBus:
         if len(log.messages) > self._trim_at:
             self._trim()
         lo = self._cursor[receiver] - log.base
-        hi = bisect.bisect_right(log.lists["delivered_at"], t + 1e-9, lo)
+        hi = bisect.bisect_right(log.delivered_at, t + 1e-9, lo)
         self._cursor[receiver] = log.base + max(hi, lo)
         own = self._own[receiver]
         while own and own[0] < log.base + lo:  # read (or dropped) before: not in this inbox

@@ -132,25 +132,33 @@ class ExpectedReactiveStrategy(Strategy):
 
     def utilities(self, view: DecisionView) -> np.ndarray:
         """``U_j`` for each neighbour (after pruning announcements older than now)."""
+        return np.array(self._utilities(view))
+
+    def _utilities(self, view: DecisionView) -> list[float]:
+        """:meth:`utilities` as floats (a decision reads a handful of them: a list is quicker)."""
         t = view.time
-        weights, last, absolute = (
-            view.weights[view.vertex],
-            view.idleness.last_visit,
-            self.params.er_abs_utility,
-        )
-        out = np.empty(len(view.neighbours))
-        for k, j in enumerate(view.neighbours):
-            q = self.queue[j]
+        weights = view.weights[view.vertex]
+        last = view.idleness.last_visit
+        absolute = self.params.er_abs_utility
+        queue = self.queue
+        out = []
+        for j in view.neighbours:
+            q = queue[j]
             # only a neighbour's queue is read, so only those are pruned (the others are, when read)
             if q and q[0] < t:
                 del q[: bisect.bisect_left(q, t)]
             expected = q[0] if q else float(last[j])
-            out[k] = er_utility(t, float(weights[j]), expected, absolute)
+            out.append(er_utility(t, float(weights[j]), expected, absolute))
         return out
 
     def decide(self, view: DecisionView) -> Decision:  # noqa: D102
         nbrs = view.neighbours
-        target = nbrs[0] if len(nbrs) == 1 else nbrs[int(self.utilities(view).argmax())]
+        if len(nbrs) == 1:
+            target = nbrs[0]
+        else:
+            u = self._utilities(view)
+            total = sum(u)  # NaN if any is (or infinities cancel): then numpy's argmax decides
+            target = nbrs[u.index(max(u)) if total == total else int(np.argmax(u))]  # the first maximum
         reset = target if self.params.er_reset_on_commit else view.vertex
         eta = view.time + math.ceil(view.weights[view.vertex, target] - 1e-9)
         return Decision(target, [Visited(reset), Eta(target, eta)])
