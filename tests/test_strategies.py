@@ -431,3 +431,21 @@ def test_shortest_paths_equal_networkx_and_follow_a_changed_edge_set() -> None:
     tie[0, 1] = tie[0, 2] = tie[1, 3] = tie[2, 3] = 1.0
     assert paths.path(tie, 0, 3) == [0, 1, 3]
     assert out_edges(tie, tie >= 0).indptr[-1] == 16  # an explicit edge set may include zero weights
+
+
+def test_random_ties_draw_what_generator_choice_draws() -> None:
+    """The tie-break takes the index Generator.choice would (so results match earlier versions)."""
+    from patrol_sumo.strategies.conscientious import ConscientiousReactiveStrategy
+
+    w = weights_of(8, {(0, k): 1.0 for k in range(1, 8)})
+    cr = build(ConscientiousReactiveStrategy, w)
+    twin = np.random.default_rng(0)  # build() seeds the agent's generator with 0
+    rng = np.random.default_rng(9)
+    ties = 0
+    for _ in range(2000):
+        scores = rng.integers(0, 3, 7).astype(float)
+        best = np.flatnonzero(scores == scores.max())
+        expected = int(best[0]) if len(best) == 1 else int(twin.choice(best))
+        ties += len(best) > 1
+        assert cr.argmax_random_ties(tuple(range(7)), scores) == expected
+    assert ties > 1000

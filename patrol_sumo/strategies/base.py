@@ -158,7 +158,11 @@ class Strategy(ABC):
     def argmax_random_ties(self, candidates: tuple[int, ...], scores: NDArray[np.float64]) -> int:
         """The candidate with the highest score, ties broken uniformly with the agent's generator."""
         best = np.flatnonzero(scores >= scores.max() - 1e-12)
-        return candidates[int(best[0] if len(best) == 1 else self.context.rng.choice(best))]
+        if len(best) == 1:
+            return candidates[int(best[0])]
+        # Generator.choice(best) draws exactly this index (integers(0, len, dtype=int64)), at a
+        # fifth of the cost
+        return candidates[int(best[self.context.rng.integers(0, len(best), dtype=np.int64)])]
 
 
 STRATEGIES: Registry[Strategy] = Registry(
