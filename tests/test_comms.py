@@ -213,7 +213,7 @@ def test_every_inbox_is_the_others_messages_delivered_since_the_last_read() -> N
     bus = CommsBus(team, latency=1.5)
     sent: list[tuple[int, float, Any]] = []  # sender, delivered_at, payload
     last_read = [-1.0] * team
-    t, checked, by_columns = 0.0, 0, 0
+    t, checked, by_columns, heard = 0.0, 0, 0, 0
     for k in range(12_000):
         t += float(rng.choice([0.0, 0.05, 0.5]))
         sender = int(rng.integers(team))
@@ -231,10 +231,12 @@ def test_every_inbox_is_the_others_messages_delivered_since_the_last_read() -> N
             ]
             assert inbox.column("sender").tolist() == [s for s, *_ in mine]
             assert inbox.column("delivered_at").tolist() == [d for _, d, _ in mine]
+            assert len(inbox) == len(mine)
+            heard += len(mine)
             last_read[r] = t
             checked += len(mine) > 0
             by_columns += len(mine) > 48  # the array path
-    assert checked > 500 and by_columns > 20 and bus.delivered > 0
+    assert checked > 500 and by_columns > 20 and bus.delivered == heard
 
 
 def test_log_forgets_what_everybody_read() -> None:
@@ -302,3 +304,25 @@ def test_a_subclass_that_redefines_receive_still_gets_every_message() -> None:
         strategy = Counting(params if params is not None else base.Params(), ctx)
         strategy.receive_inbox(bus.collect(0, 0.0), IdlenessEstimate(n))
         assert Counting.seen == [payload, payload], base.__name__
+
+
+def test_a_digest_is_offered_only_when_everybody_hears_everything_at_once() -> None:
+    from patrol_sumo.strategies.messages import Arrive
+
+    def digest_of(bus: CommsBus) -> object:
+        bus.broadcast(0, 1.0, Arrive(2, 3))
+        bus.broadcast(1, 1.0, _Numbered(1))  # a kind without a digest
+        inbox = bus.collect(2, 5.0)
+        assert inbox.digest(_Numbered) is None
+        return inbox.digest(Arrive)
+
+    perfect = digest_of(CommsBus(3))
+    assert perfect is not None and perfect.visits[2] == 1.0 and perfect.next.tolist() == [3, -1, -1]  # type: ignore[attr-defined]
+    rng = np.random.default_rng(0)
+    for bus in (
+        CommsBus(3, latency=0.5),
+        CommsBus(3, loss=0.1, rng=rng),
+        CommsBus(3, range_m=10.0, positions=lambda: np.zeros((3, 2))),
+        CommsBus(3, blackouts=[(100.0, 200.0, 1)]),
+    ):
+        assert digest_of(bus) is None

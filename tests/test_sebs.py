@@ -65,3 +65,49 @@ def test_ties_first_in_magesim_random_in_patrolling_sim() -> None:
     assert {make("magesim").decide(view).target for _ in range(5)} == {1}
     s = make("patrolling_sim")
     assert len({s.decide(star_view([900, 900, 900], [1, 1, 1])).target for _ in range(40)}) == 3
+
+
+@pytest.mark.parametrize("variant", ["magesim", "patrolling_sim"])
+@pytest.mark.parametrize("timeout", [float("inf"), 15.0])
+def test_inbox_digest_equals_receiving_every_message(variant: str, timeout: float) -> None:
+    """On a perfect bus SEBS reads the team's ARRIVE digest; it must end where one-by-one receipt does.
+
+    Agents visit, announce, and read at random times (small and large inboxes), so the digest
+    holds messages before each inbox and each reader's own, which must change nothing.
+    """
+    from patrol_sumo.comms import CommsBus
+    from patrol_sumo.strategies import Strategy
+
+    rng = np.random.default_rng(11)
+    team, n = 12, 9
+    nbrs = tuple(tuple(j for j in range(n) if j != i) for i in range(n))
+    params = SebsParams(variant=variant)  # type: ignore[arg-type]
+
+    def make() -> tuple[CommsBus, list[SebsStrategy], list[IdlenessEstimate]]:
+        agents = [
+            SebsStrategy(
+                params, AgentContext(a, team, nbrs, np.zeros((n, 2)), np.random.default_rng(a), timeout)
+            )
+            for a in range(team)
+        ]
+        return CommsBus(team), agents, [IdlenessEstimate(n) for _ in range(team)]
+
+    (bus, fast, fast_est), (slow_bus, slow, slow_est) = make(), make()
+    t, used = 0.0, 0
+    for _ in range(3000):
+        t += float(rng.choice([0.0, 0.3, 1.0]))
+        a, v, after = (int(x) for x in rng.integers((team, n, n)))
+        for b, strategies, est in ((bus, fast, fast_est), (slow_bus, slow, slow_est)):
+            inbox = b.collect(a, t)
+            if strategies is fast:
+                used += inbox.digest(Arrive) is not None
+                strategies[a].receive_inbox(inbox, est[a])
+            else:
+                Strategy.receive_inbox(strategies[a], inbox, est[a])  # receive() per message
+            est[a].visit(v, t)  # an arrival, then its ARRIVE, as an agent does
+            b.broadcast(a, t, Arrive(v, after))
+        assert np.array_equal(fast_est[a].last_visit, slow_est[a].last_visit)
+        assert np.array_equal(fast[a].intent.targets, slow[a].intent.targets)
+        assert np.array_equal(fast[a].intent.times, slow[a].intent.times)
+        assert fast[a].intent.counts_at(nbrs[0], t) == slow[a].intent.counts_at(nbrs[0], t)
+    assert used > 2500 and bus.delivered == slow_bus.delivered > 0

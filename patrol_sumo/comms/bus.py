@@ -4,7 +4,9 @@ Every broadcast is written once to a shared log; each receiver keeps a cursor in
 the messages delivered since its last read as an :class:`Inbox`. Payload types that name
 ``columns`` also get one numeric column per field in the log, so a strategy can merge a whole inbox
 with array operations instead of one Python call per message (a team of 1,000 reads about a
-thousand messages per decision).
+thousand messages per decision). A payload type may also name a ``digest``: a running summary of
+every message of that kind, kept by the log as they are sent, which a receiver may read instead of
+its messages when every broadcast reaches every other agent at once (see :meth:`Inbox.digest`).
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ import bisect
 import math
 from collections import deque
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
@@ -28,6 +30,18 @@ PositionsFn = Callable[[], NDArray[np.float64]]
 _SMALL = 48
 
 
+class Digest(Protocol):
+    """A running summary of every message of one payload kind (named by the kind's ``digest``).
+
+    The kind's ``digest`` attribute is called with the team size when the kind's first message is
+    logged; :meth:`add` then sees every message of the kind in send order, including those that
+    are later dropped from the log.
+    """
+
+    def add(self, message: Message) -> None:
+        """Fold one message into the summary."""
+
+
 class _Log:
     """The messages of a run, with a column per header field and per numeric payload field.
 
@@ -38,7 +52,10 @@ class _Log:
 
     HEADER = ("kind", "sender", "sent_at", "delivered_at")
 
-    def __init__(self) -> None:
+    def __init__(self, n_agents: int = 0) -> None:
+        self.n_agents = n_agents
+        self.perfect = False  # every message reaches every other agent at its send time (set by the bus)
+        self.digests: dict[type, Digest] = {}  # per payload type that names one: every message's summary
         self.messages: list[Message] = []
         self.delivered_at: list[float] = []  # kept on every append: reads bisect it
         self.base = 0  # log index of messages[0] (earlier ones were read by everybody and dropped)
@@ -54,6 +71,12 @@ class _Log:
             self.kinds[payload_type] = len(self.kinds)
             for name in getattr(payload_type, "columns", ()):  # a payload field: NaN in other kinds' rows
                 self._lists[f"{self.kinds[payload_type]}.{name}"] = [math.nan] * self._filled
+            digest = getattr(payload_type, "digest", None)
+            if digest is not None:  # from the kind's first message on, so it sees every one
+                self.digests[payload_type] = digest(self.n_agents)
+        digest_of = self.digests.get(payload_type)
+        if digest_of is not None:
+            digest_of.add(msg)
         self.messages.append(msg)
         self.delivered_at.append(msg.delivered_at)
         return self.base + len(self.messages) - 1
@@ -124,14 +147,42 @@ class Inbox:
     """
 
     def __init__(
-        self, log: _Log, messages: list[Message] | None = None, rows: NDArray[np.int64] | None = None
+        self,
+        log: _Log,
+        messages: list[Message] | None = None,
+        rows: NDArray[np.int64] | Callable[[], NDArray[np.int64]] | None = None,
+        count: int | None = None,
     ) -> None:
         self._log = log
         self._messages = messages
-        self._rows = rows
+        self._rows_or_source = rows
+        self._count = count
+
+    @property
+    def _rows(self) -> NDArray[np.int64] | None:
+        """The rows (worked out on first use: a receiver reading a digest never needs them)."""
+        rows = self._rows_or_source
+        if callable(rows):
+            rows = self._rows_or_source = rows()
+        return rows
 
     def __len__(self) -> int:
-        return len(self._messages) if self._messages is not None else len(self._rows)  # type: ignore[arg-type]
+        if self._messages is not None:
+            return len(self._messages)
+        if self._count is not None:
+            return self._count
+        return len(self._rows)  # type: ignore[arg-type]
+
+    def digest(self, kind: type) -> Any | None:
+        """The log's summary of every ``kind`` message so far, when it stands for this inbox.
+
+        Offered only when every broadcast reaches every other agent at its send time (no latency,
+        range, loss or blackout), so that every receiver has heard every message of the kind but
+        its own; the summary includes the receiver's own messages and those before this inbox, so
+        a receiver may use it only where those change nothing it keeps. ``None`` otherwise, or if
+        ``kind`` names no ``digest``.
+        """
+        return self._log.digests.get(kind) if self._log.perfect else None
 
     @property
     def messages(self) -> list[Message]:
@@ -236,7 +287,7 @@ class CommsBus:
         self.loss = loss
         self._rng = rng
         self._positions = positions
-        self._log = _Log()
+        self._log = _Log(n_agents)
         self._cursor = [0] * n_agents  # per receiver: log index of its next message
         # per agent: log indices of its own messages at or after its cursor (skipped when it reads)
         self._own: list[deque[int]] = [deque() for _ in range(n_agents)]
@@ -248,6 +299,7 @@ class CommsBus:
         self.delivered = 0  #: receiver copies read
         self.blacked_out = 0  #: receiver copies not delivered because of a blackout
         self._blackouts = tuple(blackouts)
+        self._log.perfect = latency == 0 and self.range_m is None and loss == 0 and not self._blackouts
 
     def broadcast(self, sender: int, t: float, payload: Any) -> None:
         """Send ``payload`` from ``sender`` at time ``t`` to the other agents that can hear it."""
@@ -326,6 +378,18 @@ class CommsBus:
                 ]
             self.delivered += len(msgs)
             return Inbox(log, msgs)
+        if not log.hidden:  # the range less the receiver's own: counted now, the rows found if read
+            mine = 0
+            for index in own:
+                if index >= log.base + hi:
+                    break
+                mine += 1
+            self.delivered += hi - lo - mine
+
+            def rows_of(lo: int = lo, hi: int = hi) -> NDArray[np.int64]:
+                return lo + np.flatnonzero(log.array("sender")[lo:hi] != receiver)
+
+            return Inbox(log, rows=rows_of, count=hi - lo - mine)
         rows = np.arange(lo, hi)
         keep = log.array("sender")[lo:hi] != receiver
         if log.hidden:

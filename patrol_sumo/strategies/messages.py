@@ -128,6 +128,34 @@ class TargetBook:
         return np.bincount(known, minlength=n)
 
 
+class ArriveDigest:
+    """Every ``ARRIVE`` sent so far: the latest send time at each vertex, each sender's last next vertex.
+
+    The bus keeps one per run from the first ``ARRIVE`` on (see ``Inbox.digest``).
+
+    Args:
+        n_agents: Team size.
+    """
+
+    def __init__(self, n_agents: int) -> None:
+        self.visits = np.full(16, -np.inf)  #: latest send time of an ARRIVE at each vertex (grows)
+        self.next = np.full(n_agents, -1, dtype=int)  #: each sender's last announced next vertex
+        self.sent_at = np.full(n_agents, -np.inf)  #: and when it said so
+
+    def add(self, message: Message) -> None:
+        """Fold one ``ARRIVE`` in."""
+        p = message.payload
+        visits = self.visits
+        if p.vertex >= len(visits):
+            visits = self.visits = np.concatenate(
+                [visits, np.full(max(p.vertex + 1, 2 * len(visits)), -np.inf)]
+            )
+        if message.sent_at > visits[p.vertex]:
+            visits[p.vertex] = message.sent_at
+        self.next[message.sender] = p.next
+        self.sent_at[message.sender] = message.sent_at
+
+
 @dataclass(frozen=True)
 class Arrive:
     """``ARRIVE(v, next)`` (the spec's ``ARRIVE_SEBS``): the sender is at ``vertex``, going to ``next``.
@@ -141,3 +169,4 @@ class Arrive:
     next: int
 
     columns: ClassVar[tuple[str, ...]] = ("vertex", "next")
+    digest: ClassVar[type[ArriveDigest]] = ArriveDigest

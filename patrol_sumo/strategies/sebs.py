@@ -89,6 +89,19 @@ class SebsStrategy(Strategy):
         if self.receive_is_overridden_below(SebsStrategy):
             super().receive_inbox(inbox, idleness)
             return
+        digest = inbox.digest(Arrive)
+        if digest is not None:
+            # everybody has heard every ARRIVE at its send time: the team's latest visit of each
+            # vertex and each teammate's last next vertex say what the messages would. The visits
+            # before this inbox are merged already and the own ones are this agent's own visits, so
+            # neither changes the maximum; this agent never counts its own intention.
+            me, book = self.context.agent, self.intent
+            k = min(len(digest.visits), len(idleness.last_visit))
+            np.maximum(idleness.last_visit[:k], digest.visits[:k], out=idleness.last_visit[:k])
+            book.targets[:] = digest.next
+            book.times[:] = digest.sent_at
+            book.targets[me], book.times[me] = -1, -np.inf
+            return
         arrive = inbox.of(Arrive)
         if len(arrive) <= 32:  # a few messages: a plain loop is faster than arrays
             magesim = self.params.variant == "magesim"
