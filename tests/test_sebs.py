@@ -93,7 +93,7 @@ def test_inbox_digest_equals_receiving_every_message(variant: str, timeout: floa
         return CommsBus(team), agents, [IdlenessEstimate(n) for _ in range(team)]
 
     (bus, fast, fast_est), (slow_bus, slow, slow_est) = make(), make()
-    t, used = 0.0, 0
+    t, used, counted_team_wide = 0.0, 0, 0
     for _ in range(3000):
         t += float(rng.choice([0.0, 0.3, 1.0]))
         a, v, after = (int(x) for x in rng.integers((team, n, n)))
@@ -109,5 +109,8 @@ def test_inbox_digest_equals_receiving_every_message(variant: str, timeout: floa
         assert np.array_equal(fast_est[a].last_visit, slow_est[a].last_visit)
         assert np.array_equal(fast[a].intent.targets, slow[a].intent.targets)
         assert np.array_equal(fast[a].intent.times, slow[a].intent.times)
-        assert fast[a].intent.counts_at(nbrs[0], t) == slow[a].intent.counts_at(nbrs[0], t)
+        everywhere = tuple(range(n))
+        assert fast[a].intent.counts_at(everywhere, t) == slow[a].intent.counts_at(everywhere, t)
+        counted_team_wide += fast[a].intent.heading is not None
     assert used > 2500 and bus.delivered == slow_bus.delivered > 0
+    assert counted_team_wide > 2500 if timeout == float("inf") else counted_team_wide == 0

@@ -78,12 +78,40 @@ class TargetBook:
         self.timeout = timeout
         self.targets = np.full(team_size, -1, dtype=int)
         self.times = np.full(team_size, -np.inf)
+        #: How many other agents head for each vertex, when known along with ``targets`` (see
+        #: :meth:`adopt`); ``None`` otherwise. Code that writes ``targets`` itself must clear it.
+        self.heading: NDArray[np.int64] | None = None
 
     def announce(self, sender: int, target: int, t: float = 0.0) -> None:
         """Record that ``sender`` heads for ``target`` (said at time ``t``)."""
         if sender != self.me:
             self.targets[sender] = target
             self.times[sender] = t
+            self.heading = None
+
+    def adopt(
+        self, targets: NDArray[np.int64], times: NDArray[np.float64], heading: NDArray[np.int64]
+    ) -> None:
+        """Take every agent's last announcement from a team-wide record that includes this agent's own.
+
+        Args:
+            targets: Every agent's last announced target (-1 for none).
+            times: When each said so.
+            heading: How many agents' last announcement names each vertex (longer lists of vertices
+                count 0 beyond it); kept, less this agent's own, for :meth:`counts_at` while
+                announcements never expire.
+        """
+        own = int(targets[self.me])
+        self.targets[:] = targets
+        self.times[:] = times
+        self.targets[self.me], self.times[self.me] = -1, -np.inf
+        if self.timeout == float("inf"):
+            counts = heading.copy()
+            if own >= 0:
+                counts[own] -= 1
+            self.heading = counts
+        else:
+            self.heading = None
 
     def announce_all(
         self, senders: NDArray[np.int64], targets: NDArray[np.int64], times: NDArray[np.float64]
@@ -91,6 +119,7 @@ class TargetBook:
         """:meth:`announce` each ``(sender, target, time)`` in order: the last one per sender counts."""
         if len(senders) == 0:
             return
+        self.heading = None
         # the last row of each sender: a maximum of row numbers (ufunc.at applies every one)
         last_row = np.full(len(self.targets), -1, dtype=np.int64)
         np.maximum.at(last_row, senders, np.arange(len(senders)))
@@ -112,6 +141,10 @@ class TargetBook:
 
     def counts_at(self, vertices: tuple[int, ...], now: float = 0.0) -> list[int]:
         """:meth:`count_at` as a list (for a loop over the vertices, which reads ints faster)."""
+        heading = self.heading
+        if heading is not None:  # counted team-wide as the announcements came in (see adopt)
+            known = len(heading)
+            return [int(heading[v]) if v < known else 0 for v in vertices]
         targets = self.current(now)
         if len(targets) <= 64:  # a small team: counting a list beats a bincount of every vertex
             listed = targets.tolist()
@@ -141,17 +174,22 @@ class ArriveDigest:
         self.visits = np.full(16, -np.inf)  #: latest send time of an ARRIVE at each vertex (grows)
         self.next = np.full(n_agents, -1, dtype=int)  #: each sender's last announced next vertex
         self.sent_at = np.full(n_agents, -np.inf)  #: and when it said so
+        self.heading = np.zeros(16, dtype=np.int64)  #: how many senders' last next vertex each is
 
     def add(self, message: Message) -> None:
         """Fold one ``ARRIVE`` in."""
         p = message.payload
-        visits = self.visits
-        if p.vertex >= len(visits):
-            visits = self.visits = np.concatenate(
-                [visits, np.full(max(p.vertex + 1, 2 * len(visits)), -np.inf)]
-            )
-        if message.sent_at > visits[p.vertex]:
-            visits[p.vertex] = message.sent_at
+        top = max(p.vertex, p.next)
+        if top >= len(self.visits):
+            more = max(top + 1, 2 * len(self.visits)) - len(self.visits)
+            self.visits = np.concatenate([self.visits, np.full(more, -np.inf)])
+            self.heading = np.concatenate([self.heading, np.zeros(more, dtype=np.int64)])
+        if message.sent_at > self.visits[p.vertex]:
+            self.visits[p.vertex] = message.sent_at
+        before = self.next[message.sender]
+        if before >= 0:
+            self.heading[before] -= 1
+        self.heading[p.next] += 1
         self.next[message.sender] = p.next
         self.sent_at[message.sender] = message.sent_at
 

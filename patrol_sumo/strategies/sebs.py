@@ -95,17 +95,15 @@ class SebsStrategy(Strategy):
             # vertex and each teammate's last next vertex say what the messages would. The visits
             # before this inbox are merged already and the own ones are this agent's own visits, so
             # neither changes the maximum; this agent never counts its own intention.
-            me, book = self.context.agent, self.intent
             k = min(len(digest.visits), len(idleness.last_visit))
             np.maximum(idleness.last_visit[:k], digest.visits[:k], out=idleness.last_visit[:k])
-            book.targets[:] = digest.next
-            book.times[:] = digest.sent_at
-            book.targets[me], book.times[me] = -1, -np.inf
+            self.intent.adopt(digest.next, digest.sent_at, digest.heading)
             return
         arrive = inbox.of(Arrive)
         if len(arrive) <= 32:  # a few messages: a plain loop is faster than arrays
             magesim = self.params.variant == "magesim"
             last, targets, times = idleness.last_visit, self.intent.targets, self.intent.times
+            self.intent.heading = None  # the targets are written here, one by one
             for m in arrive.messages:  # never this agent's own: the bus does not deliver those
                 p = m.payload
                 seen = m.sent_at if magesim else m.delivered_at
