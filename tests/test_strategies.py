@@ -391,6 +391,66 @@ def test_pooled_inbox_equals_one_by_one() -> None:
     assert np.array_equal(one.targets.targets, merged.targets.targets)
 
 
+@pytest.mark.parametrize("timeout", [float("inf"), 12.0])
+def test_pooled_digest_equals_receiving_every_message(timeout: float) -> None:
+    """On a perfect bus the pooled strategies read the tables' and targets' digests; same end state."""
+    from patrol_sumo.comms import CommsBus
+    from patrol_sumo.strategies import AgentContext, Strategy
+
+    rng = np.random.default_rng(12)
+    team, n = 10, 7
+    w = weights_of(n, {(i, i + 1): 1.0 for i in range(n - 1)})
+    nbrs = tuple(tuple(int(j) for j in np.flatnonzero(row > 0)) for row in w)
+
+    def make() -> tuple[CommsBus, list[MinimalNetworkStrategy], list[IdlenessEstimate]]:
+        ctx = [
+            AgentContext(a, team, nbrs, np.zeros((n, 2)), np.random.default_rng(a), timeout)
+            for a in range(team)
+        ]
+        return (
+            CommsBus(team),
+            [MinimalNetworkStrategy(None, c) for c in ctx],
+            [IdlenessEstimate(n) for _ in ctx],
+        )
+
+    (bus, fast, fast_est), (slow_bus, slow, slow_est) = make(), make()
+    t, used = 0.0, 0
+    for _ in range(2000):
+        t += float(rng.choice([0.0, 0.1, 0.7, 1.3]))  # non-integer times: tables' implied visits round
+        a, v, target = (int(x) for x in rng.integers((team, n, n)))
+        for b, strategies, est in ((bus, fast, fast_est), (slow_bus, slow, slow_est)):
+            inbox = b.collect(a, t)
+            if strategies is fast:
+                used += inbox.digest(IdleTable) is not None
+                strategies[a].receive_inbox(inbox, est[a])
+            else:
+                Strategy.receive_inbox(strategies[a], inbox, est[a])  # receive() per message
+            est[a].visit(v, t)
+            b.broadcast(a, t, IdleTable.of(est[a], t))
+            b.broadcast(a, t, GoingTo(target))
+        assert np.array_equal(fast_est[a].last_visit, slow_est[a].last_visit)
+        assert np.array_equal(fast[a].targets.targets, slow[a].targets.targets)
+        everywhere = tuple(range(n))
+        assert fast[a].targets.counts_at(everywhere, t) == slow[a].targets.counts_at(everywhere, t)
+    assert used > 1900 and bus.delivered == slow_bus.delivered > 0
+
+
+def test_table_digest_leaves_out_the_readers_own_tables() -> None:
+    """A table's implied last visits can round above the sender's own (t - (t - lv) > lv), so a
+    reader's own tables must never enter what the others' tables say."""
+    from patrol_sumo.strategies.messages import TableDigest
+
+    t, lv = 2.1, 0.1
+    assert t - (t - lv) > lv  # the rounding the exclusion guards against
+    digest = TableDigest(3)
+    for sender, table in ((0, [9.0, 1.0]), (1, [2.0, 3.0]), (2, [4.0, 0.5]), (1, [1.0, 5.0])):
+        digest.add(Message(sender, 10.0, IdleTable(10.0 - np.array(table))))
+    assert digest.others(0).tolist() == [4.0, 5.0]  # type: ignore[union-attr]
+    assert digest.others(1).tolist() == [9.0, 1.0]  # type: ignore[union-attr]
+    assert digest.others(2).tolist() == [9.0, 5.0]  # type: ignore[union-attr]
+    assert TableDigest(1).others(0) is None
+
+
 def test_coordination_stays_among_neighbours_when_every_one_is_crowded() -> None:
     from patrol_sumo.strategies.pooled import coordinate
 

@@ -173,6 +173,10 @@ class Inbox:
             return self._count
         return len(self._rows)  # type: ignore[arg-type]
 
+    def holds_only(self, *kinds: type) -> bool:
+        """Whether every message this inbox can hold is of ``kinds`` (the bus has carried no other)."""
+        return all(kind in kinds for kind in self._log.kinds)
+
     def digest(self, kind: type) -> Any | None:
         """The log's summary of every ``kind`` message so far, when it stands for this inbox.
 

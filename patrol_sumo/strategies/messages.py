@@ -12,6 +12,100 @@ from patrol_sumo.comms import Message
 from patrol_sumo.strategies.base import IdlenessEstimate
 
 
+class IntentionDigest:
+    """Every sender's last announced target and its time, with a tally of the targets per vertex.
+
+    The team-wide record that :meth:`TargetBook.adopt` takes.
+
+    Args:
+        n_agents: Team size.
+    """
+
+    def __init__(self, n_agents: int) -> None:
+        self.next = np.full(n_agents, -1, dtype=int)  #: each sender's last announced target
+        self.sent_at = np.full(n_agents, -np.inf)  #: and when it said so
+        self.heading = np.zeros(16, dtype=np.int64)  #: how many senders' last target each vertex is
+
+    def announce(self, sender: int, target: int, t: float) -> None:
+        """Record ``sender``'s announcement of ``target`` at ``t``."""
+        if target >= len(self.heading):
+            more = max(target + 1, 2 * len(self.heading)) - len(self.heading)
+            self.heading = np.concatenate([self.heading, np.zeros(more, dtype=np.int64)])
+        before = self.next[sender]
+        if before >= 0:
+            self.heading[before] -= 1
+        self.heading[target] += 1
+        self.next[sender] = target
+        self.sent_at[sender] = t
+
+
+class ArriveDigest(IntentionDigest):
+    """Every ``ARRIVE`` sent so far: the latest send time at each vertex, and the senders' intentions.
+
+    The bus keeps one per run from the first ``ARRIVE`` on (see ``Inbox.digest``).
+
+    Args:
+        n_agents: Team size.
+    """
+
+    def __init__(self, n_agents: int) -> None:
+        super().__init__(n_agents)
+        self.visits = np.full(16, -np.inf)  #: latest send time of an ARRIVE at each vertex (grows)
+
+    def add(self, message: Message) -> None:
+        """Fold one ``ARRIVE`` in."""
+        p = message.payload
+        if p.vertex >= len(self.visits):
+            more = max(p.vertex + 1, 2 * len(self.visits)) - len(self.visits)
+            self.visits = np.concatenate([self.visits, np.full(more, -np.inf)])
+        if message.sent_at > self.visits[p.vertex]:
+            self.visits[p.vertex] = message.sent_at
+        self.announce(message.sender, p.next, message.sent_at)
+
+
+class GoingToDigest(IntentionDigest):
+    """Every ``GOING_TO`` sent so far: the senders' intentions (see ``Inbox.digest``)."""
+
+    def add(self, message: Message) -> None:
+        """Fold one ``GOING_TO`` in."""
+        self.announce(message.sender, message.payload.target, message.sent_at)
+
+
+class TableDigest:
+    """Every ``IDLE_TABLE`` sent so far: per sender, the running maximum of its tables' last visits.
+
+    A table implies the last visits ``sent_at - Î``; what the others' tables say is then one maximum
+    over the other senders' rows.
+
+    Args:
+        n_agents: Team size.
+    """
+
+    def __init__(self, n_agents: int) -> None:
+        self.n_agents = n_agents
+        self.highest: NDArray[np.float64] | None = None  #: (senders, vertices), sized by the first table
+
+    def add(self, message: Message) -> None:
+        """Fold one ``IDLE_TABLE`` in."""
+        last = message.payload.last_visits(message.sent_at)
+        if self.highest is None:
+            self.highest = np.full((self.n_agents, len(last)), -np.inf)
+        row = self.highest[message.sender]
+        np.maximum(row, last, out=row)
+
+    def others(self, me: int) -> NDArray[np.float64] | None:
+        """The largest last visit of each vertex in any table but ``me``'s (``None``: no others)."""
+        h = self.highest
+        if h is None or self.n_agents < 2:
+            return None
+        if me == 0:
+            return np.asarray(h[1:].max(axis=0))
+        if me == self.n_agents - 1:
+            return np.asarray(h[:-1].max(axis=0))
+        out: NDArray[np.float64] = np.maximum(h[:me].max(axis=0), h[me + 1 :].max(axis=0))
+        return out
+
+
 @dataclass(frozen=True, eq=False)
 class IdleTable:
     """``IDLE_TABLE(Î)``: the sender's whole idleness table at the send time (a read-only copy).
@@ -22,6 +116,7 @@ class IdleTable:
 
     idleness: NDArray[np.float64]
     _implied: dict[float, NDArray[np.float64]] = field(default_factory=dict, repr=False, compare=False)
+    digest: ClassVar[type[TableDigest]] = TableDigest
 
     @classmethod
     def of(cls, estimate: IdlenessEstimate, t: float) -> IdleTable:
@@ -52,6 +147,8 @@ class GoingTo:
     """
 
     target: int
+
+    digest: ClassVar[type[GoingToDigest]] = GoingToDigest
 
 
 def pool_idleness(estimate: IdlenessEstimate, message: Message) -> None:
@@ -89,24 +186,18 @@ class TargetBook:
             self.times[sender] = t
             self.heading = None
 
-    def adopt(
-        self, targets: NDArray[np.int64], times: NDArray[np.float64], heading: NDArray[np.int64]
-    ) -> None:
+    def adopt(self, record: IntentionDigest) -> None:
         """Take every agent's last announcement from a team-wide record that includes this agent's own.
 
-        Args:
-            targets: Every agent's last announced target (-1 for none).
-            times: When each said so.
-            heading: How many agents' last announcement names each vertex (longer lists of vertices
-                count 0 beyond it); kept, less this agent's own, for :meth:`counts_at` while
-                announcements never expire.
+        The record's tally of each vertex, less this agent's own announcement, is kept for
+        :meth:`counts_at` while announcements never expire.
         """
-        own = int(targets[self.me])
-        self.targets[:] = targets
-        self.times[:] = times
+        own = int(record.next[self.me])
+        self.targets[:] = record.next
+        self.times[:] = record.sent_at
         self.targets[self.me], self.times[self.me] = -1, -np.inf
         if self.timeout == float("inf"):
-            counts = heading.copy()
+            counts = record.heading.copy()
             if own >= 0:
                 counts[own] -= 1
             self.heading = counts
@@ -159,39 +250,6 @@ class TargetBook:
         targets = self.current(now)
         known = targets[targets >= 0]
         return np.bincount(known, minlength=n)
-
-
-class ArriveDigest:
-    """Every ``ARRIVE`` sent so far: the latest send time at each vertex, each sender's last next vertex.
-
-    The bus keeps one per run from the first ``ARRIVE`` on (see ``Inbox.digest``).
-
-    Args:
-        n_agents: Team size.
-    """
-
-    def __init__(self, n_agents: int) -> None:
-        self.visits = np.full(16, -np.inf)  #: latest send time of an ARRIVE at each vertex (grows)
-        self.next = np.full(n_agents, -1, dtype=int)  #: each sender's last announced next vertex
-        self.sent_at = np.full(n_agents, -np.inf)  #: and when it said so
-        self.heading = np.zeros(16, dtype=np.int64)  #: how many senders' last next vertex each is
-
-    def add(self, message: Message) -> None:
-        """Fold one ``ARRIVE`` in."""
-        p = message.payload
-        top = max(p.vertex, p.next)
-        if top >= len(self.visits):
-            more = max(top + 1, 2 * len(self.visits)) - len(self.visits)
-            self.visits = np.concatenate([self.visits, np.full(more, -np.inf)])
-            self.heading = np.concatenate([self.heading, np.zeros(more, dtype=np.int64)])
-        if message.sent_at > self.visits[p.vertex]:
-            self.visits[p.vertex] = message.sent_at
-        before = self.next[message.sender]
-        if before >= 0:
-            self.heading[before] -= 1
-        self.heading[p.next] += 1
-        self.next[message.sender] = p.next
-        self.sent_at[message.sender] = message.sent_at
 
 
 @dataclass(frozen=True)

@@ -101,9 +101,20 @@ class PooledTableStrategy(Strategy):
         if self.receive_is_overridden_below(PooledTableStrategy):
             super().receive_inbox(inbox, idleness)
             return
+        tables_sent, intentions = inbox.digest(IdleTable), inbox.digest(GoingTo)
+        if tables_sent is not None and intentions is not None and inbox.holds_only(IdleTable, GoingTo):
+            # everybody has heard every table and target at its send time: the other agents' tables
+            # merged by maximum say what this inbox's would (the earlier ones are merged already, and
+            # the last visits only grow), and their last targets are the ones in force
+            others = tables_sent.others(self.context.agent)
+            if others is not None:
+                np.maximum(idleness.last_visit, others, out=idleness.last_visit)
+            self.targets.adopt(intentions)
+            return
         # as receive() per message: pooling by maximum of last visits is one maximum over all tables
         tables = []
         targets, times = self.targets.targets, self.targets.times
+        self.targets.heading = None  # the targets are written here, one by one
         for m in inbox.messages:  # never this agent's own: the bus does not deliver those
             p = m.payload
             kind = type(p)

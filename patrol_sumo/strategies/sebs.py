@@ -97,7 +97,7 @@ class SebsStrategy(Strategy):
             # neither changes the maximum; this agent never counts its own intention.
             k = min(len(digest.visits), len(idleness.last_visit))
             np.maximum(idleness.last_visit[:k], digest.visits[:k], out=idleness.last_visit[:k])
-            self.intent.adopt(digest.next, digest.sent_at, digest.heading)
+            self.intent.adopt(digest)
             return
         arrive = inbox.of(Arrive)
         if len(arrive) <= 32:  # a few messages: a plain loop is faster than arrays
