@@ -54,7 +54,9 @@ class _Log:
 
     def __init__(self, n_agents: int = 0) -> None:
         self.n_agents = n_agents
-        self.perfect = False  # every message reaches every other agent at its send time (set by the bus)
+        # every message reaches every other agent at its send time (set by the bus before any message;
+        # digests are kept only then, as only then are they offered)
+        self.perfect = False
         self.digests: dict[type, Digest] = {}  # per payload type that names one: every message's summary
         self.messages: list[Message] = []
         self.delivered_at: list[float] = []  # kept on every append: reads bisect it
@@ -71,7 +73,7 @@ class _Log:
             self.kinds[payload_type] = len(self.kinds)
             for name in getattr(payload_type, "columns", ()):  # a payload field: NaN in other kinds' rows
                 self._lists[f"{self.kinds[payload_type]}.{name}"] = [math.nan] * self._filled
-            digest = getattr(payload_type, "digest", None)
+            digest = getattr(payload_type, "digest", None) if self.perfect else None
             if digest is not None:  # from the kind's first message on, so it sees every one
                 self.digests[payload_type] = digest(self.n_agents)
         digest_of = self.digests.get(payload_type)
