@@ -34,3 +34,39 @@ def view(w: np.ndarray, at: int, idle: dict[int, float], t: float = 100.0) -> De
     for v, value in idle.items():
         est.set(v, value, t)
     return DecisionView(t, at, at, neighbours_of(w)[at], est, w)
+
+
+class Team:
+    """A team of strategies on one bus, each with its idleness estimate (for comparing receipt paths)."""
+
+    def __init__(
+        self, make: Any, team: int, n: int, nbrs: tuple[tuple[int, ...], ...], timeout: float
+    ) -> None:
+        from patrol_sumo.comms import CommsBus
+
+        contexts = [
+            AgentContext(a, team, nbrs, np.zeros((n, 2)), np.random.default_rng(a), timeout)
+            for a in range(team)
+        ]
+        self.bus = CommsBus(team)
+        self.strategies = [make(c) for c in contexts]
+        self.estimates = [IdlenessEstimate(n) for _ in contexts]
+
+
+def arrive_in_both(fast: Team, slow: Team, a: int, t: float, v: int, payloads: Any, kind: type) -> bool:
+    """Agent ``a`` arrives at ``v`` at ``t`` in both teams, as an agent does: it reads its inbox,
+    ``fast`` with the strategy's ``receive_inbox`` and ``slow`` with ``receive`` per message, then
+    visits ``v`` and broadcasts ``payloads(estimate, t)``. Returns whether ``fast`` was offered a
+    digest of ``kind``."""
+    offered = False
+    for team in (fast, slow):
+        inbox, strategy, est = team.bus.collect(a, t), team.strategies[a], team.estimates[a]
+        if team is fast:
+            offered = inbox.digest(kind) is not None
+            strategy.receive_inbox(inbox, est)
+        else:
+            Strategy.receive_inbox(strategy, inbox, est)  # receive() per message
+        est.visit(v, t)
+        for payload in payloads(est, t):
+            team.bus.broadcast(a, t, payload)
+    return offered

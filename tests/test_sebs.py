@@ -75,42 +75,26 @@ def test_inbox_digest_equals_receiving_every_message(variant: str, timeout: floa
     Agents visit, announce, and read at random times (small and large inboxes), so the digest
     holds messages before each inbox and each reader's own, which must change nothing.
     """
-    from patrol_sumo.comms import CommsBus
-    from patrol_sumo.strategies import Strategy
+    from strategy_views import Team, arrive_in_both
 
     rng = np.random.default_rng(11)
     team, n = 12, 9
     nbrs = tuple(tuple(j for j in range(n) if j != i) for i in range(n))
     params = SebsParams(variant=variant)  # type: ignore[arg-type]
-
-    def make() -> tuple[CommsBus, list[SebsStrategy], list[IdlenessEstimate]]:
-        agents = [
-            SebsStrategy(
-                params, AgentContext(a, team, nbrs, np.zeros((n, 2)), np.random.default_rng(a), timeout)
-            )
-            for a in range(team)
-        ]
-        return CommsBus(team), agents, [IdlenessEstimate(n) for _ in range(team)]
-
-    (bus, fast, fast_est), (slow_bus, slow, slow_est) = make(), make()
+    fast, slow = (Team(lambda c: SebsStrategy(params, c), team, n, nbrs, timeout) for _ in range(2))
     t, used, counted_team_wide = 0.0, 0, 0
     for _ in range(3000):
         t += float(rng.choice([0.0, 0.3, 1.0]))
         a, v, after = (int(x) for x in rng.integers((team, n, n)))
-        for b, strategies, est in ((bus, fast, fast_est), (slow_bus, slow, slow_est)):
-            inbox = b.collect(a, t)
-            if strategies is fast:
-                used += inbox.digest(Arrive) is not None
-                strategies[a].receive_inbox(inbox, est[a])
-            else:
-                Strategy.receive_inbox(strategies[a], inbox, est[a])  # receive() per message
-            est[a].visit(v, t)  # an arrival, then its ARRIVE, as an agent does
-            b.broadcast(a, t, Arrive(v, after))
-        assert np.array_equal(fast_est[a].last_visit, slow_est[a].last_visit)
-        assert np.array_equal(fast[a].intent.targets, slow[a].intent.targets)
-        assert np.array_equal(fast[a].intent.times, slow[a].intent.times)
+        used += arrive_in_both(
+            fast, slow, a, t, v, lambda est, t, v=v, after=after: [Arrive(v, after)], Arrive
+        )
+        one, other = fast.strategies[a], slow.strategies[a]
+        assert np.array_equal(fast.estimates[a].last_visit, slow.estimates[a].last_visit)
+        assert np.array_equal(one.intent.targets, other.intent.targets)
+        assert np.array_equal(one.intent.times, other.intent.times)
         everywhere = tuple(range(n))
-        assert fast[a].intent.counts_at(everywhere, t) == slow[a].intent.counts_at(everywhere, t)
-        counted_team_wide += fast[a].intent.heading is not None
-    assert used > 2500 and bus.delivered == slow_bus.delivered > 0
+        assert one.intent.counts_at(everywhere, t) == other.intent.counts_at(everywhere, t)
+        counted_team_wide += one.intent.heading is not None
+    assert used > 2500 and fast.bus.delivered == slow.bus.delivered > 0
     assert counted_team_wide > 2500 if timeout == float("inf") else counted_team_wide == 0

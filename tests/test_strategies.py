@@ -394,45 +394,28 @@ def test_pooled_inbox_equals_one_by_one() -> None:
 @pytest.mark.parametrize("timeout", [float("inf"), 12.0])
 def test_pooled_digest_equals_receiving_every_message(timeout: float) -> None:
     """On a perfect bus the pooled strategies read the tables' and targets' digests; same end state."""
-    from patrol_sumo.comms import CommsBus
-    from patrol_sumo.strategies import AgentContext, Strategy
+    from strategy_views import Team, arrive_in_both
 
     rng = np.random.default_rng(12)
     team, n = 10, 7
     w = weights_of(n, {(i, i + 1): 1.0 for i in range(n - 1)})
     nbrs = tuple(tuple(int(j) for j in np.flatnonzero(row > 0)) for row in w)
-
-    def make() -> tuple[CommsBus, list[MinimalNetworkStrategy], list[IdlenessEstimate]]:
-        ctx = [
-            AgentContext(a, team, nbrs, np.zeros((n, 2)), np.random.default_rng(a), timeout)
-            for a in range(team)
-        ]
-        return (
-            CommsBus(team),
-            [MinimalNetworkStrategy(None, c) for c in ctx],
-            [IdlenessEstimate(n) for _ in ctx],
-        )
-
-    (bus, fast, fast_est), (slow_bus, slow, slow_est) = make(), make()
+    fast, slow = (Team(lambda c: MinimalNetworkStrategy(None, c), team, n, nbrs, timeout) for _ in range(2))
     t, used = 0.0, 0
     for _ in range(2000):
         t += float(rng.choice([0.0, 0.1, 0.7, 1.3]))  # non-integer times: tables' implied visits round
         a, v, target = (int(x) for x in rng.integers((team, n, n)))
-        for b, strategies, est in ((bus, fast, fast_est), (slow_bus, slow, slow_est)):
-            inbox = b.collect(a, t)
-            if strategies is fast:
-                used += inbox.digest(IdleTable) is not None
-                strategies[a].receive_inbox(inbox, est[a])
-            else:
-                Strategy.receive_inbox(strategies[a], inbox, est[a])  # receive() per message
-            est[a].visit(v, t)
-            b.broadcast(a, t, IdleTable.of(est[a], t))
-            b.broadcast(a, t, GoingTo(target))
-        assert np.array_equal(fast_est[a].last_visit, slow_est[a].last_visit)
-        assert np.array_equal(fast[a].targets.targets, slow[a].targets.targets)
+
+        def payloads(est: IdlenessEstimate, t: float, target: int = target) -> list[object]:
+            return [IdleTable.of(est, t), GoingTo(target)]
+
+        used += arrive_in_both(fast, slow, a, t, v, payloads, IdleTable)
+        one, other = fast.strategies[a], slow.strategies[a]
+        assert np.array_equal(fast.estimates[a].last_visit, slow.estimates[a].last_visit)
+        assert np.array_equal(one.targets.targets, other.targets.targets)
         everywhere = tuple(range(n))
-        assert fast[a].targets.counts_at(everywhere, t) == slow[a].targets.counts_at(everywhere, t)
-    assert used > 1900 and bus.delivered == slow_bus.delivered > 0
+        assert one.targets.counts_at(everywhere, t) == other.targets.counts_at(everywhere, t)
+    assert used > 1900 and fast.bus.delivered == slow.bus.delivered > 0
 
 
 def test_table_digest_leaves_out_the_readers_own_tables() -> None:

@@ -3,13 +3,21 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import ClassVar
+from typing import Any, ClassVar
 
 import numpy as np
 from numpy.typing import NDArray
 
 from patrol_sumo.comms import Message
 from patrol_sumo.strategies.base import IdlenessEstimate
+
+
+def _covering(values: NDArray[Any], index: int, fill: float) -> NDArray[Any]:
+    """``values``, or a copy at least twice as long padded with ``fill``, so that ``index`` is in it."""
+    if index < len(values):
+        return values
+    more = max(index + 1, 2 * len(values)) - len(values)
+    return np.concatenate([values, np.full(more, fill, dtype=values.dtype)])
 
 
 class IntentionDigest:
@@ -28,9 +36,7 @@ class IntentionDigest:
 
     def announce(self, sender: int, target: int, t: float) -> None:
         """Record ``sender``'s announcement of ``target`` at ``t``."""
-        if target >= len(self.heading):
-            more = max(target + 1, 2 * len(self.heading)) - len(self.heading)
-            self.heading = np.concatenate([self.heading, np.zeros(more, dtype=np.int64)])
+        self.heading = _covering(self.heading, target, 0)
         before = self.next[sender]
         if before >= 0:
             self.heading[before] -= 1
@@ -55,9 +61,7 @@ class ArriveDigest(IntentionDigest):
     def add(self, message: Message) -> None:
         """Fold one ``ARRIVE`` in."""
         p = message.payload
-        if p.vertex >= len(self.visits):
-            more = max(p.vertex + 1, 2 * len(self.visits)) - len(self.visits)
-            self.visits = np.concatenate([self.visits, np.full(more, -np.inf)])
+        self.visits = _covering(self.visits, p.vertex, -np.inf)
         if message.sent_at > self.visits[p.vertex]:
             self.visits[p.vertex] = message.sent_at
         self.announce(message.sender, p.next, message.sent_at)
@@ -121,9 +125,13 @@ class IdleTable:
     @classmethod
     def of(cls, estimate: IdlenessEstimate, t: float) -> IdleTable:
         """A snapshot of ``estimate`` at time ``t``."""
-        values = estimate.at(t)
-        values.setflags(write=False)
-        return cls(values)
+        return cls.snapshot(estimate.at(t))
+
+    @classmethod
+    def snapshot(cls, idleness: NDArray[np.float64]) -> IdleTable:
+        """The table of ``idleness``, a fresh array that becomes read-only (the sender keeps no alias)."""
+        idleness.setflags(write=False)
+        return cls(idleness)
 
     def last_visits(self, sent_at: float) -> NDArray[np.float64]:
         """``sent_at - Î``: the last visits the table says, for a message sent at ``sent_at`` (read-only).

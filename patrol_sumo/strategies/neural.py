@@ -137,7 +137,7 @@ class SunsStrategy(PooledTableStrategy):
         self.network = SunsNetwork().eval()
         self._edges_of: tuple[NDArray[np.float64], Any] | None = None
         self._local_of: tuple[NDArray[np.float64] | None, dict[int, _SunsLocal]] = (None, {})
-        self._scale_of = 1.0
+        self._scale_of: tuple[NDArray[np.float64] | None, float] = (None, 1.0)
         net = self.network
 
         def weight(layer: Any) -> NDArray[np.float64]:
@@ -146,17 +146,19 @@ class SunsStrategy(PooledTableStrategy):
         self._self_hidden, self._self_out = weight(net.self_hidden), weight(net.self_out)[0]
         self._edge_hidden, self._edge_out = weight(net.edge_hidden), weight(net.edge_out)[0]
         self._combine = tuple(float(c) for c in weight(net.combine)[0])
-        # |output| per unit of input magnitude (leaky units never grow a value: slope 0.3 < 1)
         # a row's weights on ι and δ (and A), and its output weights; the self branch's 4 units padded to 6
         self._self_rows = tuple(np.pad(u, (0, 2)) for u in (*self._self_hidden.T, self._self_out))
         self._edge_rows = (*self._edge_hidden.T, self._edge_out)
+        # |output| per unit of input magnitude (leaky units never grow a value: slope 0.3 < 1)
         self._self_gain = float(np.abs(self._self_out) @ np.abs(self._self_hidden).sum(axis=1))
         self._edge_gain = float(np.abs(self._edge_out) @ np.abs(self._edge_hidden).sum(axis=1))
 
-    @staticmethod
-    def _scale(weights: NDArray[np.float64]) -> float:
-        nonzero = weights[weights > 0]
-        return float(nonzero.mean()) if nonzero.size else 1.0
+    def _scale(self, weights: NDArray[np.float64]) -> float:
+        """The mean non-zero entry of ``weights`` (kept while the matrix is the same)."""
+        if self._scale_of[0] is not weights:
+            nonzero = weights[weights > 0]
+            self._scale_of = (weights, float(nonzero.mean()) if nonzero.size else 1.0)
+        return self._scale_of[1]
 
     def edges(self, weights: NDArray[np.float64]) -> Any:
         """SUNS's message edges of ``A = Ŵ / mean non-zero Ŵ``, rebuilt only when the belief changes."""
@@ -170,7 +172,6 @@ class SunsStrategy(PooledTableStrategy):
         w = view.weights
         if w is not self._local_of[0]:
             self._local_of = (w, {})
-            self._scale_of = self._scale(w)
         local = self._local_of[1].get(view.vertex)
         if local is not None:
             return local
@@ -178,8 +179,9 @@ class SunsStrategy(PooledTableStrategy):
         k = len(nbrs)
         # n_v = Σ_q B_vq e_qv with f_qv = (ι_q, δ_q, A_qv): the pairs in the network's order
         # (torch.nonzero of A, row-major: by receiver, then sender), A as the network divides it
-        group, senders = np.nonzero(w[nbrs] / self._scale_of)
-        a_in = w[senders, nbrs[group]] / self._scale_of
+        scale = self._scale(w)
+        group, senders = np.nonzero(w[nbrs] / scale)
+        a_in = w[senders, nbrs[group]] / scale
         m = len(senders)
         rows = np.concatenate([nbrs, senders])
         slope, offset, out = np.empty((k + m, 6)), np.empty((k + m, 6)), np.empty((k + m, 6))
@@ -188,8 +190,9 @@ class SunsStrategy(PooledTableStrategy):
         np.multiply(delta[nbrs][:, None], s_delta, out=offset[:k])
         offset[k:] = delta[senders][:, None] * e_delta + a_in[:, None] * e_a
         out[:k], out[k:] = s_out, e_out
-        stops = k + np.cumsum(np.bincount(group, minlength=k))
-        messages = list(zip((stops - np.bincount(group, minlength=k)).tolist(), stops.tolist(), strict=True))
+        per_neighbour = np.bincount(group, minlength=k)
+        stops = k + np.cumsum(per_neighbour)
+        messages = list(zip((stops - per_neighbour).tolist(), stops.tolist(), strict=True))
         fixed = np.stack([delta[rows], np.concatenate([np.zeros(k), a_in])], axis=1)
         c_self, c_in = (abs(c) for c in self._combine)
         per_message = np.bincount(group, weights=np.maximum(1.0, a_in), minlength=k)

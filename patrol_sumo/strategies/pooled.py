@@ -172,8 +172,7 @@ class PooledTableStrategy(Strategy):
         if target is None:
             y = self.priorities(view)
             target = choose_neighbour(y, view.neighbours, np.array(counts, dtype=np.int64))
-        idleness.setflags(write=False)  # the table sent is this snapshot (IdleTable.of)
-        return Decision(target, [IdleTable(idleness), GoingTo(target)])
+        return Decision(target, [IdleTable.snapshot(idleness), GoingTo(target)])
 
 
 def certain_argmax(
