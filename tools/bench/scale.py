@@ -2,9 +2,11 @@
 
 Builds a 20 x 20 netgenerate grid city (150 m blocks, 13.89 m/s), puts POIs on random roads (seeded),
 patrols them with Delaunay neighbours, and for each strategy and team size prints the run's wall time,
-the share of it spent outside SUMO's own work (``start``, which loads the network, ``simulationStep``
-and ``close``, timed in this process) and the Python memory the run allocates per agent (tracemalloc
-peak over a short run, divided by the team size).
+the share of it spent outside SUMO (two readings: outside ``start``, which loads the network,
+``simulationStep`` and ``close``; and outside any call into libsumo, which also counts the world's
+commands such as ``setRouteID``, ``setStop`` and ``setMaxSpeed`` as SUMO's work), both timed in this
+process, and the Python memory the run allocates per agent (tracemalloc peak over a short run,
+divided by the team size).
 
     .venv/bin/python tools/bench/scale.py [--pois 200] [--agents 100 1000] [--duration 1800]
                                           [--strategies cr sebs] [--memory-duration 60]
@@ -56,8 +58,11 @@ def build_city(folder: Path, pois: int, seed: int = 1) -> Path:
     return folder
 
 
-def timed_run(folder: Path, strategy: str, n: int, duration: float) -> tuple[float, float, int]:
-    """Wall time, time inside SUMO's own work (start with the network load, steps, close), trips."""
+_DOMAINS = ("vehicle", "simulation", "edge", "lane", "route", "vehicletype", "poi", "gui", "junction")
+
+
+def timed_run(folder: Path, strategy: str, n: int, duration: float) -> tuple[float, float, float, int]:
+    """Wall time, time in SUMO's own work (start, steps, close), time in any libsumo call, trips."""
     import libsumo
 
     from patrol_sumo.run import run_scenario
@@ -66,31 +71,40 @@ def timed_run(folder: Path, strategy: str, n: int, duration: float) -> tuple[flo
     sc = load_scenario(
         folder, None, {"strategy.name": strategy, "team.size": n, "scenario.duration": duration}
     )
-    inside = [0.0]
-    own = {"simulationStep": libsumo.simulationStep, "start": libsumo.start, "close": libsumo.close}
+    own = {"simulationStep", "start", "close"}
+    spent = {"own": 0.0, "any": 0.0}
+    patched: list[tuple[Any, str, Any]] = []
 
-    def counted(name: str) -> Any:
-        call = own[name]
-
+    def counted(call: Any, is_own: bool) -> Any:
         def timed(*args: Any, **kwargs: Any) -> Any:
             t0 = time.perf_counter()
             try:
                 return call(*args, **kwargs)
             finally:
-                inside[0] += time.perf_counter() - t0
+                dt = time.perf_counter() - t0
+                spent["any"] += dt
+                if is_own:
+                    spent["own"] += dt
 
         return timed
 
     for name in own:
-        setattr(libsumo, name, counted(name))
+        patched.append((libsumo, name, getattr(libsumo, name)))
+    for domain in _DOMAINS:
+        holder = getattr(libsumo, domain)
+        for name, call in vars(holder).items():
+            if not name.startswith("_") and callable(call):
+                patched.append((holder, name, getattr(holder, name)))
+    for holder, name, call in patched:
+        setattr(holder, name, counted(call, holder is libsumo and name in own))
     try:
         t0 = time.perf_counter()
         result = run_scenario(sc)
         wall = time.perf_counter() - t0
     finally:
-        for name, call in own.items():
-            setattr(libsumo, name, call)
-    return wall, inside[0], int(result.summary["trips"])
+        for holder, name, call in patched:
+            setattr(holder, name, call)
+    return wall, spent["own"], spent["any"], int(result.summary["trips"])
 
 
 def memory_per_agent(folder: Path, strategy: str, n: int, duration: float) -> float:
@@ -123,21 +137,23 @@ def main() -> int:
         folder = build_city(Path(tmp), args.pois)
         print(
             f"city: 20x20 grid, {args.pois} POIs, {args.duration:g} s; "
-            "outside = 1 - SUMO (start + steps + close) / wall"
+            "outside = 1 - SUMO (start + steps + close) / wall; "
+            "outside any = 1 - (every libsumo call) / wall"
         )
-        head = ("strategy", "n", "wall s", "SUMO s", "outside", "trips", "MB/agent")
+        head = ("strategy", "n", "wall s", "SUMO s", "outside", "outside any", "trips", "MB/agent")
         print(f"{head[0]:<10} " + " ".join(f"{h:>8}" for h in head[1:]))
         for strategy in args.strategies:
             for n in args.agents:
-                wall, inside, trips = timed_run(folder, strategy, n, args.duration)
+                wall, inside, anywhere, trips = timed_run(folder, strategy, n, args.duration)
                 mem = (
                     memory_per_agent(folder, strategy, n, args.memory_duration)
                     if args.memory_duration
                     else math.nan
                 )
-                share = (wall - inside) / wall
+                share, share_any = (wall - inside) / wall, (wall - anywhere) / wall
                 print(
-                    f"{strategy:<10} {n:>6} {wall:>8.2f} {inside:>8.2f} {share:>8.1%} {trips:>8} {mem:>9.3f}"
+                    f"{strategy:<10} {n:>6} {wall:>8.2f} {inside:>8.2f} {share:>8.1%} "
+                    f"{share_any:>11.1%} {trips:>8} {mem:>9.3f}"
                 )
     return 0
 
