@@ -326,3 +326,31 @@ def test_a_digest_is_offered_only_when_everybody_hears_everything_at_once() -> N
         CommsBus(3, blackouts=[(100.0, 200.0, 1)]),
     ):
         assert digest_of(bus) is None
+
+
+@pytest.mark.parametrize("range_m", [None, 10.0])  # rows found when read; rows found at once (hidden)
+def test_an_inbox_held_across_another_receivers_trim_keeps_its_messages(range_m: float | None) -> None:
+    where = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [1000.0, 0.0]])  # agent 3 is out of range
+    bus = CommsBus(4, range_m=range_m, positions=lambda: where)
+    t, first = 0.0, []
+    for k in range(5000):
+        t += 0.001
+        sender = 1 + k % 3
+        bus.broadcast(sender, t, _Numbered(k))
+        if range_m is None or sender != 3:
+            first.append((sender, t, k))
+    held = bus.collect(0, t)  # large: positions in the log
+    logged = bus._log.base + len(bus._log.messages)  # a broadcast nobody can hear is not logged
+    for r in (1, 2, 3):
+        bus.collect(r, t)
+    for k in range(6000):
+        t += 0.001
+        bus.broadcast(1 + k % 3, t, _Numbered(-k))
+    for r in (1, 2, 3):
+        bus.collect(r, t)  # the log drops what everybody has read, the held inbox's messages too
+    assert bus._log.base >= logged
+    assert [m.payload.value for m in held.messages] == [k for *_, k in first] and len(held) == len(first)
+    assert held.column("sender").tolist() == [s for s, *_ in first]
+    assert held.column("sent_at").tolist() == [s for _, s, _ in first]
+    assert held.of(_Numbered).column("value", _Numbered).tolist() == [float(k) for *_, k in first]
+    assert [m.payload.value for m in bus.collect(0, t).messages][:2] == [0, -1]  # then the new ones

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import bisect
 import math
+import weakref
 from collections import deque
 from collections.abc import Callable, Sequence
 from typing import Any, Protocol
@@ -66,6 +67,8 @@ class _Log:
         self._filled = 0  # how many messages the lists hold
         self.hidden: dict[int, NDArray[np.bool_]] = {}  # log index -> receivers that must not read it
         self._arrays: dict[str, tuple[NDArray[Any], int]] = {}  # column -> (buffer, values filled in)
+        # inboxes that name their messages by position in the log: a trim shifts the positions
+        self.readers: weakref.WeakSet[Inbox] = weakref.WeakSet()
 
     def append(self, msg: Message) -> int:
         payload_type = type(msg.payload)
@@ -125,6 +128,9 @@ class _Log:
         k = upto - self.base
         if k <= 0:
             return
+        for inbox in list(self.readers):  # still held somewhere: it keeps its messages themselves
+            inbox.detach()
+        self.readers.clear()
         del self.messages[:k]
         del self.delivered_at[:k]
         gone = min(k, self._filled)  # the lists may not hold every dropped message yet
@@ -159,6 +165,14 @@ class Inbox:
         self._messages = messages
         self._rows_or_source = rows
         self._count = count
+        if rows is not None:
+            log.readers.add(self)
+
+    def detach(self) -> None:
+        """Hold the messages themselves instead of their positions in the log (before a trim)."""
+        if self._messages is None:
+            self._messages = self.messages
+            self._rows_or_source = None
 
     @property
     def _rows(self) -> NDArray[np.int64] | None:
