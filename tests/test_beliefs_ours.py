@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from patrol_sumo.beliefs.decay import DecayParams, DecayToPriorBelief
-from patrol_sumo.beliefs.kalman import KalmanBelief, KalmanParams
+from patrol_sumo.beliefs.kalman import AdaptiveKalmanBelief, AdaptiveKalmanParams, KalmanBelief, KalmanParams
 from patrol_sumo.dynamics import SpeedProfile
 from patrol_sumo.errors import InputError
 from patrol_sumo.run import catalog, run_scenario
@@ -131,3 +131,63 @@ def test_kalman_jumps_to_an_observation_far_outside_what_it_expects() -> None:
     assert smooth.weights(10.0)[0, 1] < 0.75 * 80.0  # only part of the way
     assert jumpy.mean[jumpy._index[jumpy._pair(0, 1)]] == pytest.approx(math.log(8.0))  # all the way
     assert jumpy.weights(10.0)[1, 2] == smooth.weights(10.0)[1, 2]  # a small surprise is fused alike
+
+
+def test_kalman_adaptive_does_not_inflate_edges_that_never_change() -> None:
+    b = AdaptiveKalmanBelief(AdaptiveKalmanParams(), ctx(path3()))
+    assert beliefs_of(b.weights(0.0)) == pytest.approx([10, 20, 30])  # no evidence: the prior itself
+    for k in range(40):  # the same 12 s trip on 0-1 again and again, every 60 s
+        b.observe((0, 1), 12.0, 60.0 * k, own=True)
+    assert b.evidence == 0.0 and b.spread2 == 0.0
+    w = b.weights(3000.0)  # long after: the unseen edges at their priors, not exp(sigma²/2) above
+    assert w[1, 2] == 20.0 and w[2, 3] == 30.0
+    assert w[0, 1] == pytest.approx(10.0, rel=1e-9)  # relaxed back to the prior (no spread to add)
+    fixed = KalmanBelief(KalmanParams(), ctx(path3()))
+    assert fixed.weights(3000.0)[1, 2] == pytest.approx(20.0 * math.exp(1.5**2 / 2))
+
+
+def test_kalman_adaptive_learns_its_spread_from_repeat_measurements() -> None:
+    p = AdaptiveKalmanParams()  # tau 300, calm 0.005, moving 0.015, rate 0.02, sigma 1.5
+    b = AdaptiveKalmanBelief(p, ctx(path3()))
+    b.observe((0, 1), 10.0, 0.0, own=True)
+    b.observe((0, 1), 20.0, 5.0, own=True)  # 5 s later: 2 (1 - e^-1/60) < min_gap, left out
+    assert b.evidence == 0.0
+    b.observe((1, 2), 20.0, 0.0, own=True)
+    b.observe_measured((1, 2), 40.0, 300.0, 301.0, own=False)  # doubled over tau
+    sample = math.log(2.0) ** 2 / (2 * (1 - math.exp(-1.0)))  # 0.380
+    assert b.evidence == pytest.approx(0.02 * sample)  # 0.0076: between calm and moving
+    assert b.spread2 == pytest.approx(2.25 * (0.02 * sample - 0.005) / 0.010)
+    for k in range(200):  # blocked and open in turn, measured every 300 s: strong evidence
+        b.observe((2, 3), 30.0 * (10 if k % 2 else 1), 600.0 + 300.0 * k, own=True)
+    assert b.evidence > p.moving and b.spread2 == pytest.approx(2.25)
+    stale = b.weights(1e6)[0, 1]  # an edge unseen for long: prior · exp(sigma²/2), as kalman
+    assert stale == pytest.approx(10.0 * math.exp(2.25 / 2))
+
+
+def test_kalman_adaptive_settings_are_checked() -> None:
+    with pytest.raises(ValueError, match="moving must be above calm"):
+        AdaptiveKalmanParams(calm=0.02, moving=0.01)
+
+
+def test_in_sumo_kalman_adaptive_inflates_only_when_edges_change() -> None:
+    """Repeat trips on SUMO's grid take the same time without dynamics, and differ under fast walk."""
+    from patrol_sumo import Simulation
+
+    base = {"strategy.name": "sebs", "team.size": 4, "scenario.duration": 900.0}
+    walk = {"dynamics.source": "fast-walk", "dynamics.seed": 1}
+
+    with Simulation(load_scenario(GRID, catalog(), base)) as lazy:
+        prior = lazy.agents[0].weights.copy()  # lazy believes the prior
+    edges = prior > 0
+
+    def largest_ratio(over: dict[str, object]) -> float:
+        """The largest believed trip time / prior over every agent's edges after 900 s."""
+        with Simulation(load_scenario(GRID, catalog(), base | over)) as sim:
+            sim.run_until(900.0)
+            return max(float((v.weights[edges] / prior[edges]).max()) for v in sim.agents)
+
+    calm = largest_ratio({"belief.name": "kalman-adaptive"})
+    fixed = largest_ratio({"belief.name": "kalman"})
+    moving = largest_ratio({"belief.name": "kalman-adaptive"} | walk)
+    assert calm < 1.05 and fixed > 2.5  # kalman believes edges seen long ago at up to exp(1.125) their time
+    assert moving > 2.5  # under fast walk the spread has grown: stale edges are inflated again

@@ -10,7 +10,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from patrol_sumo.beliefs.base import BELIEFS, Belief, BeliefContext
-from patrol_sumo.params import NON_NEGATIVE, POSITIVE
+from patrol_sumo.params import NON_NEGATIVE, POSITIVE, Range
 
 
 @dataclass(frozen=True)
@@ -65,11 +65,16 @@ class KalmanBelief(Belief):
         self._rows, self._cols = rows, cols
         self._state_of = np.array(state_of, dtype=np.int64)
         k = len(self._index)
+        self.spread2 = self._start_spread(params)  # the long-run variance of the log slowdown
         self.mean = np.zeros(k)  # log slowdown at time self.time
-        self.var = np.full(k, params.sigma**2)
+        self.var = np.full(k, self.spread2)
         self.time = np.zeros(k)
         self._cache: tuple[float, int, NDArray[np.float64]] | None = None
         self._version = 0
+
+    def _start_spread(self, params: Any) -> float:
+        """The long-run variance of the log slowdown before any observation: ``sigma²`` (fixed here)."""
+        return float(params.sigma) ** 2
 
     def _pair(self, u: int, v: int) -> tuple[int, int]:
         """The state an edge belongs to: one per undirected edge on a symmetric graph."""
@@ -78,8 +83,8 @@ class KalmanBelief(Belief):
         return (u, v)
 
     def _predicted(self, mean: Any, var: Any, keep: Any) -> tuple[Any, Any]:
-        """The state ``keep = exp(-Δt / tau)`` later: the mean drifts to 0, the variance to sigma²."""
-        return mean * keep, var * keep * keep + self.params.sigma**2 * (1.0 - keep * keep)
+        """The state ``keep = exp(-Δt / tau)`` later: the mean drifts to 0, the variance to ``spread2``."""
+        return mean * keep, var * keep * keep + self.spread2 * (1.0 - keep * keep)
 
     def observe(self, edge: tuple[int, int], weight: float, t: float, own: bool) -> None:  # noqa: D102
         self.observe_measured(edge, weight, t, t, own)
@@ -122,3 +127,88 @@ class KalmanBelief(Belief):
         w.setflags(write=False)
         self._cache = (t, self._version, w)
         return w
+
+
+@dataclass(frozen=True)
+class AdaptiveKalmanParams:
+    """Parameters of the adaptive Kalman belief (tuned on generated maps, see the README).
+
+    Attributes:
+        tau: Time constant (s) of the log slowdown's return to the prior, as for ``kalman``.
+        sigma: The long-run spread of the log slowdown once edges are seen to change.
+        noise: Standard deviation of one trip's log trip-time ratio around the edge's state.
+        calm: Below this evidence of change (see the class) the spread is 0.
+        moving: From this evidence of change on the spread is ``sigma``; linear in between.
+        rate: Weight of each new repeat measurement in the evidence (an exponential average).
+        min_gap: Repeat measurements closer than this in ``2 (1 - exp(-gap / tau))`` are left out
+            of the evidence (0.1: about 15 s at tau = 300 s; what changes within seconds is noise).
+        expected: Hand the strategy the expected trip time ``prior · exp(m + P/2)``; false gives the
+            median ``prior · exp(m)``.
+        jump: An observation more than this many standard deviations from what the filter expects
+            resets the state to it (0: never).
+    """
+
+    tau: Annotated[float, POSITIVE] = 300.0
+    sigma: Annotated[float, POSITIVE] = 1.5
+    noise: Annotated[float, NON_NEGATIVE] = 0.1
+    calm: Annotated[float, NON_NEGATIVE] = 0.005
+    moving: Annotated[float, POSITIVE] = 0.015
+    rate: Annotated[float, Range(gt=0, le=1)] = 0.02
+    min_gap: Annotated[float, NON_NEGATIVE] = 0.1
+    expected: bool = True
+    jump: Annotated[float, NON_NEGATIVE] = 2.0
+
+    def __post_init__(self) -> None:
+        if self.moving <= self.calm:
+            raise ValueError(f"moving must be above calm ({self.calm:g}), got {self.moving:g}")
+
+
+@BELIEFS.register("kalman-adaptive")
+class AdaptiveKalmanBelief(KalmanBelief):
+    """:class:`KalmanBelief` whose long-run spread follows the evidence that edges change at all.
+
+    ``kalman`` believes an edge nobody has measured lately to be ``exp(sigma²/2)`` times its prior
+    (3.1× at sigma = 1.5): right where roads block and slow down, costly where they do not, since
+    a greedy strategy then shuns the rarely driven edges. Here the spread starts at 0 and grows
+    with the evidence that edges change: each time an edge is measured again (own trip or a
+    teammate's), the squared change of its log trip-time ratio, scaled by what an
+    Ornstein-Uhlenbeck state with time constant ``tau`` would change over the gap
+    (``2 (1 - exp(-gap / tau))``), feeds an exponential average. With no dynamics repeat trips on an
+    edge take the same time (0.000–0.004 measured on the grid, DIAG and Bristol), with blockages or
+    fast walk 0.9–1.1, with smooth walk 0.02–0.06. The spread is 0 below ``calm``, ``sigma²`` from
+    ``moving`` on, linear in between.
+    """
+
+    Params = AdaptiveKalmanParams  # type: ignore[assignment]
+    summary = "kalman whose spread grows only with evidence that edges change (none: no inflation)"
+
+    def _spread_of(self, evidence: float) -> float:
+        p: AdaptiveKalmanParams = self.params
+        share = (evidence - p.calm) / (p.moving - p.calm)
+        return p.sigma**2 * min(max(share, 0.0), 1.0)
+
+    def _start_spread(self, params: Any) -> float:
+        """No evidence yet that edges change: spread 0 (called by the base class's constructor)."""
+        self.evidence = 0.0  #: the running average of scaled squared changes (see the class)
+        k = len(self._index)
+        self._last_z = np.full(k, np.nan)  # per state: the latest measured log ratio, and when
+        self._last_at = np.zeros(k)
+        return self._spread_of(self.evidence)
+
+    def observe_measured(  # noqa: D102
+        self, edge: tuple[int, int], weight: float, measured_at: float, t: float, own: bool
+    ) -> None:
+        i = self._index.get(self._pair(*edge))
+        prior = self.prior[edge]
+        if i is not None and prior > 0 and weight > 0:
+            p: AdaptiveKalmanParams = self.params
+            z = math.log(weight / prior)
+            before = float(self._last_z[i])
+            if not math.isnan(before):
+                share = 2.0 * (1.0 - math.exp(-abs(measured_at - self._last_at[i]) / p.tau))
+                if share >= p.min_gap:
+                    self.evidence += p.rate * ((z - before) ** 2 / share - self.evidence)
+                    self.spread2 = self._spread_of(self.evidence)
+            if math.isnan(before) or measured_at >= self._last_at[i]:
+                self._last_z[i], self._last_at[i] = z, measured_at
+        super().observe_measured(edge, weight, measured_at, t, own)

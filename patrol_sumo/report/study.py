@@ -253,7 +253,8 @@ def _beyond_the_paper(dyn: pd.DataFrame, robust: pd.DataFrame, out: Path) -> lis
         "## Beyond the paper: our belief layers and the oracle bound",
         "",
         "`decay-prior` relaxes each edge towards its own prior, `kalman` filters each edge's log "
-        "slowdown (see the README); `oracle` knows the trip time a vehicle leaving now will need, "
+        "slowdown, `kalman-adaptive` does so with a spread that grows only with evidence that edges "
+        "change (see the README); `oracle` knows the trip time a vehicle leaving now will need, "
         "the bound. Mean relative idleness (method / lazy, matched runs) by profile:",
         "",
     ]

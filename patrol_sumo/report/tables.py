@@ -16,7 +16,7 @@ from patrol_sumo.report import paper_values as paper
 
 METHODS = ("simple", "decay", "omniscient")
 #: Our layers beyond the paper, and the bound every layer is measured against.
-OURS = ("decay-prior", "kalman")
+OURS = ("decay-prior", "kalman", "kalman-adaptive")
 BOUND = "oracle"
 #: Every non-lazy layer a report knows, in the order tables show them.
 ALL_METHODS = (*METHODS, *OURS, BOUND)

@@ -43,6 +43,10 @@ CANDIDATES: dict[str, list[dict[str, Any]]] = {
             (100.0, 200.0, 300.0, 600.0, 1000.0, 2000.0), (0.5, 1.0, 1.5, 2.0), (0.1, 0.3), (0.0, 2.0)
         )
     ],
+    "kalman-adaptive": [
+        {"calm": c, "moving": m, "rate": r}
+        for (c, m), r in (((0.005, 0.015), 0.02), ((0.005, 0.015), 0.05), ((0.01, 0.03), 0.02))
+    ],
 }
 PROFILES = ("none", "blockages", "fast-walk", "smooth-walk")  # none: a layer must not hurt there
 STRATEGIES = ("sebs", "er", "mns")
@@ -151,11 +155,14 @@ def main() -> int:
     dynamic = np.array([case["dynamics.source"] != "none" for _ in maps for case in cases])
     what = "lattice" if args.kind == "lattice" else "random Delaunay"
     print(f"{len(maps)} {what} maps x {len(cases)} runs, {args.duration:g} s; mean idleness / lazy")
-    print(f"{'belief':<12} {'dynamics':>8} {'none':>7}  params")
+    profile_of = np.array([case["dynamics.source"] for _ in maps for case in cases])
+    shown = [p for p in PROFILES if p != "none"]
+    print(f"{'belief':<12} {'dynamics':>8} {'none':>7} " + " ".join(f"{p:>11}" for p in shown) + "  params")
     for k, (belief, params) in enumerate(settings[1:], start=1):
         ratio = np.array(idle[k * per : (k + 1) * per]) / lazy
         with_dynamics, without = statistics.fmean(ratio[dynamic]), statistics.fmean(ratio[~dynamic])
-        print(f"{belief:<12} {with_dynamics:>8.4f} {without:>7.4f}  {params}")
+        each = " ".join(f"{statistics.fmean(ratio[profile_of == p]):>11.4f}" for p in shown)
+        print(f"{belief:<12} {with_dynamics:>8.4f} {without:>7.4f} {each}  {params}")
     return 0
 
 
