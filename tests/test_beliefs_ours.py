@@ -147,7 +147,7 @@ def test_kalman_adaptive_does_not_inflate_edges_that_never_change() -> None:
 
 
 def test_kalman_adaptive_learns_its_spread_from_repeat_measurements() -> None:
-    p = AdaptiveKalmanParams()  # tau 300, calm 0.005, moving 0.015, rate 0.02, sigma 1.5
+    p = AdaptiveKalmanParams(calm=0.005, moving=0.015)  # tau 300, rate 0.02, sigma 1.5
     b = AdaptiveKalmanBelief(p, ctx(path3()))
     b.observe((0, 1), 10.0, 0.0, own=True)
     b.observe((0, 1), 20.0, 5.0, own=True)  # 5 s later: 2 (1 - e^-1/60) < min_gap, left out

@@ -124,3 +124,23 @@ def test_report_shows_our_layers_against_decay_and_the_bound(tmp_path: Path) -> 
     )
     robust = pd.read_csv(tmp_path / "report" / "tables" / "wilcoxon_robustness.csv").set_index("comparison")
     assert robust.loc["oracle vs decay", "pairs"] == 8
+
+
+def test_idleness_over_time_draws_one_run_per_method_of_one_profile_instance() -> None:
+    from patrol_sumo.report.figures import one_run_per_method
+
+    base = {"map": "grid", "strategy": "sebs", "agents": 4, "starts": "1,2", "dynamics": "blockages"}
+    rows = [
+        base | {"belief": b, "profile_digest": d, "prior_noise": 0.0, "run_id": f"{b}-{d}-{k}"}
+        for d, beliefs in (("i2", ("lazy", "decay")), ("i1", ("lazy", "decay", "kalman")))
+        for b in beliefs
+        for k in range(2)  # the same run twice (e.g. from two parts)
+    ]
+    rows.append(base | {"belief": "lazy", "profile_digest": "i1", "prior_noise": 0.2, "run_id": "noisy"})
+    other_team = {"belief": "lazy", "profile_digest": "i1", "prior_noise": 0.0, "run_id": "x", "agents": 8}
+    rows.append(base | other_team)
+    df = pd.DataFrame(rows)
+    picked = one_run_per_method(df, df.iloc[0], "blockages")
+    assert sorted(picked["belief"]) == ["decay", "kalman", "lazy"]  # one line per method
+    assert set(picked["profile_digest"]) == {"i1"}  # the instance with every method, only it
+    assert set(picked["run_id"]) == {"lazy-i1-0", "decay-i1-0", "kalman-i1-0"}

@@ -151,8 +151,8 @@ class AdaptiveKalmanParams:
     tau: Annotated[float, POSITIVE] = 300.0
     sigma: Annotated[float, POSITIVE] = 1.5
     noise: Annotated[float, NON_NEGATIVE] = 0.1
-    calm: Annotated[float, NON_NEGATIVE] = 0.005
-    moving: Annotated[float, POSITIVE] = 0.015
+    calm: Annotated[float, NON_NEGATIVE] = 0.003
+    moving: Annotated[float, POSITIVE] = 0.01
     rate: Annotated[float, Range(gt=0, le=1)] = 0.02
     min_gap: Annotated[float, NON_NEGATIVE] = 0.1
     expected: bool = True

@@ -75,14 +75,7 @@ def figures(dyn: pd.DataFrame, df: pd.DataFrame, results: Path, out: Path, profi
     pick = _representative(dyn, "map", "starts")
     if not pick.empty:
         first = pick.iloc[0]
-        same = df[
-            (df["map"] == first["map"])
-            & (df["strategy"] == first["strategy"])
-            & (df["agents"] == first["agents"])
-            & (df["starts"] == first["starts"])
-            & (df["dynamics"] == (profiles[0] if profiles else first["dynamics"]))
-            & (df["prior_noise"] == 0)
-        ]
+        same = one_run_per_method(df, first, profiles[0] if profiles else first["dynamics"])
         fig, ax = plt.subplots(figsize=(9, 4), dpi=110)
         for row in same.sort_values("belief").itertuples():
             f = results / "runs" / str(row.scenario) / str(row.run_id) / "idleness.parquet"
@@ -153,3 +146,22 @@ def run_maps(df: pd.DataFrame, results: Path, out: Path) -> list[str]:
             md += [f"![map of {name}: {m.name}](figures/{file})", ""]
             break
     return ["## Maps", "", *md] if md else []
+
+
+def one_run_per_method(df: pd.DataFrame, first: pd.Series, profile: str) -> pd.DataFrame:
+    """The runs matched to ``first`` (map, strategy, team, starts, ``profile``, exact prior), one per method.
+
+    With several instances of the profile (a robustness part), the instance with the most methods.
+    """
+    same = df[
+        (df["map"] == first["map"])
+        & (df["strategy"] == first["strategy"])
+        & (df["agents"] == first["agents"])
+        & (df["starts"] == first["starts"])
+        & (df["dynamics"] == profile)
+        & (df["prior_noise"] == 0)
+    ]
+    if "profile_digest" in same and same["profile_digest"].nunique() > 1:
+        digest = same.groupby("profile_digest", sort=False)["belief"].nunique().idxmax()
+        same = same[same["profile_digest"] == digest]
+    return same.drop_duplicates("belief")

@@ -18,7 +18,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO))
 GRID = REPO / "scenarios" / "synthetic" / "paper-constructed" / "grid"
-LAYERS = ("lazy", "simple", "decay", "omniscient", "decay-prior", "kalman", "oracle")
+LAYERS = ("lazy", "simple", "decay", "omniscient", "decay-prior", "kalman", "kalman-adaptive", "oracle")
 
 
 def main() -> int:
@@ -40,7 +40,10 @@ def main() -> int:
     ap.add_argument("--edge", type=int, nargs=2, help="default: the edge the profile slows most")
     ap.add_argument("--duration", type=float, default=2500.0)
     ap.add_argument(
-        "-o", "--output", type=Path, default=REPO / "results" / "paper-constructed" / "belief_traces.png"
+        "-o",
+        "--output",
+        type=Path,
+        default=REPO / "results" / "paper-constructed" / "report" / "figures" / "belief_traces.png",
     )
     args = ap.parse_args()
     base = {

@@ -43,9 +43,10 @@ CANDIDATES: dict[str, list[dict[str, Any]]] = {
             (100.0, 200.0, 300.0, 600.0, 1000.0, 2000.0), (0.5, 1.0, 1.5, 2.0), (0.1, 0.3), (0.0, 2.0)
         )
     ],
+    # tau, sigma, noise and jump as kalman's; where the spread starts and ends growing, and how fast
     "kalman-adaptive": [
         {"calm": c, "moving": m, "rate": r}
-        for (c, m), r in (((0.005, 0.015), 0.02), ((0.005, 0.015), 0.05), ((0.01, 0.03), 0.02))
+        for (c, m), r in itertools.product(((0.003, 0.01), (0.005, 0.015), (0.01, 0.03)), (0.02, 0.05))
     ],
 }
 PROFILES = ("none", "blockages", "fast-walk", "smooth-walk")  # none: a layer must not hurt there
