@@ -65,16 +65,19 @@ class KalmanBelief(Belief):
         self._rows, self._cols = rows, cols
         self._state_of = np.array(state_of, dtype=np.int64)
         k = len(self._index)
-        self.spread2 = self._start_spread(params)  # the long-run variance of the log slowdown
+        self.spread2 = self._start_spread()  # the long-run variance of the log slowdown
         self.mean = np.zeros(k)  # log slowdown at time self.time
         self.var = np.full(k, self.spread2)
         self.time = np.zeros(k)
         self._cache: tuple[float, int, NDArray[np.float64]] | None = None
         self._version = 0
 
-    def _start_spread(self, params: Any) -> float:
+    def _start_spread(self) -> float:
         """The long-run variance of the log slowdown before any observation: ``sigma²`` (fixed here)."""
-        return float(params.sigma) ** 2
+        return float(self.params.sigma) ** 2
+
+    def _measured(self, i: int, z: float, measured_at: float) -> None:
+        """Called with each valid observation (state ``i``, log ratio ``z``) before it is fused."""
 
     def _pair(self, u: int, v: int) -> tuple[int, int]:
         """The state an edge belongs to: one per undirected edge on a symmetric graph."""
@@ -98,6 +101,7 @@ class KalmanBelief(Belief):
             return
         p = self.params
         z = math.log(weight / prior)
+        self._measured(i, z, measured_at)
         r = p.noise**2
         gap = measured_at - self.time[i]
         keep = math.exp(-abs(gap) / p.tau)
@@ -187,28 +191,24 @@ class AdaptiveKalmanBelief(KalmanBelief):
         share = (evidence - p.calm) / (p.moving - p.calm)
         return p.sigma**2 * min(max(share, 0.0), 1.0)
 
-    def _start_spread(self, params: Any) -> float:
-        """No evidence yet that edges change: spread 0 (called by the base class's constructor)."""
+    def __init__(self, params: AdaptiveKalmanParams, context: BeliefContext) -> None:
+        super().__init__(params, context)  # type: ignore[arg-type]  # the same fields kalman reads
         self.evidence = 0.0  #: the running average of scaled squared changes (see the class)
-        k = len(self._index)
-        self._last_z = np.full(k, np.nan)  # per state: the latest measured log ratio, and when
-        self._last_at = np.zeros(k)
-        return self._spread_of(self.evidence)
+        self._last_z = np.full(len(self._index), np.nan)  # per state: the latest measured log ratio
+        self._last_at = np.zeros(len(self._index))  # and when it was measured
 
-    def observe_measured(  # noqa: D102
-        self, edge: tuple[int, int], weight: float, measured_at: float, t: float, own: bool
-    ) -> None:
-        i = self._index.get(self._pair(*edge))
-        prior = self.prior[edge]
-        if i is not None and prior > 0 and weight > 0:
-            p: AdaptiveKalmanParams = self.params
-            z = math.log(weight / prior)
-            before = float(self._last_z[i])
-            if not math.isnan(before):
-                share = 2.0 * (1.0 - math.exp(-abs(measured_at - self._last_at[i]) / p.tau))
-                if share >= p.min_gap:
-                    self.evidence += p.rate * ((z - before) ** 2 / share - self.evidence)
-                    self.spread2 = self._spread_of(self.evidence)
-            if math.isnan(before) or measured_at >= self._last_at[i]:
-                self._last_z[i], self._last_at[i] = z, measured_at
-        super().observe_measured(edge, weight, measured_at, t, own)
+    def _start_spread(self) -> float:
+        """No evidence yet that edges change: spread 0."""
+        return self._spread_of(0.0)
+
+    def _measured(self, i: int, z: float, measured_at: float) -> None:
+        """A repeat measurement of state ``i``: how much it changed over the gap feeds the evidence."""
+        p: AdaptiveKalmanParams = self.params
+        before = float(self._last_z[i])
+        if not math.isnan(before):
+            share = 2.0 * (1.0 - math.exp(-abs(measured_at - self._last_at[i]) / p.tau))
+            if share >= p.min_gap:
+                self.evidence += p.rate * ((z - before) ** 2 / share - self.evidence)
+                self.spread2 = self._spread_of(self.evidence)
+        if math.isnan(before) or measured_at >= self._last_at[i]:
+            self._last_z[i], self._last_at[i] = z, measured_at
