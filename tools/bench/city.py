@@ -8,6 +8,11 @@ prints the wall-time ratio patrol / bare (medians of ``--repeats``):
 - ``traffic``: congestion from the background vehicles only;
 - ``traffic + smooth-walk``: a smooth-walk speed profile applied on top of the same traffic.
 
+For the profile case it also runs SUMO alone with the same speed edits (those the patrol run made,
+recorded, each given to libsumo before the same step in a bare loop): the cheapest way to drive the
+same simulated world from Python. ``edits / bare`` is what the profile itself costs in SUMO's API, and
+``patrol / (bare + edits)`` what the patrol adds on top of it.
+
     .venv/bin/python tools/bench/city.py [--duration 1800] [--period 0.5] [--agents 8] [--repeats 3]
 """
 
@@ -18,6 +23,7 @@ import statistics
 import sys
 import tempfile
 import time
+from collections import deque
 from pathlib import Path
 from typing import Any
 
@@ -26,6 +32,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(REPO))
 
 from scale import build_city  # noqa: E402
+
+Edits = tuple[float, list[str], list[float]]  # a step's start time, the roads and their new speeds
 
 
 def bare(command: list[str], duration: float) -> float:
@@ -42,15 +50,60 @@ def bare(command: list[str], duration: float) -> float:
     return time.perf_counter() - t0
 
 
-def patrol(folder: Path, overrides: dict[str, Any]) -> tuple[float, list[str]]:
-    """Wall time of the patrol run and the SUMO command it used."""
+def bare_with_edits(command: list[str], duration: float, edits: list[Edits]) -> float:
+    """Wall time of SUMO alone with ``command`` and ``edits`` applied before their steps (libsumo)."""
+    import libsumo
+
+    set_speed = libsumo._libsumo.edge_setMaxSpeed  # the world's own setter: the cheapest call there is
+    t0 = time.perf_counter()
+    libsumo.start(command)
+    k = 0
+    try:
+        while (now := libsumo.simulation.getTime()) < duration:
+            while k < len(edits) and edits[k][0] <= now + 1e-9:
+                deque(map(set_speed, edits[k][1], edits[k][2]), maxlen=0)
+                k += 1
+            libsumo.simulationStep()
+    finally:
+        libsumo.close()
+    return time.perf_counter() - t0
+
+
+def patrol(
+    folder: Path, overrides: dict[str, Any], record: bool = False
+) -> tuple[float, list[str], list[Edits]]:
+    """Wall time of the patrol run, the SUMO command it used, and (``record``) its speed edits."""
+    import libsumo
+
     from patrol_sumo.run import run_scenario
     from patrol_sumo.scenario import load_scenario
+    from patrol_sumo.world.connection import SumoConnection
 
     sc = load_scenario(folder, None, overrides)
-    t0 = time.perf_counter()
-    result = run_scenario(sc)
-    return time.perf_counter() - t0, list(result.manifest["sumo_command"])
+    by_time: dict[float, tuple[list[str], list[float]]] = {}
+    setter = SumoConnection.edge_speed_setter
+    if record:  # the same calls, noted with the time SUMO is at (the next step starts there)
+
+        def recording(conn: SumoConnection) -> Any:
+            raw = setter(conn)
+
+            def set_and_note(edge: str, speed: float) -> None:
+                roads, speeds = by_time.setdefault(libsumo.simulation.getTime(), ([], []))
+                roads.append(edge)
+                speeds.append(speed)
+                raw(edge, speed)
+
+            return set_and_note
+
+        SumoConnection.edge_speed_setter = recording  # type: ignore[method-assign]
+    try:
+        t0 = time.perf_counter()
+        result = run_scenario(sc)
+        wall = time.perf_counter() - t0
+    finally:
+        SumoConnection.edge_speed_setter = setter  # type: ignore[method-assign]
+    edits = [(t, *by_time[t]) for t in sorted(by_time)]
+    return wall, list(result.manifest["sumo_command"]), edits
 
 
 def main() -> int:
@@ -78,15 +131,25 @@ def main() -> int:
         what = f"{args.agents} sebs cars, {args.duration:g} s, a car every {args.period:g} s"
         print(f"city 20x20, 40 POIs, {what}")
         for label, overrides in cases.items():
-            ratios, walls, bares = [], [], []
-            for _ in range(args.repeats):
-                wall, command = patrol(folder, overrides)
-                alone = bare(command, args.duration)
-                ratios.append(wall / alone)
-                walls.append(wall)
-                bares.append(alone)
-            w, b = statistics.median(walls), statistics.median(bares)
-            print(f"{label:<22} patrol {w:7.2f} s  bare {b:7.2f} s  ratio {statistics.median(ratios):.3f}")
+            profiled = "dynamics.source" in overrides
+            _, _, edits = patrol(folder, overrides, record=profiled)  # warm-up, and the edits to replay
+            walls: dict[str, list[float]] = {"patrol": [], "bare": [], "edits": []}
+            for _ in range(args.repeats):  # alternating, so a slow spell of the machine hits all
+                wall, command, _ = patrol(folder, overrides)
+                walls["patrol"].append(wall)
+                walls["bare"].append(bare(command, args.duration))
+                if profiled:
+                    walls["edits"].append(bare_with_edits(command, args.duration, edits))
+            w, b = statistics.median(walls["patrol"]), statistics.median(walls["bare"])
+            line = f"{label:<22} patrol {w:7.2f} s  bare {b:7.2f} s  ratio {w / b:.3f}"
+            if profiled:
+                e = statistics.median(walls["edits"])
+                calls = sum(len(roads) for _, roads, _ in edits)
+                line += (
+                    f"  bare + the {calls:,} speed edits {e:7.2f} s (edits / bare {e / b:.3f},"
+                    f" patrol / (bare + edits) {w / e:.3f})"
+                )
+            print(line)
     return 0
 
 
