@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import bisect
 import math
-import weakref
 from collections import deque
 from collections.abc import Callable, Sequence
 from typing import Any, Protocol
@@ -67,8 +66,10 @@ class _Log:
         self._filled = 0  # how many messages the lists hold
         self.hidden: dict[int, NDArray[np.bool_]] = {}  # log index -> receivers that must not read it
         self._arrays: dict[str, tuple[NDArray[Any], int]] = {}  # column -> (buffer, values filled in)
-        # inboxes that name their messages by position in the log: a trim shifts the positions
-        self.readers: weakref.WeakSet[Inbox] = weakref.WeakSet()
+        # how many trims so far: an inbox that names its messages by position in the log knows by it
+        # whether the columns have shifted since (its own list of messages stays as it was: a trim
+        # starts a new list instead of cutting the old one)
+        self.trims = 0
 
     def append(self, msg: Message) -> int:
         payload_type = type(msg.payload)
@@ -128,10 +129,8 @@ class _Log:
         k = upto - self.base
         if k <= 0:
             return
-        for inbox in list(self.readers):  # still held somewhere: it keeps its messages themselves
-            inbox.detach()
-        self.readers.clear()
-        del self.messages[:k]
+        self.trims += 1
+        self.messages = self.messages[k:]  # a new list: inboxes still holding the old one read on in it
         del self.delivered_at[:k]
         gone = min(k, self._filled)  # the lists may not hold every dropped message yet
         for values in self._lists.values():
@@ -146,12 +145,19 @@ class Inbox:
     """The messages one receiver reads at once, oldest first.
 
     A small inbox is a list of messages; a large one is a set of rows of the log, whose columns
-    (:meth:`column`) it reads as arrays.
+    (:meth:`column`) it reads as arrays. Rows are positions in the log as it is when the inbox is
+    made; one still read after the log has been trimmed reads its messages from the list the log
+    held then.
 
     Args:
         log: The bus's log.
         messages: The messages (a small inbox), or ``None``.
-        rows: Positions of the messages in the log's current columns (a large inbox), or ``None``.
+        rows: Positions of the messages in the log's current columns (a large inbox), or ``None``;
+            or a function that works them out from the log's columns as they are now (called only
+            if the rows are needed, and only while the log has not been trimmed since).
+        count: How many messages ``rows`` names, if known without working them out.
+        select: With a function for ``rows``: which of the log's messages then (its list, by
+            position) it names, for a read after a trim.
     """
 
     def __init__(
@@ -160,19 +166,34 @@ class Inbox:
         messages: list[Message] | None = None,
         rows: NDArray[np.int64] | Callable[[], NDArray[np.int64]] | None = None,
         count: int | None = None,
+        select: Callable[[list[Message]], list[Message]] | None = None,
     ) -> None:
         self._log = log
         self._messages = messages
         self._rows_or_source = rows
         self._count = count
         if rows is not None:
-            log.readers.add(self)
+            self._held, self._trims, self._select_held = log.messages, log.trims, select
 
-    def detach(self) -> None:
-        """Hold the messages themselves instead of their positions in the log (before a trim)."""
-        if self._messages is None:
-            self._messages = self.messages
-            self._rows_or_source = None
+    def _current(self) -> bool:
+        """Whether this inbox's rows still name the log's columns (no trim since it was made).
+
+        After a trim it turns into a list of its messages, taken from the list the log held.
+        """
+        if self._messages is not None:
+            return False
+        if self._trims == self._log.trims:
+            return True
+        rows = self._rows_or_source
+        if callable(rows):
+            assert self._select_held is not None
+            self._messages = self._select_held(self._held)
+        else:
+            assert rows is not None
+            held = self._held
+            self._messages = [held[i] for i in rows.tolist()]
+        self._rows_or_source = None
+        return False
 
     @property
     def _rows(self) -> NDArray[np.int64] | None:
@@ -207,10 +228,11 @@ class Inbox:
     @property
     def messages(self) -> list[Message]:
         """The messages themselves."""
-        if self._messages is not None:
+        if not self._current():
+            assert self._messages is not None
             return self._messages
         assert self._rows is not None
-        msgs = self._log.messages
+        msgs = self._held
         return [msgs[i] for i in self._rows.tolist()]
 
     def _select(self, kind: type, keep: bool) -> Inbox:
@@ -220,7 +242,8 @@ class Inbox:
             return self if not keep else Inbox(log, [])
         if len(log.kinds) == 1:  # every message is of this kind
             return self if keep else Inbox(log, [])
-        if self._messages is not None:
+        if not self._current():
+            assert self._messages is not None
             return Inbox(log, [m for m in self._messages if (type(m.payload) is kind) == keep])
         assert self._rows is not None
         rows = self._rows
@@ -229,8 +252,9 @@ class Inbox:
     def split(self, kind: type) -> tuple[Inbox, Inbox]:
         """``(of(kind), excluding(kind))`` in one pass over the messages."""
         log = self._log
-        if self._messages is None or len(log.kinds) == 1 or kind not in log.kinds:
+        if self._current() or len(log.kinds) == 1 or kind not in log.kinds:
             return self._select(kind, True), self._select(kind, False)
+        assert self._messages is not None
         mine: list[Message] = []
         others: list[Message] = []
         for m in self._messages:
@@ -251,7 +275,8 @@ class Inbox:
         A payload field needs its payload type as ``kind`` (which must list it in ``columns``); the
         inbox should hold only that kind (see :meth:`of`). Payload fields come as floats.
         """
-        if self._messages is not None:
+        if not self._current():
+            assert self._messages is not None
             if kind is None:
                 return np.array([getattr(m, name) for m in self._messages])
             return np.array([getattr(m.payload, name) for m in self._messages], dtype=float)
@@ -409,7 +434,10 @@ class CommsBus:
             def rows_of(lo: int = lo, hi: int = hi) -> NDArray[np.int64]:
                 return lo + np.flatnonzero(log.array("sender")[lo:hi] != receiver)
 
-            return Inbox(log, rows=rows_of, count=hi - lo - mine)
+            def select(held: list[Message], lo: int = lo, hi: int = hi) -> list[Message]:
+                return [m for m in held[lo:hi] if m.sender != receiver]
+
+            return Inbox(log, rows=rows_of, count=hi - lo - mine, select=select)
         rows = np.arange(lo, hi)
         keep = log.array("sender")[lo:hi] != receiver
         if log.hidden:
