@@ -10,8 +10,9 @@ prints the wall-time ratio patrol / bare (medians of ``--repeats``):
 
 For the profile case it also runs SUMO alone with the same speed edits (those the patrol run made,
 recorded, each given to libsumo before the same step in a bare loop): the cheapest way to drive the
-same simulated world from Python. ``edits / bare`` is what the profile itself costs in SUMO's API, and
-``patrol / (bare + edits)`` what the patrol adds on top of it.
+same simulated world from Python. ``(bare + edits) / bare`` is what the profile itself costs (the
+calls, timed on their own, and SUMO's work on the changed speeds), and ``patrol / (bare + edits)``
+what the patrol adds on top of it.
 
     .venv/bin/python tools/bench/city.py [--duration 1800] [--period 0.5] [--agents 8] [--repeats 3]
 """
@@ -50,23 +51,28 @@ def bare(command: list[str], duration: float) -> float:
     return time.perf_counter() - t0
 
 
-def bare_with_edits(command: list[str], duration: float, edits: list[Edits]) -> float:
-    """Wall time of SUMO alone with ``command`` and ``edits`` applied before their steps (libsumo)."""
+def bare_with_edits(command: list[str], duration: float, edits: list[Edits]) -> tuple[float, float]:
+    """SUMO alone with ``command`` and ``edits`` applied before their steps (libsumo).
+
+    Returns the wall time, and the part of it spent in the edit calls themselves.
+    """
     import libsumo
 
     set_speed = libsumo._libsumo.edge_setMaxSpeed  # the world's own setter: the cheapest call there is
     t0 = time.perf_counter()
     libsumo.start(command)
-    k = 0
+    k, in_edits = 0, 0.0
     try:
         while (now := libsumo.simulation.getTime()) < duration:
+            e0 = time.perf_counter()
             while k < len(edits) and edits[k][0] <= now + 1e-9:
                 deque(map(set_speed, edits[k][1], edits[k][2]), maxlen=0)
                 k += 1
+            in_edits += time.perf_counter() - e0
             libsumo.simulationStep()
     finally:
         libsumo.close()
-    return time.perf_counter() - t0
+    return time.perf_counter() - t0, in_edits
 
 
 def patrol(
@@ -133,21 +139,24 @@ def main() -> int:
         for label, overrides in cases.items():
             profiled = "dynamics.source" in overrides
             _, _, edits = patrol(folder, overrides, record=profiled)  # warm-up, and the edits to replay
-            walls: dict[str, list[float]] = {"patrol": [], "bare": [], "edits": []}
+            walls: dict[str, list[float]] = {"patrol": [], "bare": [], "edits": [], "calls": []}
             for _ in range(args.repeats):  # alternating, so a slow spell of the machine hits all
                 wall, command, _ = patrol(folder, overrides)
                 walls["patrol"].append(wall)
                 walls["bare"].append(bare(command, args.duration))
                 if profiled:
-                    walls["edits"].append(bare_with_edits(command, args.duration, edits))
+                    wall, calls = bare_with_edits(command, args.duration, edits)
+                    walls["edits"].append(wall)
+                    walls["calls"].append(calls)
             w, b = statistics.median(walls["patrol"]), statistics.median(walls["bare"])
             line = f"{label:<22} patrol {w:7.2f} s  bare {b:7.2f} s  ratio {w / b:.3f}"
             if profiled:
-                e = statistics.median(walls["edits"])
+                e, c = statistics.median(walls["edits"]), statistics.median(walls["calls"])
                 calls = sum(len(roads) for _, roads, _ in edits)
                 line += (
-                    f"  bare + the {calls:,} speed edits {e:7.2f} s (edits / bare {e / b:.3f},"
-                    f" patrol / (bare + edits) {w / e:.3f})"
+                    f"\n{'':<22} bare + the patrol run's {calls:,} speed edits {e:7.2f} s, of it"
+                    f" {c:.2f} s in the edit calls: (bare + edits) / bare {e / b:.3f}, the calls alone"
+                    f" {c / b:.3f} of bare; patrol / (bare + edits) {w / e:.3f}"
                 )
             print(line)
     return 0
