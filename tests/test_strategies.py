@@ -492,3 +492,27 @@ def test_random_ties_draw_what_generator_choice_draws() -> None:
         ties += len(best) > 1
         assert cr.argmax_random_ties(tuple(range(7)), scores) == expected
     assert ties > 1000
+
+
+def test_a_target_book_follows_an_adopted_record_until_it_is_written() -> None:
+    from patrol_sumo.strategies.messages import IntentionDigest, TargetBook
+
+    record = IntentionDigest(4)
+    record.announce(1, 5, 1.0)
+    record.announce(0, 2, 1.5)  # the book's own announcement: never counted
+    book = TargetBook(4, me=0)
+    book.adopt(record)
+    assert book.counts_at((2, 5)) == [0, 1]
+    record.announce(2, 5, 2.0)  # a later broadcast: the book reads the record as it is
+    assert book.counts_at((2, 5)) == [0, 2]
+    assert book.heading is not None and book.heading[:6].tolist() == [0, 0, 0, 0, 0, 2]
+    book.announce(3, 2, 2.5)  # written by a message: the record's announcements first, then it
+    assert book.targets.tolist() == [-1, 5, 5, 2]
+    assert book.times.tolist() == [-np.inf, 1.0, 2.0, 2.5]
+    assert book.heading is None and book.counts_at((2, 5)) == [1, 2]
+    record.announce(1, 2, 3.0)  # no longer followed
+    assert book.targets.tolist() == [-1, 5, 5, 2] and book.counts_at((2, 5)) == [1, 2]
+    timed = TargetBook(4, me=0, timeout=60.0)  # with a timeout the book copies the record at once
+    timed.adopt(record)
+    record.announce(3, 5, 4.0)
+    assert timed.targets.tolist() == [-1, 2, 5, -1] and timed.counts_at((2, 5), 4.0) == [1, 1]

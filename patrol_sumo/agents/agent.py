@@ -62,9 +62,11 @@ class Agent:
         if not len(inbox):
             return
         # beliefs and strategies keep separate state, so each may take its messages on its own
-        observed, rest = inbox.split(Observation)
-        if len(observed):
-            self.belief.observe_received([(msg.payload, msg.delivered_at) for msg in observed.messages])
+        rest = inbox
+        if inbox.may_hold(Observation):  # never, where the belief shares nothing (lazy, omniscient)
+            observed, rest = inbox.split(Observation)
+            if len(observed):
+                self.belief.observe_received([(m.payload, m.delivered_at) for m in observed.messages])
         self.strategy.receive_inbox(rest, self.idleness)
 
     def _decide(self, t: float, vertex: int, previous: int) -> int:

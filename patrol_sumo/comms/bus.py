@@ -210,6 +210,10 @@ class Inbox:
             return self._count
         return len(self._rows)  # type: ignore[arg-type]
 
+    def may_hold(self, kind: type) -> bool:
+        """Whether this inbox can hold a ``kind`` message at all (the bus has carried one)."""
+        return kind in self._log.kinds
+
     def holds_only(self, *kinds: type) -> bool:
         """Whether every message this inbox can hold is of ``kinds`` (the bus has carried no other)."""
         return all(kind in kinds for kind in self._log.kinds)

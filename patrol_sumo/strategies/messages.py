@@ -181,36 +181,83 @@ class TargetBook:
     def __init__(self, team_size: int, me: int, timeout: float = float("inf")) -> None:
         self.me = me
         self.timeout = timeout
-        self.targets = np.full(team_size, -1, dtype=int)
-        self.times = np.full(team_size, -np.inf)
-        #: How many other agents head for each vertex, when known along with ``targets`` (see
-        #: :meth:`adopt`); ``None`` otherwise. Code that writes ``targets`` itself must clear it.
-        self.heading: NDArray[np.int64] | None = None
+        self._targets = np.full(team_size, -1, dtype=int)
+        self._times = np.full(team_size, -np.inf)
+        self._heading: NDArray[np.int64] | None = None
+        # a team-wide record this book follows since :meth:`adopt` (its arrays are read, not copied)
+        self._record: IntentionDigest | None = None
+
+    @property
+    def targets(self) -> NDArray[np.int64]:
+        """Each agent's last announced target (-1: none, and always for this agent); writable."""
+        if self._record is not None:
+            self._take_record()
+        return self._targets
+
+    @property
+    def times(self) -> NDArray[np.float64]:
+        """When each agent announced it (``-inf``: never); writable."""
+        if self._record is not None:
+            self._take_record()
+        return self._times
+
+    @property
+    def heading(self) -> NDArray[np.int64] | None:
+        """How many other agents head for each vertex, when known along with ``targets``.
+
+        Known after :meth:`adopt`; ``None`` otherwise. Code that writes ``targets`` itself must
+        clear it.
+        """
+        return self._heading if self._record is None else self.heading_of(self._record)
+
+    @heading.setter
+    def heading(self, value: NDArray[np.int64] | None) -> None:
+        if self._record is not None:
+            self._take_record()
+        self._heading = value
+
+    def _take_record(self) -> None:
+        """Copy the followed record's announcements into this book's own arrays, and stop following."""
+        record, self._record = self._record, None
+        assert record is not None
+        self._heading = self.heading_of(record)
+        self._targets[:] = record.next
+        self._times[:] = record.sent_at
+        self._targets[self.me], self._times[self.me] = -1, -np.inf
+
+    def heading_of(self, record: IntentionDigest) -> NDArray[np.int64]:
+        """The record's tally of each vertex less this agent's own announcement (a new array)."""
+        counts = record.heading.copy()
+        own = int(record.next[self.me])
+        if own >= 0:
+            counts[own] -= 1
+        return counts
 
     def announce(self, sender: int, target: int, t: float = 0.0) -> None:
         """Record that ``sender`` heads for ``target`` (said at time ``t``)."""
         if sender != self.me:
             self.targets[sender] = target
             self.times[sender] = t
-            self.heading = None
+            self._heading = None
 
     def adopt(self, record: IntentionDigest) -> None:
         """Take every agent's last announcement from a team-wide record that includes this agent's own.
 
-        The record's tally of each vertex, less this agent's own announcement, is kept for
-        :meth:`counts_at` while announcements never expire.
+        While announcements never expire, the book then follows the record instead of copying it:
+        it reads the record's announcements, and its tally of each vertex less this agent's own, as
+        they are when read, until something writes the book's targets. That is what a copy would
+        say wherever a strategy reads it: the record changes only with the next broadcast, after
+        the decision that reads it, and a book written later by messages gets every announcement
+        since its last read, which the record already holds. With a timeout the book copies it.
         """
-        own = int(record.next[self.me])
-        self.targets[:] = record.next
-        self.times[:] = record.sent_at
-        self.targets[self.me], self.times[self.me] = -1, -np.inf
         if self.timeout == float("inf"):
-            counts = record.heading.copy()
-            if own >= 0:
-                counts[own] -= 1
-            self.heading = counts
-        else:
-            self.heading = None
+            self._record = record
+            return
+        self._record = None
+        self._targets[:] = record.next
+        self._times[:] = record.sent_at
+        self._targets[self.me], self._times[self.me] = -1, -np.inf
+        self._heading = None
 
     def announce_all(
         self, senders: NDArray[np.int64], targets: NDArray[np.int64], times: NDArray[np.float64]
@@ -240,8 +287,12 @@ class TargetBook:
 
     def counts_at(self, vertices: tuple[int, ...], now: float = 0.0) -> list[int]:
         """:meth:`count_at` as a list (for a loop over the vertices, which reads ints faster)."""
-        heading = self.heading
-        if heading is not None:  # counted team-wide as the announcements came in (see adopt)
+        record = self._record
+        if record is not None:  # counted team-wide as the announcements came in (see adopt)
+            tally, own = record.heading, int(record.next[self.me])
+            return [(int(tally[v]) - (v == own)) if v < len(tally) else 0 for v in vertices]
+        heading = self._heading
+        if heading is not None:
             known = len(heading)
             return [int(heading[v]) if v < known else 0 for v in vertices]
         targets = self.current(now)
