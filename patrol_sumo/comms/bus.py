@@ -216,7 +216,7 @@ class Inbox:
 
     def holds_only(self, *kinds: type) -> bool:
         """Whether every message this inbox can hold is of ``kinds`` (the bus has carried no other)."""
-        return all(kind in kinds for kind in self._log.kinds)
+        return self._log.kinds.keys() <= set(kinds)
 
     def digest(self, kind: type) -> Any | None:
         """The log's summary of every ``kind`` message so far, when it stands for this inbox.

@@ -67,8 +67,13 @@ class MinimalNetworkStrategy(PooledTableStrategy):
     ) -> int | None:
         # the network at the neighbours only, in Python floats: the choice when its margin is certain
         delta = self.deltas(view)[1]
-        imax = float(idleness.max())
-        iota = (idleness[list(view.neighbours)] / imax).tolist() if imax > 0 else [0.0] * len(delta)
+        if len(idleness) <= 64:  # a small graph: Python floats beat numpy's per-call cost (same values)
+            values = idleness.tolist()
+            imax = max(values)
+            iota = [values[j] / imax for j in view.neighbours] if imax > 0 else [0.0] * len(delta)
+        else:
+            imax = float(idleness.max())
+            iota = (idleness[list(view.neighbours)] / imax).tolist() if imax > 0 else [0.0] * len(delta)
         (a0, b0, s0), (a1, b1, s1), (a2, b2, s2) = self._units
         scores = []
         for i, d in zip(iota, delta, strict=True):
