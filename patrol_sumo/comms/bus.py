@@ -348,6 +348,7 @@ class CommsBus:
         self.delivered = 0  #: receiver copies read
         self.blacked_out = 0  #: receiver copies not delivered because of a blackout
         self._blackouts = tuple(blackouts)
+        self._open = loss == 0 and self.range_m is None and not self._blackouts
         self._log.perfect = latency == 0 and self.range_m is None and loss == 0 and not self._blackouts
 
     def broadcast(self, sender: int, t: float, payload: Any) -> None:
@@ -356,6 +357,11 @@ class CommsBus:
             raise ValueError(f"broadcast at t = {t:g} after one at t = {self._last_sent:g}")
         self._last_sent = t
         self.sent += 1
+        if self._open:  # every broadcast reaches every other agent (after the latency)
+            self._own[sender].append(
+                self._log.append(Message(sender, t, payload, delivered_at=t + self.latency))
+            )
+            return
         if self.loss > 0 and self._rng is not None and self._rng.random() < self.loss:
             self.lost += 1
             return

@@ -102,11 +102,11 @@ class TableDigest:
         h = self.highest
         if h is None or self.n_agents < 2:
             return None
-        if me == 0:
-            return np.asarray(h[1:].max(axis=0))
-        if me == self.n_agents - 1:
-            return np.asarray(h[:-1].max(axis=0))
-        out: NDArray[np.float64] = np.maximum(h[:me].max(axis=0), h[me + 1 :].max(axis=0))
+        # one maximum over every row, ``me``'s set to -inf for it (the same value as over the others)
+        mine = h[me].copy()
+        h[me] = -np.inf
+        out: NDArray[np.float64] = h.max(axis=0)
+        h[me] = mine
         return out
 
 
