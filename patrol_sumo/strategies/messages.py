@@ -208,7 +208,7 @@ class TargetBook:
         Known after :meth:`adopt`; ``None`` otherwise. Code that writes ``targets`` itself must
         clear it.
         """
-        return self._heading if self._record is None else self.heading_of(self._record)
+        return self._heading if self._record is None else self._heading_of(self._record)
 
     @heading.setter
     def heading(self, value: NDArray[np.int64] | None) -> None:
@@ -220,12 +220,12 @@ class TargetBook:
         """Copy the followed record's announcements into this book's own arrays, and stop following."""
         record, self._record = self._record, None
         assert record is not None
-        self._heading = self.heading_of(record)
+        self._heading = self._heading_of(record)
         self._targets[:] = record.next
         self._times[:] = record.sent_at
         self._targets[self.me], self._times[self.me] = -1, -np.inf
 
-    def heading_of(self, record: IntentionDigest) -> NDArray[np.int64]:
+    def _heading_of(self, record: IntentionDigest) -> NDArray[np.int64]:
         """The record's tally of each vertex less this agent's own announcement (a new array)."""
         counts = record.heading.copy()
         own = int(record.next[self.me])
