@@ -134,33 +134,29 @@ class KalmanBelief(Belief):
 
 
 @dataclass(frozen=True)
-class AdaptiveKalmanParams:
+class AdaptiveKalmanParams(KalmanParams):
     """Parameters of the adaptive Kalman belief (tuned on generated maps, see the README).
 
     Attributes:
         tau: Time constant (s) of the log slowdown's return to the prior, as for ``kalman``.
         sigma: The long-run spread of the log slowdown once edges are seen to change.
         noise: Standard deviation of one trip's log trip-time ratio around the edge's state.
+        expected: Hand the strategy the expected trip time ``prior · exp(m + P/2)``; false gives the
+            median ``prior · exp(m)``.
+        jump: An observation more than this many standard deviations from what the filter expects
+            resets the state to it (0: never).
         calm: Below this evidence of change (see the class) the spread is 0.
         moving: From this evidence of change on the spread is ``sigma``; linear in between.
         rate: Weight of each new repeat measurement in the evidence (an exponential average).
         min_gap: Repeat measurements closer than this in ``2 (1 - exp(-gap / tau))`` are left out
             of the evidence (0.1: about 15 s at tau = 300 s; what changes within seconds is noise).
-        expected: Hand the strategy the expected trip time ``prior · exp(m + P/2)``; false gives the
-            median ``prior · exp(m)``.
-        jump: An observation more than this many standard deviations from what the filter expects
-            resets the state to it (0: never).
     """
 
-    tau: Annotated[float, POSITIVE] = 300.0
-    sigma: Annotated[float, POSITIVE] = 1.5
-    noise: Annotated[float, NON_NEGATIVE] = 0.1
+    # tau, sigma, noise, expected and jump: kalman's fields, with its defaults
     calm: Annotated[float, NON_NEGATIVE] = 0.003
     moving: Annotated[float, POSITIVE] = 0.01
     rate: Annotated[float, Range(gt=0, le=1)] = 0.02
     min_gap: Annotated[float, NON_NEGATIVE] = 0.1
-    expected: bool = True
-    jump: Annotated[float, NON_NEGATIVE] = 2.0
 
     def __post_init__(self) -> None:
         if self.moving <= self.calm:
@@ -183,7 +179,7 @@ class AdaptiveKalmanBelief(KalmanBelief):
     ``moving`` on, linear in between.
     """
 
-    Params = AdaptiveKalmanParams  # type: ignore[assignment]
+    Params = AdaptiveKalmanParams
     summary = "kalman whose spread grows only with evidence that edges change (none: no inflation)"
 
     def _spread_of(self, evidence: float) -> float:
@@ -192,7 +188,7 @@ class AdaptiveKalmanBelief(KalmanBelief):
         return p.sigma**2 * min(max(share, 0.0), 1.0)
 
     def __init__(self, params: AdaptiveKalmanParams, context: BeliefContext) -> None:
-        super().__init__(params, context)  # type: ignore[arg-type]  # the same fields kalman reads
+        super().__init__(params, context)
         self.evidence = 0.0  #: the running average of scaled squared changes (see the class)
         self._last_z = np.full(len(self._index), np.nan)  # per state: the latest measured log ratio
         self._last_at = np.zeros(len(self._index))  # and when it was measured
