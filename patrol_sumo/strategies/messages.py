@@ -220,7 +220,11 @@ class TargetBook:
         """Copy the followed record's announcements into this book's own arrays, and stop following."""
         record, self._record = self._record, None
         assert record is not None
+        self._copy(record)
         self._heading = self._heading_of(record)
+
+    def _copy(self, record: IntentionDigest) -> None:
+        """Write the record's announcements, less this agent's own, into this book's arrays."""
         self._targets[:] = record.next
         self._times[:] = record.sent_at
         self._targets[self.me], self._times[self.me] = -1, -np.inf
@@ -254,9 +258,7 @@ class TargetBook:
             self._record = record
             return
         self._record = None
-        self._targets[:] = record.next
-        self._times[:] = record.sent_at
-        self._targets[self.me], self._times[self.me] = -1, -np.inf
+        self._copy(record)
         self._heading = None
 
     def announce_all(
