@@ -25,6 +25,7 @@ import sys
 import tempfile
 import time
 from collections import deque
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -37,38 +38,28 @@ from scale import build_city  # noqa: E402
 Edits = tuple[float, list[str], list[float]]  # a step's start time, the roads and their new speeds
 
 
-def bare(command: list[str], duration: float) -> float:
-    """Wall time of SUMO alone with ``command`` to ``duration`` (libsumo, this process)."""
-    import libsumo
+def bare(command: list[str], duration: float, edits: Sequence[Edits] = ()) -> tuple[float, float]:
+    """SUMO alone with ``command`` to ``duration`` (libsumo, this process), ``edits`` before their steps.
 
-    t0 = time.perf_counter()
-    libsumo.start(command)
-    try:
-        while libsumo.simulation.getTime() < duration:
-            libsumo.simulationStep()
-    finally:
-        libsumo.close()
-    return time.perf_counter() - t0
-
-
-def bare_with_edits(command: list[str], duration: float, edits: list[Edits]) -> tuple[float, float]:
-    """SUMO alone with ``command`` and ``edits`` applied before their steps (libsumo).
-
-    Returns the wall time, and the part of it spent in the edit calls themselves.
+    Returns the wall time, and the part of it spent in the edit calls themselves (through the
+    world's own setter, the cheapest call there is).
     """
     import libsumo
 
-    set_speed = libsumo._libsumo.edge_setMaxSpeed  # the world's own setter: the cheapest call there is
+    from patrol_sumo.world.connection import SumoConnection
+
+    set_speed = SumoConnection(libsumo, "libsumo").edge_speed_setter()
     t0 = time.perf_counter()
     libsumo.start(command)
     k, in_edits = 0, 0.0
     try:
         while (now := libsumo.simulation.getTime()) < duration:
-            e0 = time.perf_counter()
-            while k < len(edits) and edits[k][0] <= now + 1e-9:
-                deque(map(set_speed, edits[k][1], edits[k][2]), maxlen=0)
-                k += 1
-            in_edits += time.perf_counter() - e0
+            if k < len(edits):
+                e0 = time.perf_counter()
+                while k < len(edits) and edits[k][0] <= now + 1e-9:
+                    deque(map(set_speed, edits[k][1], edits[k][2]), maxlen=0)
+                    k += 1
+                in_edits += time.perf_counter() - e0
             libsumo.simulationStep()
     finally:
         libsumo.close()
@@ -101,13 +92,13 @@ def patrol(
 
             return set_and_note
 
-        SumoConnection.edge_speed_setter = recording  # type: ignore[method-assign]
+        setattr(SumoConnection, "edge_speed_setter", recording)  # noqa: B010 (a method replaced)
     try:
         t0 = time.perf_counter()
         result = run_scenario(sc)
         wall = time.perf_counter() - t0
     finally:
-        SumoConnection.edge_speed_setter = setter  # type: ignore[method-assign]
+        setattr(SumoConnection, "edge_speed_setter", setter)  # noqa: B010 (restored)
     edits = [(t, *by_time[t]) for t in sorted(by_time)]
     return wall, list(result.manifest["sumo_command"]), edits
 
@@ -143,9 +134,9 @@ def main() -> int:
             for _ in range(args.repeats):  # alternating, so a slow spell of the machine hits all
                 wall, command, _ = patrol(folder, overrides)
                 walls["patrol"].append(wall)
-                walls["bare"].append(bare(command, args.duration))
+                walls["bare"].append(bare(command, args.duration)[0])
                 if profiled:
-                    wall, calls = bare_with_edits(command, args.duration, edits)
+                    wall, calls = bare(command, args.duration, edits)
                     walls["edits"].append(wall)
                     walls["calls"].append(calls)
             w, b = statistics.median(walls["patrol"]), statistics.median(walls["bare"])
