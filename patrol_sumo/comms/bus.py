@@ -348,8 +348,9 @@ class CommsBus:
         self.delivered = 0  #: receiver copies read
         self.blacked_out = 0  #: receiver copies not delivered because of a blackout
         self._blackouts = tuple(blackouts)
+        # every broadcast reaches every other agent, and (perfect) at its send time
         self._open = loss == 0 and self.range_m is None and not self._blackouts
-        self._log.perfect = latency == 0 and self.range_m is None and loss == 0 and not self._blackouts
+        self._log.perfect = self._open and latency == 0
 
     def broadcast(self, sender: int, t: float, payload: Any) -> None:
         """Send ``payload`` from ``sender`` at time ``t`` to the other agents that can hear it."""
