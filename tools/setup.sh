@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Set up patrol-sumo in ./.venv: Python venv, the CPU build of torch first, then the package.
 #   tools/setup.sh          runtime only
-#   tools/setup.sh --dev    plus the test and lint tools
+#   tools/setup.sh --dev    plus the test and lint tools, and Xvfb for the sumo-gui tests (apt-get, as root)
 # Environment:
 #   PYTHON                    interpreter to build the venv from (default: python3)
 #   VENV                      venv folder (default: .venv in the repository)
@@ -39,4 +39,13 @@ echo "setup: installing patrol-sumo${extras}" >&2
 PYTHONWARNINGS="ignore::UserWarning" pip_install -e ".${extras}"
 rm -rf patrol_sumo.egg-info
 "$VENV/bin/patrol-sumo" doctor >/dev/null || { echo "setup: patrol-sumo doctor failed" >&2; exit 1; }
+# the sumo-gui tests (tests/test_gui.py) need an X display: Xvfb from the system's packages
+if [[ -n "$extras" ]] && ! command -v Xvfb >/dev/null 2>&1; then
+  if command -v apt-get >/dev/null 2>&1 && [[ "$(id -u)" == 0 ]]; then
+    echo "setup: installing Xvfb (apt-get) for the sumo-gui tests" >&2
+    (apt-get install -y -q xvfb || (apt-get update -q && apt-get install -y -q xvfb)) >/dev/null
+  else
+    echo "setup: no Xvfb (install it with your system's package manager): the sumo-gui tests will skip" >&2
+  fi
+fi
 echo "setup: ready ($VENV/bin/patrol-sumo)" >&2
