@@ -43,7 +43,11 @@ rm -rf patrol_sumo.egg-info
 if [[ -n "$extras" ]] && ! command -v Xvfb >/dev/null 2>&1; then
   if command -v apt-get >/dev/null 2>&1 && [[ "$(id -u)" == 0 ]]; then
     echo "setup: installing Xvfb (apt-get) for the sumo-gui tests" >&2
-    (apt-get install -y -q xvfb || (apt-get update -q && apt-get install -y -q xvfb)) >/dev/null
+    apt_log=$(mktemp)
+    if ! (apt-get install -y -q xvfb || (apt-get update -q && apt-get install -y -q xvfb)) >"$apt_log" 2>&1; then
+      cat "$apt_log" >&2; rm -f "$apt_log"; echo "setup: installing Xvfb failed" >&2; exit 1
+    fi
+    rm -f "$apt_log"
   else
     echo "setup: no Xvfb (install it with your system's package manager): the sumo-gui tests will skip" >&2
   fi
