@@ -50,6 +50,25 @@ def test_decision_uses_gain_per_believed_edge_time_and_intentions() -> None:
     assert s.decide(star_view([30, 60, 60], [6, 6, 3])).target == 2
 
 
+def test_decide_takes_numpys_first_maximum_even_for_zero_and_nan_scores() -> None:
+    """The decision reads the scores as floats; it must pick what ``scores(view).argmax()`` picks."""
+    s = make()
+    cases = [
+        ([10.0, 50.0, 50.0], [1.0, 2.0, 2.0]),  # a tie: the first maximum
+        ([10.0, 30.0, 5.0], [1.0, 0.0, 1.0]),  # a zero edge time: an infinite gain saturates P at 1
+        ([0.0, 30.0, 5.0], [0.0, 1.0, 1.0]),  # 0 / 0: a NaN score, which numpy's argmax picks first
+    ]
+    for idle, weights in cases:
+        view = star_view(idle, weights)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            expected = view.neighbours[int(s.scores(view).argmax())]
+            assert s.decide(view).target == expected
+    with np.errstate(invalid="ignore"):
+        nan_first = s.scores(star_view([0.0, 30.0, 5.0], [0.0, 1.0, 1.0])).tolist()
+    assert np.isnan(nan_first[0])
+    assert nan_first[1:] == pytest.approx([sebs_posterior(30.0) * 16 / 15, sebs_posterior(5.0) * 16 / 15])
+
+
 def test_receipt_resets_idleness_latency_corrected() -> None:
     est = IdlenessEstimate(4)
     make("magesim").receive(Message(1, 10.0, Arrive(2, 0), delivered_at=11.0), est)

@@ -476,7 +476,9 @@ def test_shortest_paths_equal_networkx_and_follow_a_changed_edge_set() -> None:
     assert out_edges(tie, tie >= 0).indptr[-1] == 16  # an explicit edge set may include zero weights
 
 
-def test_random_ties_draw_what_generator_choice_draws() -> None:
+@pytest.mark.parametrize("size", [7, 40])  # the plain-float path for a few scores, numpy's for many
+@pytest.mark.parametrize("as_list", [False, True])
+def test_random_ties_draw_what_generator_choice_draws(size: int, as_list: bool) -> None:
     """The tie-break takes the index Generator.choice would (so results match earlier versions)."""
     from patrol_sumo.strategies.conscientious import ConscientiousReactiveStrategy
 
@@ -486,11 +488,12 @@ def test_random_ties_draw_what_generator_choice_draws() -> None:
     rng = np.random.default_rng(9)
     ties = 0
     for _ in range(2000):
-        scores = rng.integers(0, 3, 7).astype(float)
+        scores = rng.integers(0, 3, size).astype(float)
         best = np.flatnonzero(scores == scores.max())
         expected = int(best[0]) if len(best) == 1 else int(twin.choice(best))
         ties += len(best) > 1
-        assert cr.argmax_random_ties(tuple(range(7)), scores) == expected
+        given = scores.tolist() if as_list else scores
+        assert cr.argmax_random_ties(tuple(range(size)), given) == expected
     assert ties > 1000
 
 

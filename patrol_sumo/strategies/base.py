@@ -155,9 +155,18 @@ class Strategy(ABC):
         """
         return type(self).receive is not owner.receive
 
-    def argmax_random_ties(self, candidates: tuple[int, ...], scores: NDArray[np.float64]) -> int:
+    def argmax_random_ties(
+        self, candidates: tuple[int, ...], scores: NDArray[np.float64] | list[float]
+    ) -> int:
         """The candidate with the highest score, ties broken uniformly with the agent's generator."""
-        best = np.flatnonzero(scores >= scores.max() - 1e-12)
+        best: list[int] | NDArray[np.intp]
+        if len(scores) <= 16:  # a few neighbours: plain floats (the same comparisons) beat numpy calls
+            values = scores if isinstance(scores, list) else scores.tolist()
+            floor = max(values) - 1e-12
+            best = [i for i, s in enumerate(values) if s >= floor]
+        else:
+            array = np.asarray(scores)
+            best = np.flatnonzero(array >= array.max() - 1e-12)
         if len(best) == 1:
             return candidates[int(best[0])]
         # Generator.choice(best) draws exactly this index (integers(0, len, dtype=int64)), at a

@@ -5,8 +5,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Annotated
 
-import numpy as np
-
 from patrol_sumo.params import NON_NEGATIVE
 from patrol_sumo.strategies.base import STRATEGIES, Decision, DecisionView, IdlenessEstimate, Strategy
 
@@ -38,5 +36,5 @@ class ConscientiousReactiveStrategy(Strategy):
 
     def decide(self, view: DecisionView) -> Decision:  # noqa: D102
         nbrs = view.neighbours
-        scores = view.idleness.at(view.time)[list(nbrs)]
-        return Decision(self.argmax_random_ties(nbrs, np.asarray(scores)))
+        t, last = view.time, view.idleness.last_visit.item
+        return Decision(self.argmax_random_ties(nbrs, [t - last(j) for j in nbrs]))  # Î(t) there

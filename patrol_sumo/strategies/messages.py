@@ -291,12 +291,13 @@ class TargetBook:
         """:meth:`count_at` as a list (for a loop over the vertices, which reads ints faster)."""
         record = self._record
         if record is not None:  # counted team-wide as the announcements came in (see adopt)
-            tally, own = record.heading, int(record.next[self.me])
-            return [(int(tally[v]) - (v == own)) if v < len(tally) else 0 for v in vertices]
+            # item() reads an entry as a Python int, at a fraction of int(array[v])'s cost
+            tally, own, known = record.heading.item, record.next.item(self.me), len(record.heading)
+            return [(tally(v) - (v == own)) if v < known else 0 for v in vertices]
         heading = self._heading
         if heading is not None:
-            known = len(heading)
-            return [int(heading[v]) if v < known else 0 for v in vertices]
+            known, at = len(heading), heading.item
+            return [at(v) if v < known else 0 for v in vertices]
         targets = self.current(now)
         if len(targets) <= 64:  # a small team: counting a list beats a bincount of every vertex
             listed = targets.tolist()

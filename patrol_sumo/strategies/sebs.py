@@ -120,20 +120,26 @@ class SebsStrategy(Strategy):
 
     def scores(self, view: DecisionView) -> np.ndarray:
         """``S_j = P(g_j) · F(c_j)`` for each neighbour j of the current vertex."""
-        t = view.time
-        last = view.idleness.last_visit
-        weights = view.weights[view.vertex]
+        return np.array(self._score_list(view), dtype=float)
+
+    def _score_list(self, view: DecisionView) -> list[float]:
+        t, nbrs = view.time, view.neighbours
+        # the neighbours' entries read one by one as Python floats (item()): the same IEEE operations
+        # as on numpy's scalars at half the cost; a fancy index of a few entries costs more than it saves
+        last, weight = view.idleness.last_visit.item, view.weights[view.vertex].item
         # this agent's own entry is always -1, so it never counts itself
-        counts = self.intent.counts_at(view.neighbours, t)
+        counts = self.intent.counts_at(nbrs, t)
         p, factors = self.params, self._factors
-        out = np.empty(len(view.neighbours))
-        for k, j in enumerate(view.neighbours):
-            gain = (t - last[j]) / weights[j]
+        out = []
+        for k, j in enumerate(nbrs):
+            w, idle = weight(j), t - last(j)
+            # numpy's x / 0 (inf or nan, as a float64 scalar gives) where Python would raise
+            gain = idle / w if w != 0 else float(np.float64(idle) / np.float64(w))
             c = counts[k]
             f = factors.get(c)
             if f is None:
                 f = factors[c] = intention_factor(c, self.context.team_size, p.variant)
-            out[k] = sebs_posterior(gain, p.g1, p.g2) * f
+            out.append(sebs_posterior(gain, p.g1, p.g2) * f)
         return out
 
     def decide(self, view: DecisionView) -> Decision:  # noqa: D102
@@ -141,10 +147,24 @@ class SebsStrategy(Strategy):
         if len(nbrs) == 1:
             target = nbrs[0]
         elif self.params.variant == "magesim":
-            target = nbrs[int(self.scores(view).argmax())]  # first maximum in neighbour order
+            target = nbrs[_first_max(self._score_list(view))]  # first maximum in neighbour order
         else:
-            target = self.argmax_random_ties(nbrs, self.scores(view))
+            target = self.argmax_random_ties(nbrs, self._score_list(view))
         return Decision(target, [Arrive(view.vertex, target)])
+
+
+def _first_max(scores: list[float]) -> int:
+    """``numpy.argmax`` of ``scores``: the first maximum, or the first NaN if there is one."""
+    best, top = 0, scores[0]
+    if top != top:
+        return 0
+    for k in range(1, len(scores)):
+        s = scores[k]
+        if s > top:
+            best, top = k, s
+        elif s != s:
+            return k
+    return best
 
 
 #: patrolling_sim's G2 for GBS on the grid map, by team size, in pixel-cost units.

@@ -73,14 +73,19 @@ def timed_run(folder: Path, strategy: str, n: int, duration: float) -> tuple[flo
     )
     own = {"simulationStep", "start", "close"}
     spent = {"own": 0.0, "any": 0.0}
+    depth = [0]  # libsumo's top-level start and close call the simulation domain's: time each once
     patched: list[tuple[Any, str, Any]] = []
 
     def counted(call: Any, is_own: bool) -> Any:
         def timed(*args: Any, **kwargs: Any) -> Any:
+            if depth[0]:
+                return call(*args, **kwargs)
+            depth[0] += 1
             t0 = time.perf_counter()
             try:
                 return call(*args, **kwargs)
             finally:
+                depth[0] -= 1
                 dt = time.perf_counter() - t0
                 spent["any"] += dt
                 if is_own:
