@@ -174,6 +174,12 @@ class Strategy(ABC):
         return candidates[int(best[self.context.rng.integers(0, len(best), dtype=np.int64)])]
 
 
+def first_maximum(values: list[float]) -> int:
+    """``numpy.argmax`` of a few floats: the index of the first maximum, or of the first NaN."""
+    total = sum(values)  # NaN if any is (or infinities cancel): then numpy's argmax decides
+    return values.index(max(values)) if total == total else int(np.argmax(values))
+
+
 STRATEGIES: Registry[Strategy] = Registry(
     "strategy", "patrol_sumo.strategies", "patrol_sumo.strategies.builtin"
 )

@@ -17,6 +17,7 @@ from patrol_sumo.strategies.base import (
     DecisionView,
     IdlenessEstimate,
     Strategy,
+    first_maximum,
 )
 from patrol_sumo.strategies.messages import TargetBook
 
@@ -153,12 +154,7 @@ class ExpectedReactiveStrategy(Strategy):
 
     def decide(self, view: DecisionView) -> Decision:  # noqa: D102
         nbrs = view.neighbours
-        if len(nbrs) == 1:
-            target = nbrs[0]
-        else:
-            u = self._utilities(view)
-            total = sum(u)  # NaN if any is (or infinities cancel): then numpy's argmax decides
-            target = nbrs[u.index(max(u)) if total == total else int(np.argmax(u))]  # the first maximum
+        target = nbrs[0] if len(nbrs) == 1 else nbrs[first_maximum(self._utilities(view))]
         reset = target if self.params.er_reset_on_commit else view.vertex
         eta = view.time + math.ceil(view.weights[view.vertex, target] - 1e-9)
         return Decision(target, [Visited(reset), Eta(target, eta)])

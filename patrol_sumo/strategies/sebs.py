@@ -17,6 +17,7 @@ from patrol_sumo.strategies.base import (
     DecisionView,
     IdlenessEstimate,
     Strategy,
+    first_maximum,
 )
 from patrol_sumo.strategies.messages import Arrive, TargetBook
 
@@ -147,24 +148,10 @@ class SebsStrategy(Strategy):
         if len(nbrs) == 1:
             target = nbrs[0]
         elif self.params.variant == "magesim":
-            target = nbrs[_first_max(self._score_list(view))]  # first maximum in neighbour order
+            target = nbrs[first_maximum(self._score_list(view))]  # first maximum in neighbour order
         else:
             target = self.argmax_random_ties(nbrs, self._score_list(view))
         return Decision(target, [Arrive(view.vertex, target)])
-
-
-def _first_max(scores: list[float]) -> int:
-    """``numpy.argmax`` of ``scores``: the first maximum, or the first NaN if there is one."""
-    best, top = 0, scores[0]
-    if top != top:
-        return 0
-    for k in range(1, len(scores)):
-        s = scores[k]
-        if s > top:
-            best, top = k, s
-        elif s != s:
-            return k
-    return best
 
 
 #: patrolling_sim's G2 for GBS on the grid map, by team size, in pixel-cost units.
