@@ -51,6 +51,7 @@ MODULES = {
     "__init__",
     "atomic",
     "catalog",
+    "clock",
     "errors",
     "kinematics",
     "params",

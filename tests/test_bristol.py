@@ -23,7 +23,7 @@ COUNCIL = BRISTOL / "data"  # Bristol City Council journey times (OGL v3.0; see 
 
 def bristol_graph():  # type: ignore[no-untyped-def]
     sc = load_scenario(BRISTOL, catalog())
-    return sc, sc.graph.load(sc.vehicle.max_speed).graph
+    return sc, sc.patrol_graph().graph
 
 
 def test_the_patrol_graph_over_the_residences() -> None:

@@ -37,7 +37,7 @@ def test_nnls_keeps_multipliers_above_the_floor() -> None:
 
 def test_bristol_arterial_network_routes_every_patrol_edge() -> None:
     sc = load_scenario(ROADS, catalog())
-    loaded = sc.graph.load(sc.vehicle.max_speed)
+    loaded = sc.patrol_graph()
     assert loaded.road is not None and loaded.graph.n == 16
     assert len({s.edge for s in loaded.road.stops}) == 16  # each residence on its own road
     assert set(loaded.road.routes) == set(loaded.graph.edges)
@@ -61,7 +61,7 @@ def test_replay_on_the_road_network_matches_the_profile_within_tolerance() -> No
     r = run_scenario(sc)
     s = r.summary
     assert s["road_fit_rms_residual"] is not None and s["road_fit_rms_residual"] < 0.15
-    g = sc.graph.load(sc.vehicle.max_speed).graph
+    g = sc.patrol_graph().graph
     d = SyntheticCitySource(seed=1).table(g).frame.set_index(["origin", "destination", "slot"])["duration_s"]
     v = r.visits[r.visits["trip_time"] > 0].iloc[1:]
     dep = v["time"] - v["trip_time"]
@@ -146,7 +146,7 @@ def test_geojson_roads_source_builds_a_network_and_snaps_pois(tmp_path) -> None:
         """,
     )
     sc = load_scenario(folder, catalog())
-    loaded = sc.graph.load(sc.vehicle.max_speed)
+    loaded = sc.patrol_graph()
     assert loaded.road is not None and loaded.graph.n == 3
     assert set(loaded.road.routes) == set(loaded.graph.edges) and len(loaded.graph.edges) == 6
     # SW corner to NE corner is at least the Manhattan distance on the block (~350 m + ~650 m)

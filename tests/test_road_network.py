@@ -16,7 +16,7 @@ from patrol_sumo.strategies import STRATEGIES
 def test_pois_snap_to_roads_and_patrol_edges_are_routed(city: Path) -> None:
     sc = load_scenario(city, catalog())
     assert sc.vehicle.kind == "car"  # road networks default to cars
-    loaded = sc.graph.load(sc.vehicle.max_speed)
+    loaded = sc.patrol_graph()
     g, road = loaded.graph, loaded.road
     assert road is not None and g.n == 5
     assert g.is_strongly_connected()
@@ -33,7 +33,7 @@ def test_cars_patrol_the_pois(city: Path) -> None:
     result = run_scenario(sc)
     visits = result.visits
     assert set(visits["vertex"]) == set(range(5))
-    loaded = sc.graph.load(sc.vehicle.max_speed)
+    loaded = sc.patrol_graph()
     trips = visits[visits["trip_time"] > 0]
     ratio = [
         row.trip_time / loaded.graph.nominal_time(row.from_vertex, row.vertex) for row in trips.itertuples()
@@ -47,8 +47,14 @@ def test_poi_far_from_any_road_is_an_input_error(city: Path, tmp_path: Path) -> 
     folder = write_scenario(tmp_path / "far", (city / "scenario.toml").read_text())
     (folder / "city.net.xml").symlink_to(city / "city.net.xml")
     (folder / "pois.csv").write_text(POIS + "5,Faraway,5000,5000\n")
-    with pytest.raises(InputError, match="Faraway: no road for passenger within 200 m"):
+    with pytest.raises(
+        InputError, match=r"Faraway: \(5000, 5000\) is outside the network \(x 0..450, y 0..450\)"
+    ):
         load_scenario(folder, catalog())
+    # inside the network but no road near enough: a block's centre is 75 m from its roads
+    (folder / "pois.csv").write_text(POIS + "5,Middle,75,75\n")
+    with pytest.raises(InputError, match="Middle: no road for passenger within 50 m"):
+        load_scenario(folder, catalog(), {"graph.snap_radius": 50.0})
 
 
 @pytest.mark.parametrize(
@@ -60,7 +66,7 @@ def test_every_strategy_drives_cars_on_the_directed_road_graph(city: Path, strat
     result = run_scenario(sc)
     trips = result.visits[result.visits["trip_time"] > 0]
     assert sorted(trips["agent"].unique()) == [0, 1]
-    graph = sc.graph.load(sc.vehicle.max_speed).graph
+    graph = sc.patrol_graph().graph
     assert all(
         graph.has_edge(int(u), int(v)) for u, v in zip(trips["from_vertex"], trips["vertex"], strict=True)
     )

@@ -10,7 +10,6 @@ import pytest
 from fake_world import FakeWorld, fake_layout, ring_mean_idleness
 from patrol_sumo import Scenario, Simulation
 from patrol_sumo.errors import SimulationError
-from patrol_sumo.graph.sources import load_graph
 
 
 def ring(tmp_path: Path, duration: float = 1260.0, **team: object) -> Scenario:
@@ -24,7 +23,7 @@ def ring(tmp_path: Path, duration: float = 1260.0, **team: object) -> Scenario:
 
 
 def fake_sim(sc: Scenario) -> Simulation:
-    layout = fake_layout(load_graph(sc.graph, sc.vehicle.max_speed).graph)
+    layout = fake_layout(sc.patrol_graph().graph)
     return Simulation(sc, world_factory=FakeWorld, layout=layout)
 
 

@@ -45,7 +45,7 @@ def check_patrol(result: RunResult, n: int) -> None:
 
 
 def load_edges(result: RunResult) -> tuple[tuple[int, int], ...]:
-    return result.scenario.graph.load(result.scenario.vehicle.max_speed).graph.edges
+    return result.scenario.patrol_graph().graph.edges
 
 
 @pytest.mark.parametrize("n", TEAM_SIZES)

@@ -38,7 +38,6 @@ def one_run(overrides: dict[str, Any]) -> dict[str, Any]:
 
 def main() -> int:
     """Print idleness relative to lazy and the belief's trip-time error per variant and strategy."""
-    from patrol_sumo.graph.sources import load_graph
     from patrol_sumo.run import catalog
     from patrol_sumo.run.start_sets import magesim_start_set
     from patrol_sumo.scenario import load_scenario
@@ -48,7 +47,7 @@ def main() -> int:
     ap.add_argument("--agents", type=int, default=4)
     args = ap.parse_args()
     sc = load_scenario(BRISTOL, catalog(), {})
-    graph = load_graph(sc.graph, sc.vehicle.max_speed).graph
+    graph = sc.patrol_graph().graph
     strategies = ("sebs", "er", "mns")
     jobs = []
     for strategy in strategies:

@@ -63,7 +63,7 @@ def cmd_plot_graph(args: argparse.Namespace) -> int:
     from patrol_sumo.report.plots import plot_patrol_graph
 
     sc = _load(args.scenario)
-    graph = sc.graph.load(sc.vehicle.max_speed).graph
+    graph = sc.patrol_graph().graph
     out: Path = args.output or Path("graph.png")
     with atomic_path(out) as tmp:
         plot_patrol_graph(

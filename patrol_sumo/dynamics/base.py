@@ -31,6 +31,8 @@ class BuildContext:
         vehicle: ``(max speed, accel, decel)`` of the patrol vehicle, to match trip times exactly.
         road: The road-network binding (routes and stops) when patrol edges are routed over roads.
         free_flow_trips: Measured free-flow stop-to-stop trip time per patrol edge on that network.
+        begin: SUMO's clock at the run's t = 0 (s since midnight). A source whose times are times
+            of day (``clock_times``) builds them on that clock, and the run sees them from ``begin``.
     """
 
     graph: PatrolGraph
@@ -41,6 +43,7 @@ class BuildContext:
     vehicle: tuple[float, float, float] | None = None
     road: Any = None
     free_flow_trips: dict[tuple[int, int], float] | None = None
+    begin: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -65,6 +68,14 @@ class DynamicsPlan:
     road_fit: Any = None
     table: Any = None
 
+    def from_clock(self, begin: float) -> DynamicsPlan:
+        """This plan's profile and fit, built on SUMO's clock, as a run that begins at ``begin`` sees them."""
+        if not begin or self.profile is None:
+            return self
+        k = self.profile.slot(begin)
+        fit = self.road_fit.window(k, begin) if self.road_fit is not None else None
+        return dataclasses.replace(self, profile=self.profile.window(begin), road_fit=fit)
+
 
 @dataclass(frozen=True)
 class DynamicsSource:
@@ -73,6 +84,9 @@ class DynamicsSource:
     summary: ClassVar[str] = ""
     #: Whether the run's speeds are known in advance (a profile), so an oracle can look ahead.
     future_known: ClassVar[bool] = True
+    #: Whether the profile's times are times of day (SUMO's clock) rather than the run's own times:
+    #: a run beginning at 07:00 then sees the profile from 07:00 on.
+    clock_times: ClassVar[bool] = False
 
     def __post_init__(self) -> None:
         # a source built in code may be handed strings where paths are declared

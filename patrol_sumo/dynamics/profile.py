@@ -82,6 +82,28 @@ class SpeedProfile:
             return t + step
         return float(self.times[k + 1])
 
+    def window(self, begin: float) -> SpeedProfile:
+        """The profile from ``begin`` on, its times counted from ``begin`` (the same speeds, later).
+
+        The sample in force at ``begin`` (interpolated, when linear) becomes the one at 0.
+        """
+        if begin == 0:
+            return self
+        k = self.slot(begin)
+        later = self.times[k + 1 :] - begin
+        first = (
+            self.at(begin)[:, None]
+            if self.interpolation == "linear" and k + 1 < len(self.times)
+            else self.factors[:, k : k + 1]
+        )
+        return SpeedProfile(
+            self.edges,
+            np.concatenate([[0.0], later]),
+            np.concatenate([first, self.factors[:, k + 1 :]], axis=1),
+            self.interpolation,
+            self.kind,
+        )
+
     def digest(self) -> str:
         """A short content hash, equal for equal profiles (to check that matched runs share one)."""
         h = hashlib.sha256()

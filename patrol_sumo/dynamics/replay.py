@@ -23,18 +23,20 @@ class ReplaySource(DynamicsSource):
     """Replay a travel-time table: ``from,to,time,travel_time`` rows per directed patrol edge.
 
     Each edge's factor is ``reference / travel_time(t)`` with the reference its fastest time in the
-    table (or the graph's nominal time). ``time`` is seconds from the start of the run, e.g. every
-    600 s for 10-minute slots; every edge needs a row at every time.
+    table (or the graph's nominal time). ``time`` is the time of day in SUMO seconds (less
+    ``time_offset``), e.g. every 600 s for 10-minute slots, the first at 0: a run that begins at
+    ``scenario.begin`` replays the table from there. Every edge needs a row at every time.
 
     Attributes:
         file: The CSV table.
         interpolation: ``"hold"`` (sample-and-hold each slot) or ``"linear"``.
         reference: ``"min"`` (each edge's fastest time) or ``"nominal"`` (the graph's nominal time).
-        time_offset: Seconds subtracted from the table's times (to start mid-table).
+        time_offset: Seconds subtracted from the table's times (a table whose clock is not SUMO's).
         update_interval: With linear interpolation, how often speeds are edited (s).
     """
 
     summary: ClassVar[str] = "replay measured travel times per directed edge (e.g. 10-minute slots)"
+    clock_times: ClassVar[bool] = True  # the table's times are times of day
     file: Path
     interpolation: Interpolation = "hold"
     reference: Literal["min", "nominal"] = "min"

@@ -37,6 +37,11 @@ class RoadFit:
     residuals: NDArray[np.float64]
     max_residual: float
 
+    def window(self, first: int, begin: float) -> RoadFit:
+        """The slots from ``first`` on, their times counted from ``begin`` (as ``SpeedProfile.window``)."""
+        times = np.concatenate([[0.0], self.times[first + 1 :] - begin])
+        return RoadFit(self.roads, times, self.factors[:, first:], self.residuals[first:], self.max_residual)
+
 
 def fit_road_factors(
     usage: NDArray[np.float64],
@@ -89,9 +94,7 @@ def route_usage(road: Any, max_speed: float = float("inf")) -> tuple[tuple[str, 
         road: A :class:`~patrol_sumo.graph.road_net.RoadNetwork`.
         max_speed: The vehicle's top speed (it caps fast roads, as in the nominal times).
     """
-    import sumolib
-
-    net = sumolib.net.readNet(str(road.net_file))
+    lengths = road.roads  # (length, speed) of every road a route uses
     edges = list(road.graph.edges)
     roads: dict[str, int] = {}
     cells: list[tuple[int, int, float]] = []
@@ -99,14 +102,14 @@ def route_usage(road: Any, max_speed: float = float("inf")) -> tuple[tuple[str, 
         path = road.routes[(u, v)]
         su, sv = road.stops[u], road.stops[v]
         for k, rid in enumerate(path):
-            e = net.getEdge(rid)
-            seg = e.getLength()
+            full, speed = lengths[rid]
+            seg = full
             if k == 0:
                 seg -= su.pos
             if k == len(path) - 1:
-                seg = seg - e.getLength() + sv.pos if len(path) > 1 else sv.pos - su.pos
+                seg = seg - full + sv.pos if len(path) > 1 else sv.pos - su.pos
             if seg > 0:
-                cells.append((i, roads.setdefault(rid, len(roads)), seg / min(e.getSpeed(), max_speed)))
+                cells.append((i, roads.setdefault(rid, len(roads)), seg / min(speed, max_speed)))
     usage = np.zeros((len(edges), len(roads)))
     for i, j, t in cells:
         usage[i, j] += t

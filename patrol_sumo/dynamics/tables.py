@@ -62,6 +62,7 @@ class TravelTimesSource(DynamicsSource):
     """
 
     summary: ClassVar[str] = "replay a travel-time table (e.g. Google Routes, 10-minute slots) as speed edits"
+    clock_times: ClassVar[bool] = True  # slots are times of day
     file: Path
     interpolation: Interpolation = "hold"
     fit: Literal["auto", "patrol-edges", "roads"] = "auto"
@@ -96,6 +97,7 @@ class SyntheticCitySource(DynamicsSource):
     summary: ClassVar[str] = (
         "SYNTHETIC 24-h city travel times with AM/PM peaks (calibrated to Bristol figures)"
     )
+    clock_times: ClassVar[bool] = True  # the day starts at midnight
     seed: Annotated[int, NON_NEGATIVE] = 1
     interpolation: Interpolation = "hold"
     fit: Literal["auto", "patrol-edges", "roads"] = "auto"

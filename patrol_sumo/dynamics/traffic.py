@@ -104,8 +104,8 @@ class TrafficSource(DynamicsSource):
 
     Attributes:
         period: Mean time between background departures (s); smaller is heavier.
-        begin: First departure (s).
-        end: Last departure (s); default: the run's duration.
+        begin: First departure (s after the run's begin).
+        end: Last departure (s after the run's begin); default: the run's duration.
         fringe_factor: Weight of fringe edges as trip ends (randomTrips ``--fringe-factor``).
         min_distance: Shortest straight-line trip (m).
         vclass: SUMO vehicle class of the background vehicles.
@@ -136,10 +136,10 @@ class TrafficSource(DynamicsSource):
             )
         if ctx.net_file is None:
             raise ValueError("background traffic needs the SUMO network")
-        trips = random_trips(
+        trips = random_trips(  # departures on SUMO's clock
             ctx.net_file,
-            begin=self.begin,
-            end=self.end if self.end is not None else ctx.duration,
+            begin=ctx.begin + self.begin,
+            end=ctx.begin + (self.end if self.end is not None else ctx.duration),
             period=self.period,
             seed=ctx.seed if self.seed is None else self.seed,
             fringe_factor=self.fringe_factor,

@@ -1,31 +1,45 @@
 """Patrol graphs over a real SUMO road network: POIs snapped to roads, patrol edges routed.
 
-A POI list (CSV with ``x,y`` in network metres or ``lat,lon``) gives the patrol vertices. Each
-POI is snapped to the nearest road its vehicles may use; its stop is the closest lane position.
-Patrol edges come from an edge list (CSV ``from,to`` of POI ids), or from a rule: ``complete``
-(every ordered pair) or ``delaunay`` (Delaunay neighbours, both directions). Every patrol edge
-is routed over the road network by free-flow time; that time is the edge's nominal time.
+A POI list (CSV with ``x,y`` in network metres or ``lat,lon``), or a number of POIs spread over
+the network, gives the patrol vertices. Each POI is snapped to the nearest road **in the largest
+strongly connected part of the road graph for the patrol's vehicle class** (a road outside it can
+be left or reached but not both: one-way fringe roads, car parks, roads only buses or bikes may
+use), and its stop goes on the rightmost lane of that road the class may use. Patrol edges come
+from an edge list (CSV ``from,to`` of POI ids), or from a rule: ``complete`` (every ordered pair)
+or ``delaunay`` (Delaunay neighbours, both directions). Every patrol edge is the shortest route
+over the roads (by length, as sumolib's ``getShortestPath``, ties broken as it breaks them); its
+free-flow time is the edge's nominal time. The result is cached by the inputs' contents.
 """
 
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
 import logging
 import math
+import pickle
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import networkx as nx
+import numpy as np
 
+from patrol_sumo.atomic import atomic_path
 from patrol_sumo.errors import InputError, Problem, read_text
 from patrol_sumo.graph.patrol_graph import PatrolGraph
+from patrol_sumo.graph.road_model import VEHICLE_CLASSES, RoadModel, read_road_model
 
 log = logging.getLogger("patrol_sumo.graph.road_net")
 
 EDGE_RULES = ("complete", "delaunay")
 SNAP_RADIUS = 200.0  # metres searched around a POI for a usable road
+MIN_STOP_ROAD = 10.0  # metres: a stop needs a road at least this long
+MOVED_NOTE = 5.0  # metres: a POI moved further than this to its stop is reported
+STOP_MARGINS = (5.0, 1.0)  # metres a stop keeps from the start and the end of its road
+#: Bump when what a cached road network holds, or how it is made, changes.
+CACHE_VERSION = 1
 
 
 @dataclass(frozen=True)
@@ -34,11 +48,28 @@ class RoadStop:
 
     Attributes:
         edge: SUMO edge id.
-        pos: Stop position along the edge's first lane (m).
+        pos: Stop position along the edge (m).
+        lane: The lane index of the stop (the rightmost lane the patrol's class may use).
     """
 
     edge: str
     pos: float
+    lane: int = 0
+
+
+@dataclass(frozen=True)
+class PoiSnap:
+    """How a POI reached its stop.
+
+    Attributes:
+        label: The POI's name.
+        moved: Distance from the POI to its stop (m).
+        note: Why a nearer road was not taken, if one was ("" when the stop's road is the nearest).
+    """
+
+    label: str
+    moved: float
+    note: str = ""
 
 
 @dataclass(frozen=True)
@@ -50,12 +81,38 @@ class RoadNetwork:
         net_file: The SUMO network.
         stops: Stop location per vertex.
         routes: SUMO edge route per patrol edge, from the origin's stop edge to the target's.
+        vclass: The vehicle class the stops and routes are for.
+        snaps: How far each POI moved to its stop.
+        roads: ``(length, speed limit)`` of every road a route uses (m, m/s).
+        lanes: The rightmost lane the class may use on every road of the drivable part.
+        generated: Whether the POIs were spread over the network (``pois = N``) rather than given.
     """
 
     graph: PatrolGraph
     net_file: Path
     stops: tuple[RoadStop, ...]
     routes: dict[tuple[int, int], tuple[str, ...]]
+    vclass: str = "passenger"
+    snaps: tuple[PoiSnap, ...] = ()
+    roads: dict[str, tuple[float, float]] | None = None
+    lanes: dict[str, int] | None = None
+    generated: bool = False
+
+    def lane(self, road: str) -> int:
+        """The lane a patrol vehicle uses on ``road`` to stop or to join it (0 where unknown)."""
+        return (self.lanes or {}).get(road, 0)
+
+    def moved(self, threshold: float = MOVED_NOTE) -> list[tuple[int, PoiSnap]]:
+        """The POIs that moved more than ``threshold`` metres to their stops, by vertex."""
+        return [(v, s) for v, s in enumerate(self.snaps) if s.moved > threshold]
+
+    def pois_csv(self) -> str:
+        """The POIs as a CSV in network metres (``id,name,x,y``), as ``pois.csv`` takes them."""
+        rows = ["id,name,x,y"]
+        for v in self.graph.vertices:
+            x, y = self.graph.position(v)
+            rows.append(f"{v},{self.graph.label(v)},{x:.3f},{y:.3f}")
+        return "\n".join(rows) + "\n"
 
 
 def read_poi_csv(path: Path) -> tuple[list[str], list[tuple[float, float]], bool]:
@@ -128,102 +185,330 @@ def _delaunay_pairs(coords: list[tuple[float, float]], file: str = "") -> set[tu
     return pairs
 
 
+def _digest(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
 def load_road_network(
     net_file: Path,
-    pois: Path,
+    pois: Path | int,
     edges: str | Path,
     *,
     vclass: str = "passenger",
     max_speed: float = 13.89,
     snap_radius: float | None = None,
+    seed: int = 1,
+    cache_dir: Path | None = None,
 ) -> RoadNetwork:
-    """Snap POIs onto ``net_file`` and route the patrol edges.
+    """Snap POIs onto ``net_file`` and route the patrol edges (cached by the inputs' contents).
 
     Args:
-        net_file: SUMO ``.net.xml``.
-        pois: POI CSV.
+        net_file: SUMO ``.net.xml`` (or ``.net.xml.gz``).
+        pois: A POI CSV, or how many POIs to spread over the network.
         edges: An edge-list CSV path, or a rule name from :data:`EDGE_RULES`.
-        vclass: SUMO vehicle class that must be allowed on stop edges.
+        vclass: SUMO vehicle class of the patrol (stops and routes use only lanes it may use).
         max_speed: Vehicle max speed, capping lane speeds for nominal times.
         snap_radius: How far a POI may be from its road (m; default :data:`SNAP_RADIUS`).
+        seed: Where spread POIs start (with ``pois`` a number).
+        cache_dir: Cache root (default: the patrol-sumo cache).
 
     Raises:
-        InputError: If a POI cannot be snapped, two POIs share a road, or an edge has no route.
+        InputError: If a POI cannot be snapped, two POIs share a road, the network has no road for
+            ``vclass``, or an edge has no route.
     """
-    import sumolib
+    from patrol_sumo.graph.sumo_net import default_cache_dir
 
     radius = SNAP_RADIUS if snap_radius is None else snap_radius
-    net = sumolib.net.readNet(str(net_file))
-    labels, coords, geo = read_poi_csv(pois)
-    if geo:
-        coords = [tuple(net.convertLonLat2XY(lon, lat)) for lon, lat in coords]
-    problems: list[Problem] = []
-    stops: list[RoadStop] = []
-    used: dict[str, int] = {}
-    for i, (x, y) in enumerate(coords):
-        with warnings.catch_warnings():
-            # without the optional rtree module sumolib searches edges by brute force: fine for POI lists
-            warnings.filterwarnings("ignore", message="Module 'rtree' not available")
-            nearby = net.getNeighboringEdges(x, y, radius)
-        candidates = [(dist, e) for e, dist in nearby if e.allows(vclass) and e.getLength() > 10]
-        if not candidates:
-            problems.append(Problem(str(pois), labels[i], f"no road for {vclass} within {radius:.0f} m"))
-            stops.append(RoadStop("", 0.0))
-            continue
-        candidates.sort(key=lambda c: (c[0], c[1].getID()))
-        edge = next((e for _, e in candidates if e.getID() not in used), candidates[0][1])
-        if edge.getID() in used:
-            problems.append(
-                Problem(str(pois), labels[i], f"snaps to the same road as {labels[used[edge.getID()]]}")
-            )
-        used[edge.getID()] = i
-        lane = edge.getLane(0)
-        pos, _ = lane.getClosestLanePosAndDist((x, y))
-        pos = min(max(pos, 5.0), lane.getLength() - 1.0)
-        stops.append(RoadStop(edge.getID(), float(pos)))
-    if problems:
-        raise InputError(problems)
+    if vclass not in VEHICLE_CLASSES:
+        raise ValueError(f"unknown SUMO vehicle class {vclass!r}")
+    parts = [
+        f"v{CACHE_VERSION}",
+        _digest(net_file),
+        f"pois:{pois}" if isinstance(pois, int) else _digest(pois),
+        _digest(edges) if isinstance(edges, Path) else str(edges),
+        vclass,
+        repr(float(max_speed)),
+        repr(float(radius)),
+        str(seed) if isinstance(pois, int) else "",
+    ]
+    key = hashlib.sha256("\0".join(parts).encode()).hexdigest()[:24]
+    cache = (cache_dir or default_cache_dir()) / "roads" / f"{key}.pickle"
+    if cache.is_file():
+        try:
+            with open(cache, "rb") as fh:
+                road: RoadNetwork = pickle.load(fh)
+            return replace(road, net_file=net_file)
+        except Exception as exc:  # a cache file of another version: build it again
+            log.debug("road cache %s unreadable (%s): rebuilding", cache, exc)
+    road = _build(net_file, pois, edges, vclass, max_speed, radius, seed)
+    try:
+        with atomic_path(cache) as tmp:
+            tmp.write_bytes(pickle.dumps(road, protocol=pickle.HIGHEST_PROTOCOL))
+    except OSError as exc:  # a read-only cache costs time, not results
+        log.info("could not cache the road network at %s: %s", cache, exc)
+    return road
+
+
+def _build(
+    net_file: Path,
+    pois: Path | int,
+    edges: str | Path,
+    vclass: str,
+    max_speed: float,
+    radius: float,
+    seed: int,
+) -> RoadNetwork:
+    model = read_road_model(net_file)
+    part = model.largest_part(vclass)
+    if not part.any():
+        raise InputError(
+            [Problem(str(net_file), "", f"no road allows the patrol's vehicle class {vclass!r}")]
+        )
+    usable = part & (model.length > MIN_STOP_ROAD)
+    if isinstance(pois, int):
+        labels, coords = spread_pois(model, usable, pois, seed)
+        where, generated = f"{net_file} (pois = {pois})", True
+    else:
+        labels, coords, geo = read_poi_csv(pois)
+        if geo:
+            convert = model.lonlat_to_xy()
+            coords = [convert(lon, lat) for lon, lat in coords]
+        where, generated = str(pois), False
+    stops, snaps = _snap(model, part, usable, labels, coords, vclass, radius, where)
 
     if isinstance(edges, Path):
         pairs = _read_edge_list(edges, labels)
     elif edges == "complete":
         pairs = {(a, b) for a in range(len(coords)) for b in range(len(coords)) if a != b}
     elif edges == "delaunay":
-        pairs = _delaunay_pairs(coords, str(pois))
+        pairs = _delaunay_pairs(coords, where)
     else:
         raise ValueError(f"edges must be a CSV path or one of {EDGE_RULES}")
 
     g = nx.DiGraph()
     for i, (x, y) in enumerate(coords):
         g.add_node(i, pos=(float(x), float(y)), label=labels[i])
+    paths = _shortest_paths(model, vclass, [model.index[s.edge] for s in stops], sorted(pairs))
     routes: dict[tuple[int, int], tuple[str, ...]] = {}
-    for a, b in sorted(pairs):
+    problems: list[Problem] = []
+    length_of, speed_of = model.length, model.speed
+    for (a, b), path in zip(sorted(pairs), paths, strict=True):
         sa, sb = stops[a], stops[b]
-        path, _ = net.getShortestPath(net.getEdge(sa.edge), net.getEdge(sb.edge), vClass=vclass)
-        if not path:
-            problems.append(Problem(str(pois), f"{labels[a]}->{labels[b]}", "no route on the road network"))
+        if path is None:
+            problems.append(Problem(where, f"{labels[a]}->{labels[b]}", "no route on the road network"))
             continue
         length = 0.0
         time = 0.0
         for k, e in enumerate(path):
-            seg = e.getLength()
+            full = float(length_of[e])
+            seg = full
             if k == 0:
                 seg -= sa.pos
             if k == len(path) - 1:
-                seg = seg - e.getLength() + sb.pos if len(path) > 1 else sb.pos - sa.pos
+                seg = seg - full + sb.pos if len(path) > 1 else sb.pos - sa.pos
             seg = max(seg, 0.0)
             length += seg
-            time += seg / min(e.getSpeed(), max_speed)
+            time += seg / min(float(speed_of[e]), max_speed)
         if length <= 0:
-            problems.append(Problem(str(pois), f"{labels[a]}->{labels[b]}", "route has zero length"))
+            problems.append(Problem(where, f"{labels[a]}->{labels[b]}", "route has zero length"))
             continue
-        routes[(a, b)] = tuple(e.getID() for e in path)
+        routes[(a, b)] = tuple(model.ids[e] for e in path)
         g.add_edge(a, b, length=length, nominal_time=time)
     if problems:
         raise InputError(problems)
+    used = {e for route in routes.values() for e in route}
+    roads = {e: (float(length_of[model.index[e]]), float(speed_of[model.index[e]])) for e in used}
     log.info("road network %s: %d POIs, %d patrol edges", net_file.name, len(coords), len(routes))
     name = Path(net_file.name.removesuffix(".gz")).stem  # city.net.xml(.gz) -> city.net
-    return RoadNetwork(PatrolGraph(g, name=name), net_file, tuple(stops), routes)
+    graph = PatrolGraph(g, name=name)
+    lanes = {model.ids[e]: model.lane_for(int(e), vclass) or 0 for e in np.flatnonzero(part)}
+    return RoadNetwork(graph, net_file, tuple(stops), routes, vclass, tuple(snaps), roads, lanes, generated)
+
+
+def _snap(
+    model: RoadModel,
+    part: np.ndarray,
+    usable: np.ndarray,
+    labels: list[str],
+    coords: list[tuple[float, float]],
+    vclass: str,
+    radius: float,
+    where: str,
+) -> tuple[list[RoadStop], list[PoiSnap]]:
+    """Each POI's stop on the nearest usable road that no earlier POI took (every problem at once)."""
+    from sumolib.geomhelper import (
+        distancePointToPolygon,
+        polygonOffsetAndDistanceToPoint,
+        polyLength,
+        positionAtShapeOffset,
+    )
+
+    boxes = model.boxes
+    xmin, ymin, xmax, ymax = model.boundary
+    problems: list[Problem] = []
+    stops: list[RoadStop] = []
+    snaps: list[PoiSnap] = []
+    used: dict[str, int] = {}
+    shapes: dict[int, list[tuple[float, float]]] = {}
+
+    def shape(e: int) -> list[tuple[float, float]]:
+        if e not in shapes:
+            shapes[e] = model.edge_shape(e)
+        return shapes[e]
+
+    for i, (x, y) in enumerate(coords):
+        # roads whose box is within the radius; the exact distance (sumolib's) decides among them
+        gap = np.hypot(
+            np.maximum(np.maximum(boxes[:, 0] - x, x - boxes[:, 2]), 0.0),
+            np.maximum(np.maximum(boxes[:, 1] - y, y - boxes[:, 3]), 0.0),
+        )
+        near = np.flatnonzero(gap < radius)
+        found = [(float(distancePointToPolygon((x, y), shape(int(e)))), int(e)) for e in near]
+        found = [(d, e) for d, e in found if d < radius]
+        candidates = sorted(((d, model.ids[e]), e) for d, e in found if usable[e])
+        if not candidates:
+            outside = not (xmin - radius <= x <= xmax + radius and ymin - radius <= y <= ymax + radius)
+            if outside:
+                what = (
+                    f"({x:.0f}, {y:.0f}) is outside the network (x {xmin:.0f}..{xmax:.0f}, "
+                    f"y {ymin:.0f}..{ymax:.0f}) by more than the snap radius ({radius:.0f} m)"
+                )
+            else:
+                what = f"no road for {vclass} within {radius:.0f} m"
+                if found:
+                    why = _why(found, part, usable, model)
+                    what += f" in the largest strongly connected part of the network ({why})"
+            problems.append(Problem(where, labels[i], what))
+            stops.append(RoadStop("", 0.0))
+            snaps.append(PoiSnap(labels[i], math.inf))
+            continue
+        (dist, eid), e = next((c for c in candidates if c[0][1] not in used), candidates[0])
+        if eid in used:
+            problems.append(Problem(where, labels[i], f"snaps to the same road as {labels[used[eid]]}"))
+        used[eid] = i
+        lane_index = model.lane_for(e, vclass)
+        assert lane_index is not None  # usable roads have a lane the class may use
+        lane = model.lanes[e][lane_index]
+        lane_shape = [(p[0], p[1]) for p in lane.shape]
+        drawn = polyLength(lane_shape)
+        factor = lane.length / drawn if drawn > 0 else 1.0  # positions along the lane scale by it
+        offset, _ = polygonOffsetAndDistanceToPoint((x, y), lane_shape)
+        pos = min(max(offset * factor, STOP_MARGINS[0]), lane.length - STOP_MARGINS[1])
+        at = positionAtShapeOffset(lane_shape, pos / factor)
+        nearest = min(found)
+        note = "" if nearest[1] == e else _why([nearest], part, usable, model)
+        stops.append(RoadStop(eid, float(pos), lane_index))
+        snaps.append(PoiSnap(labels[i], float(math.dist((x, y), at)), note))
+    if problems:
+        raise InputError(problems)
+    return stops, snaps
+
+
+def _why(found: list[tuple[float, int]], part: np.ndarray, usable: np.ndarray, model: RoadModel) -> str:
+    """Why the nearest of ``found`` cannot hold a stop: ``"road X, 3 m away, is outside it"``."""
+    d, e = min(found)
+    if not part[e]:
+        reason = "is outside the largest strongly connected part, or the class may not use it"
+    else:
+        reason = f"is shorter than {MIN_STOP_ROAD:.0f} m"
+    return f"the nearest road, {model.ids[e]}, {d:.0f} m away, {reason}"
+
+
+def spread_pois(
+    model: RoadModel, usable: np.ndarray, count: int, seed: int
+) -> tuple[list[str], list[tuple[float, float]]]:
+    """``count`` POIs spread evenly over the usable roads: k-means centres moved onto distinct roads.
+
+    Points every 20 m along each usable road are clustered (k-means++ from the seed); each centre
+    becomes the nearest of those points on a road no other POI holds.
+
+    Raises:
+        InputError: If the network has fewer usable roads than ``count``.
+    """
+    from scipy.cluster.vq import kmeans2
+
+    rows = np.flatnonzero(usable)
+    if len(rows) < count:
+        raise InputError(
+            [
+                Problem(
+                    str(model.file),
+                    "graph.pois",
+                    f"{count} POIs need as many roads; the network has {len(rows)}",
+                )
+            ]
+        )
+    points, owner = [], []
+    for e in rows:
+        shape = np.array(model.edge_shape(int(e), junctions=False))
+        seg = np.hypot(*np.diff(shape, axis=0).T) if len(shape) > 1 else np.zeros(0)
+        total = float(seg.sum())
+        offsets = (
+            np.arange(10.0, max(total - 5.0, 10.0 + 1e-9), 20.0) if total > 15 else np.array([total / 2])
+        )
+        cum = np.concatenate([[0.0], np.cumsum(seg)])
+        xs = np.interp(offsets, cum, shape[:, 0]) if len(shape) > 1 else np.full(len(offsets), shape[0, 0])
+        ys = np.interp(offsets, cum, shape[:, 1]) if len(shape) > 1 else np.full(len(offsets), shape[0, 1])
+        points.append(np.stack([xs, ys], axis=1))
+        owner.append(np.full(len(offsets), e))
+    pts, own = np.concatenate(points), np.concatenate(owner)
+    rng = np.random.default_rng(np.random.SeedSequence([seed, count]))
+    with warnings.catch_warnings():  # an empty cluster keeps its centre: still a point on a road
+        warnings.simplefilter("ignore")
+        centres, _ = kmeans2(pts, count, iter=20, minit="++", rng=rng)
+    taken: set[int] = set()
+    chosen: list[tuple[float, float]] = []
+    for cx, cy in centres[np.lexsort((centres[:, 1], centres[:, 0]))]:
+        order = np.argsort(np.hypot(pts[:, 0] - cx, pts[:, 1] - cy), kind="stable")
+        k = next(int(j) for j in order if int(own[j]) not in taken)
+        taken.add(int(own[k]))
+        chosen.append((float(pts[k, 0]), float(pts[k, 1])))
+    return [f"poi{i}" for i in range(count)], chosen
+
+
+def _shortest_paths(
+    model: RoadModel, vclass: str, stop_edges: list[int], pairs: list[tuple[int, int]]
+) -> list[list[int] | None]:
+    """The shortest road path (by length) of every pair of POIs, as sumolib finds it.
+
+    One Dijkstra per distinct origin over the whole road graph; each path is then walked back
+    from its target, taking at every road the predecessor sumolib's search settles first among
+    those on a shortest path (the lowest distance, then the lowest road id), so ties go the same way.
+    """
+    from scipy.sparse.csgraph import dijkstra
+
+    graph = model.successors(vclass)
+    origins = sorted({stop_edges[a] for a, _ in pairs})
+    row = {e: k for k, e in enumerate(origins)}
+    dist = dijkstra(graph, directed=True, indices=origins) if origins else np.zeros((0, len(model.ids)))
+    incoming = graph.tocsc()
+    ids, length = model.ids, model.length
+    preds: dict[int, list[int]] = {}
+    out: list[list[int] | None] = []
+    for a, b in pairs:
+        src, dst = stop_edges[a], stop_edges[b]
+        d = dist[row[src]]
+        if not math.isfinite(d[dst]):
+            out.append(None)
+            continue
+        path = [dst]
+        node = dst
+        while node != src:
+            if node not in preds:
+                preds[node] = incoming.indices[incoming.indptr[node] : incoming.indptr[node + 1]].tolist()
+            target = d[node]
+            best = min(
+                (p for p in preds[node] if d[p] + length[node] == target),
+                key=lambda p: (d[p], ids[p]),
+            )
+            path.append(best)
+            node = best
+        out.append(path[::-1])
+    return out
 
 
 def _read_edge_list(path: Path, labels: list[str]) -> set[tuple[int, int]]:

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
+from patrol_sumo.errors import InputError, Problem
 from patrol_sumo.graph.generators import (
     PATROLLING_SIM_GRID_ORIGIN,
     PATROLLING_SIM_GRID_SPACING,
@@ -57,8 +58,8 @@ class GridSource:
         if self.rows * self.cols < 2:
             raise ValueError(f"a {self.rows}x{self.cols} grid has one vertex: patrol needs at least 2")
 
-    def load(self, speed: float) -> LoadedGraph:
-        """Generate the graph with nominal times at ``speed``."""
+    def load(self, speed: float, vclass: str = "passenger") -> LoadedGraph:
+        """Generate the graph with nominal times at ``speed`` (its built network admits every class)."""
         return LoadedGraph(grid_graph(self.rows, self.cols, self.spacing, self.origin, speed=speed))
 
 
@@ -74,8 +75,8 @@ class RingSource:
     vertices: Annotated[int, Range(ge=3)] = 6
     edge_length: Annotated[float, POSITIVE] = 20.0
 
-    def load(self, speed: float) -> LoadedGraph:
-        """Generate the graph with nominal times at ``speed``."""
+    def load(self, speed: float, vclass: str = "passenger") -> LoadedGraph:
+        """Generate the graph with nominal times at ``speed`` (its built network admits every class)."""
         return LoadedGraph(ring_graph(self.vertices, self.edge_length, speed=speed))
 
 
@@ -91,31 +92,48 @@ class PatrollingSimSource:
     file: Path
     weights: Literal["euclidean", "cost"] = "euclidean"
 
-    def load(self, speed: float) -> LoadedGraph:
-        """Read the map with nominal times at ``speed``."""
+    def load(self, speed: float, vclass: str = "passenger") -> LoadedGraph:
+        """Read the map with nominal times at ``speed`` (its built network admits every class)."""
         return LoadedGraph(read_patrolling_sim_graph(self.file, weights=self.weights, speed=speed))
 
 
 @dataclass(frozen=True)
 class SumoNetSource:
-    """A SUMO road network with a POI list.
+    """A SUMO road network with POIs: a list of your own, or a number spread over the network.
 
     Attributes:
-        net: The ``.net.xml``.
-        pois: POI CSV (``x,y`` in network metres, or ``lat,lon``).
+        net: The ``.net.xml`` (or ``.net.xml.gz``); may be left out when ``sumo.config`` names one.
+        pois: POI CSV (``x,y`` in network metres, or ``lat,lon``), or how many POIs to spread evenly
+            over the roads the patrol can drive (written to the run's ``pois.csv`` to edit).
         edges: Patrol edges: an edge-list CSV, ``"delaunay"`` or ``"complete"``.
         snap_radius: How far a POI may be from its road (m).
+        seed: Where spread POIs start (with ``pois`` a number); the run seed does not move them.
     """
 
-    net: Path
-    pois: Path
+    net: Path | None = None
+    pois: Annotated[Path | int, Range(ge=2)] = 12
     edges: EdgeRule = "delaunay"
     snap_radius: Annotated[float, POSITIVE] = 200.0
+    seed: Annotated[int, Range(ge=0)] = 1
 
-    def load(self, speed: float) -> LoadedGraph:
-        """Snap the POIs and route the patrol edges, capping lane speeds at ``speed``."""
+    def load(self, speed: float, vclass: str = "passenger") -> LoadedGraph:
+        """Snap the POIs and route the patrol edges for ``vclass``, capping lane speeds at ``speed``.
+
+        Raises:
+            InputError: If no network is named, or the POIs cannot be placed.
+        """
+        if self.net is None:
+            raise InputError(
+                [Problem("scenario", "graph.net", "missing: expected a .net.xml (or sumo.config)")]
+            )
         road = load_road_network(
-            self.net, self.pois, self.edges, max_speed=speed, snap_radius=self.snap_radius
+            self.net,
+            self.pois,
+            self.edges,
+            vclass=vclass,
+            max_speed=speed,
+            snap_radius=self.snap_radius,
+            seed=self.seed,
         )
         return LoadedGraph(road.graph, road)
 
@@ -134,8 +152,8 @@ class PoiGraphSource:
     edges: EdgeRule = "delaunay"
     detour: Annotated[float, POSITIVE] = 1.3
 
-    def load(self, speed: float) -> LoadedGraph:
-        """Build the graph with nominal times at ``speed``."""
+    def load(self, speed: float, vclass: str = "passenger") -> LoadedGraph:
+        """Build the graph with nominal times at ``speed`` (its built network admits every class)."""
         from patrol_sumo.graph.poi_graph import poi_patrol_graph
 
         return LoadedGraph(poi_patrol_graph(self.pois, str(self.edges), self.detour, speed, self.pois.stem))
@@ -159,12 +177,14 @@ class GeoJsonRoadsSource:
     snap_radius: Annotated[float, POSITIVE] = 800.0
     margin: Annotated[float, POSITIVE] = 1500.0
 
-    def load(self, speed: float) -> LoadedGraph:
-        """Build (or reuse) the network, snap the POIs and route the patrol edges."""
+    def load(self, speed: float, vclass: str = "passenger") -> LoadedGraph:
+        """Build (or reuse) the network, snap the POIs and route the patrol edges for ``vclass``."""
         from patrol_sumo.graph.geojson_net import build_geojson_net, poi_box
 
         net = build_geojson_net(self.geojson, poi_box(self.pois, self.margin))
-        road = load_road_network(net, self.pois, self.edges, max_speed=speed, snap_radius=self.snap_radius)
+        road = load_road_network(
+            net, self.pois, self.edges, vclass=vclass, max_speed=speed, snap_radius=self.snap_radius
+        )
         return LoadedGraph(road.graph, road)
 
 
@@ -182,6 +202,6 @@ SOURCES: dict[str, Any] = {
 
 
 @functools.lru_cache(maxsize=16)
-def load_graph(source: GraphSource, speed: float) -> LoadedGraph:
-    """``source.load(speed)``, memoised: sweeps load the same map for every run (treat it as read-only)."""
-    return source.load(speed)
+def load_graph(source: GraphSource, speed: float, vclass: str = "passenger") -> LoadedGraph:
+    """``source.load(speed, vclass)``, memoised: sweeps load the same map for every run (read-only)."""
+    return source.load(speed, vclass)

@@ -238,7 +238,6 @@ def load_run_map(run_dir: Path, net_file: Path | None = None) -> RunMap:
         InputError: If the folder is not a finished run's.
     """
     from patrol_sumo.errors import InputError, Problem
-    from patrol_sumo.graph.sources import load_graph
     from patrol_sumo.scenario.config import load_run_scenario
 
     sc = load_run_scenario(run_dir)
@@ -246,7 +245,7 @@ def load_run_map(run_dir: Path, net_file: Path | None = None) -> RunMap:
     if not visits_file.is_file():
         raise InputError([Problem(str(run_dir), "", "expected a finished run holding visits.parquet")])
     visits = pd.read_parquet(visits_file)
-    graph = load_graph(sc.graph, sc.vehicle.max_speed).graph
+    graph = sc.patrol_graph().graph
     net = net_file or run_net(run_dir)
     agents = int(visits["agent"].nunique()) if len(visits) else 0
     return RunMap(

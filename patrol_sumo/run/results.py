@@ -43,6 +43,8 @@ class RunResult:
         profile: The speed-factor profile the run applied, if any (manual changes included).
         weights: True and believed weights of the recorded edges at each decision (long format:
             time, agent, from_vertex, to_vertex, believed, true); empty if none were recorded.
+        agents: One row per agent: what it did and what SUMO measured of its vehicle.
+        pois: The POIs as ``pois.csv`` text when they were spread over the network, else ``None``.
     """
 
     scenario: Scenario
@@ -54,6 +56,8 @@ class RunResult:
     manifest: dict[str, Any] = field(default_factory=dict)
     profile: SpeedProfile | None = None
     weights: pd.DataFrame = field(default_factory=pd.DataFrame)
+    agents: pd.DataFrame = field(default_factory=pd.DataFrame)
+    pois: str | None = None
 
 
 def visits_frame(monitor: IdlenessMonitor) -> pd.DataFrame:
@@ -136,6 +140,53 @@ def belief_error(predictions: tuple[tuple[float, float], ...]) -> dict[str, floa
     return {"belief_trip_error": float(np.abs(rel).mean()), "belief_trip_bias": float(rel.mean())}
 
 
+def agents_frame(rec: RunRecord, visits: pd.DataFrame) -> pd.DataFrame:
+    """One row per agent: start, trips, and its vehicle's distance, waiting, CO2, fuel and insertion wait."""
+    n = len(rec.starts)
+    stats = rec.stats
+    trips = visits[visits["trip_time"] > 0].groupby("agent").size().reindex(range(n), fill_value=0)
+    figures = [stats.patrol.get(a) for a in range(n)]
+
+    def column(name: str) -> list[float | None]:
+        return [getattr(f, name) if f is not None else None for f in figures]
+
+    return pd.DataFrame(
+        {
+            "agent": np.arange(n, dtype=np.int32),
+            "start": np.array(rec.starts, dtype=np.int32),
+            "trips": trips.to_numpy(dtype=np.int64),
+            "distance_m": pd.array(column("distance"), dtype="Float64"),
+            "waiting_time_s": pd.array(column("waiting_time"), dtype="Float64"),
+            "co2_g": pd.array(column("co2"), dtype="Float64"),
+            "fuel_g": pd.array(column("fuel"), dtype="Float64"),
+            "insertion_wait_s": [stats.insertion_wait.get(a, 0.0) for a in range(n)],
+            "downtime_s": list(rec.downtime) if rec.downtime else [0.0] * n,
+        }
+    )
+
+
+def _fleet(stats: WorldStats) -> dict[str, Any]:
+    """The patrol fleet's and the background traffic's figures (SUMO's)."""
+    figures = list(stats.patrol.values())
+
+    def total(name: str) -> float | None:
+        return float(sum(getattr(f, name) for f in figures)) if figures else None
+
+    return {
+        "traffic_departed": stats.traffic_departed,
+        "traffic_arrived": stats.traffic_arrived,
+        "traffic_mean_travel_time": (
+            stats.traffic_travel_time / stats.traffic_arrived if stats.traffic_arrived else None
+        ),
+        "traffic_teleports": stats.teleports - stats.patrol_teleports,
+        "patrol_distance": total("distance"),
+        "patrol_waiting_time": total("waiting_time"),
+        "patrol_co2": total("co2"),
+        "patrol_fuel": total("fuel"),
+        "patrol_insertion_wait": float(sum(stats.insertion_wait.values())),
+    }
+
+
 def summarise(rec: RunRecord, visits: pd.DataFrame) -> dict[str, Any]:
     """The run's metrics (``summary.json``): deterministic for a scenario and seed."""
     sc, graph, profile, road_fit, T = rec.scenario, rec.graph, rec.profile, rec.road_fit, rec.horizon
@@ -176,6 +227,7 @@ def summarise(rec: RunRecord, visits: pd.DataFrame) -> dict[str, Any]:
         "collisions": stats.collisions,
         "patrol_reinserted": stats.patrol_reinserted,
         "speed_edits": stats.speed_edits,
+        **_fleet(stats),
         **(
             {
                 "agents_lost": len(rec.lost),
@@ -247,6 +299,10 @@ def write_run(result: RunResult, root: Path, *, plot: bool = False) -> Path:
             (tmp / "profile.parquet").write_bytes(_profile_file(result.profile))
         if len(result.weights):
             result.weights.to_parquet(tmp / "weights.parquet", index=False)
+        if len(result.agents):
+            result.agents.to_parquet(tmp / "agents.parquet", index=False)
+        if result.pois is not None:
+            (tmp / "pois.csv").write_text(result.pois, encoding="utf-8")
         if plot and len(result.weights):
             from patrol_sumo.report.plots import plot_weights
 

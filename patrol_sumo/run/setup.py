@@ -26,7 +26,6 @@ from patrol_sumo.comms import CommsBus
 from patrol_sumo.dynamics import BuildContext, DynamicsPlan
 from patrol_sumo.errors import InputError, Problem
 from patrol_sumo.graph.patrol_graph import PatrolGraph
-from patrol_sumo.graph.sources import load_graph
 from patrol_sumo.graph.sumo_net import RoadStyle, build_sumo_net
 from patrol_sumo.run.seeds import RunSeeds
 from patrol_sumo.scenario import Catalog, Scenario
@@ -47,6 +46,17 @@ def catalog() -> Catalog:
     return default_catalog()
 
 
+#: Keys that joined the configuration after run ids were first given out, with the value meaning
+#: "as before": left out of the hash at that value, so that an older scenario's runs keep their ids.
+LATER_DEFAULTS: dict[tuple[str, ...], Any] = {
+    ("begin",): 0.0,
+    ("vehicle", "vclass"): "passenger",
+    ("vehicle", "routing"): "fixed",
+    ("graph", "seed"): 1,
+    ("sumo", "config"): None,
+}
+
+
 def run_id(scenario: Scenario) -> str:
     """A stable id: the main factors plus a hash of the resolved configuration and its inputs' contents.
 
@@ -56,6 +66,13 @@ def run_id(scenario: Scenario) -> str:
     """
     config = {k: v for k, v in scenario.to_dict().items() if k != "folder"}
     config["output"] = {k: v for k, v in config["output"].items() if k != "dir"}  # where, not what
+    for path, default in LATER_DEFAULTS.items():
+        *parents, last = path
+        table = config
+        for p in parents:
+            table = table.get(p, {})
+        if last in table and table[last] == default:
+            del table[last]
     text = json.dumps(_with_digests(config), sort_keys=True, default=str)
     digest = hashlib.sha256(text.encode()).hexdigest()[:8]
     factors = f"{scenario.strategy.name}-{scenario.belief.name}-n{scenario.team.size}-seed{scenario.seed}"
@@ -86,7 +103,7 @@ def _with_digests(value: Any) -> Any:
 
 def build_layout(scenario: Scenario, cache_dir: Path | None = None) -> Layout:
     """Load the patrol graph and bind it to a SUMO network (building one if needed)."""
-    loaded = load_graph(scenario.graph, scenario.vehicle.max_speed)
+    loaded = scenario.patrol_graph()
     if loaded.road is not None:
         return RoadLayout(loaded.road)
     style = RoadStyle(speed=scenario.vehicle.max_speed, width=LANE_WIDTH.get(scenario.vehicle.kind, 3.2))
@@ -125,8 +142,11 @@ def build_plan(
         (vehicle.max_speed, vehicle.accel, vehicle.decel),
         road,
         free_flow_trips,
+        scenario.begin,
     )
-    return scenario.dynamics.build(context)
+    plan = scenario.dynamics.build(context)
+    # a time-of-day profile is built over the day; the run sees it from its begin on
+    return plan.from_clock(scenario.begin) if type(scenario.dynamics).clock_times else plan
 
 
 def sumo_options(
@@ -139,7 +159,7 @@ def sumo_options(
 ) -> SumoOptions:
     """How SUMO is started for a run: step, seed, files, the speed headroom the dynamics need."""
     sc = scenario
-    extra: list[str] = []
+    extra: list[str] = list(sumo_config_options(sc))
     if sc.sumo.additional:
         extra += ["-a", ",".join(str(p) for p in sc.sumo.additional)]
     route_files = [*sc.sumo.route_files, *plan.route_files]
@@ -157,12 +177,22 @@ def sumo_options(
         log_file=sumo_log,
         # files or arguments of the user's may bring vehicles of their own
         other_vehicles=plan.traffic or bool(extra or sc.sumo.extra_args),
+        begin=sc.begin,
         speed_headroom=max(
             1.0,
             float(fit.factors.max()) if fit is not None else 1.0,
             float(profile.factors.max()) if profile is not None else 1.0,
         ),
     )
+
+
+def sumo_config_options(scenario: Scenario) -> tuple[str, ...]:
+    """The options of the scenario's ``sumo.config`` that go to SUMO as they are (none without one)."""
+    if scenario.sumo.config is None:
+        return ()
+    from patrol_sumo.scenario.sumocfg import read_sumo_config
+
+    return read_sumo_config(scenario.sumo.config).options
 
 
 def starting_prior(

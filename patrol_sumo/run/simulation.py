@@ -23,6 +23,7 @@ from numpy.typing import NDArray
 
 from patrol_sumo.agents import CommsBus
 from patrol_sumo.beliefs import BELIEFS
+from patrol_sumo.clock import format_clock
 from patrol_sumo.dynamics import SpeedProfile
 from patrol_sumo.dynamics.profile import with_changes
 from patrol_sumo.errors import SimulationError
@@ -31,6 +32,7 @@ from patrol_sumo.run.recorder import WeightRecorder
 from patrol_sumo.run.results import (
     RunRecord,
     RunResult,
+    agents_frame,
     idleness_frame,
     run_manifest,
     summarise,
@@ -51,7 +53,7 @@ from patrol_sumo.scenario import Scenario
 from patrol_sumo.world.base import Arrival, World
 from patrol_sumo.world.connection import SumoStartError
 from patrol_sumo.world.gui import GuiOptions
-from patrol_sumo.world.layout import Layout
+from patrol_sumo.world.layout import Layout, RoadLayout
 from patrol_sumo.world.sumo_world import SumoOptions, SumoWorld
 
 log = logging.getLogger("patrol_sumo.run")
@@ -146,6 +148,7 @@ class Simulation:
         self._wall0 = time.perf_counter()
         layout = self._layout_given or build_layout(sc, self._cache_dir)
         graph = layout.graph
+        self._road = layout.road if isinstance(layout, RoadLayout) else None
         seeds = RunSeeds(sc.seed)
         self.starts = tuple(sc.team.starts or draw_starts(seeds.starts(), graph.n, sc.team.size))
         n = len(self.starts)
@@ -226,12 +229,12 @@ class Simulation:
     def close(self) -> None:
         """End the simulation (SUMO closes); safe to call twice."""
         if self._world is not None and not self._closed:
-            self._stats = self._world.stats
             self._end_time = self._world.time
             self._command: list[str] = getattr(self._world, "command", lambda: [])()
+            self._world.close()  # the world's last figures (SUMO's trip records) come as it closes
+            self._stats = self._world.stats
             self._finished = datetime.now(UTC)
             self._wall = time.perf_counter() - self._wall0
-            self._world.close()
         self._closed = True
 
     # --- stepping -----------------------------------------------------------------------------
@@ -404,7 +407,12 @@ class Simulation:
             predictions=tuple(p for a in self._agents for p in a.predictions),
         )
         summary = summarise(record, visits)
+        agents = agents_frame(record, visits)
         info = {
+            "begin": sc.begin,
+            "begin_clock": format_clock(sc.begin),
+            **({"sumo_config": self._config_manifest()} if sc.sumo.config is not None else {}),
+            **({"pois": self._poi_manifest()} if self._road is not None else {}),
             "sumo_seed": self._options.seed,
             "backend": self._options.backend,
             "sumo_command": self._command if self._closed else getattr(world, "command", lambda: [])(),
@@ -422,7 +430,35 @@ class Simulation:
         )
         idleness = idleness_frame(self._monitor, horizon, sc.output.idleness_interval)
         frame = self._recorder.frame()
-        return RunResult(sc, rid, self.starts, summary, visits, idleness, manifest, self._profile, frame)
+        road = self._road
+        pois = road.pois_csv() if road is not None and road.generated else None
+        return RunResult(
+            sc, rid, self.starts, summary, visits, idleness, manifest, self._profile, frame, agents, pois
+        )
+
+    def _config_manifest(self) -> dict[str, Any]:
+        """The ``sumo.config`` the run was built on: where each value came from, what went to SUMO."""
+        from patrol_sumo.scenario.sumocfg import read_sumo_config
+
+        sc = self.scenario
+        assert sc.sumo.config is not None
+        config = read_sumo_config(sc.sumo.config)
+        return {
+            "file": str(sc.sumo.config),
+            "values_from": dict(sc.origins),
+            "options_passed": list(config.options),
+            "options_the_run_sets": sorted(set(config.dropped)),
+        }
+
+    def _poi_manifest(self) -> list[dict[str, Any]]:
+        """Where each POI's stop is and how far the POI moved to it (m)."""
+        road = self._road
+        assert road is not None
+        return [
+            {"vertex": v, "label": snap.label, "road": stop.edge, "lane": stop.lane, "pos": stop.pos,
+             "moved_m": round(snap.moved, 3), **({"note": snap.note} if snap.note else {})}
+            for v, (stop, snap) in enumerate(zip(road.stops, road.snaps, strict=True))
+        ]  # fmt: skip
 
     def _downtime_until(self, horizon: float, lost: dict[int, float]) -> list[float]:
         """Seconds each agent was off patrol up to ``horizon`` (down now, or lost, counts to it).

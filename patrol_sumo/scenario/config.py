@@ -29,6 +29,7 @@ def scenario_dict_from_config(config: dict[str, Any]) -> dict[str, Any]:
             "description": config["description"],
             "duration": config["duration"],
             "seed": config["seed"],
+            "begin": config.get("begin", 0.0),
         },
         "graph": _given(config["graph"]),
         "vehicle": {"type": kind, **vehicle},

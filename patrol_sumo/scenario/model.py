@@ -14,12 +14,17 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
+from patrol_sumo.clock import parse_clock
 from patrol_sumo.dynamics import DynamicsSource, source_name
 from patrol_sumo.dynamics.generated import NoDynamics
 from patrol_sumo.errors import InputError, Problem
-from patrol_sumo.graph.sources import SOURCES, GraphSource
+from patrol_sumo.graph.road_model import VEHICLE_CLASSES
+from patrol_sumo.graph.sources import SOURCES, GraphSource, LoadedGraph, load_graph
 from patrol_sumo.params import NON_NEGATIVE, OUTPUT, POSITIVE, Described, Range
 from patrol_sumo.world.vehicles import VehicleSpec
+
+#: SUMO options for the simulated time window, which a scenario sets with ``scenario.begin``/``duration``.
+TIME_OPTIONS = ("--begin", "-b", "--end", "-e")
 
 
 @dataclass(frozen=True)
@@ -29,14 +34,24 @@ class RunSettings:
     Attributes:
         name: Scenario name (default: the folder name); results go to ``results/<name>/``.
         description: Free text.
-        duration: Simulated time T (s).
+        duration: Simulated time T (s), from ``begin``.
         seed: Run seed; every random draw of the run derives from it (SUMO gets ``--seed`` too).
+        begin: Time of day the run starts at: SUMO seconds since midnight, or ``"HH:MM"`` /
+            ``"HH:MM:SS"``. SUMO's clock reads ``begin + t`` at the run's time ``t``; every time the
+            run reports or takes (visits, faults, closures, screenshots) is ``t``.
     """
 
     name: str | None = None
     description: str = ""
     duration: Annotated[float, POSITIVE] = 2500.0
     seed: Annotated[int, NON_NEGATIVE] = 1
+    begin: Annotated[float | str, Described("seconds >= 0 or a time of day 'HH:MM[:SS]'")] = 0.0
+
+    def __post_init__(self) -> None:
+        at = parse_clock(self.begin)
+        if at is None:
+            raise ValueError(f"begin: expected seconds >= 0 or 'HH:MM' / 'HH:MM:SS', got {self.begin!r}")
+        object.__setattr__(self, "begin", at)
 
 
 @dataclass(frozen=True)
@@ -53,6 +68,11 @@ class VehicleSettings:
         min_gap: Gap kept to the vehicle ahead when stopped (m).
         width: Width (m).
         dwell: Time spent at each vertex before leaving (s).
+        vclass: SUMO vehicle class (``passenger``, ``emergency``, ``authority``, ``delivery``, …):
+            which lanes it may use; bus lanes, sidewalks and bike lanes are used only by the classes
+            they admit.
+        routing: ``"fixed"``: every trip along a patrol edge takes the edge's free-flow route;
+            ``"fastest"``: each trip is routed when it starts on SUMO's current travel times.
     """
 
     type: str | None = None
@@ -63,6 +83,14 @@ class VehicleSettings:
     min_gap: Annotated[float, POSITIVE] | None = None
     width: Annotated[float, POSITIVE] | None = None
     dwell: Annotated[float, NON_NEGATIVE] | None = None
+    vclass: Annotated[str, Described("a SUMO vehicle class, e.g. 'passenger'")] = "passenger"
+    routing: Literal["fixed", "fastest"] = "fixed"
+
+    def __post_init__(self) -> None:
+        if self.vclass not in VEHICLE_CLASSES:
+            raise ValueError(
+                f"vclass: {self.vclass!r} is not a SUMO vehicle class (e.g. passenger, emergency)"
+            )
 
 
 @dataclass(frozen=True)
@@ -74,7 +102,12 @@ class SumoSettings:
         time_to_teleport: SUMO's jam teleport time (s); negative disables teleports.
         additional: Extra SUMO additional files (``-a``).
         route_files: Extra SUMO route files (``-r``), e.g. background traffic.
-        extra_args: More SUMO command-line arguments.
+        extra_args: More SUMO command-line arguments (not the begin or end: ``scenario.begin`` and
+            ``scenario.duration`` say when the run is).
+        config: A SUMO configuration (``.sumocfg``) the run is built on: its network (for a
+            ``sumo_net`` graph), route files, additional files, begin, end (the duration),
+            step length and teleport time fill the keys the scenario leaves out, and its other
+            simulation options go to SUMO as they are.
     """
 
     step_length: Annotated[float, Range(ge=0.001, le=10, what="a step between 0.001 and 10 s")] = 1.0
@@ -82,6 +115,16 @@ class SumoSettings:
     additional: tuple[Path, ...] = ()
     route_files: tuple[Path, ...] = ()
     extra_args: Annotated[tuple[str, ...], Described("a list of strings")] = ()
+    config: Path | None = None
+
+    def __post_init__(self) -> None:
+        for arg in self.extra_args:
+            name = arg.split("=", 1)[0]
+            if name in TIME_OPTIONS:
+                raise ValueError(
+                    f"extra_args: sets {name}: the run's time window is scenario.begin (its start, "
+                    "seconds or 'HH:MM') and scenario.duration"
+                )
 
 
 @dataclass(frozen=True)
@@ -235,6 +278,9 @@ class Scenario:
         prior: The agents' starting belief.
         dynamics: Where the run's dynamics come from.
         faults: Breakdowns and comms blackouts (``[[faults]]``), in the file's order.
+        begin: SUMO's clock at the run's t = 0 (s since midnight).
+        origins: Where each value a ``sumo.config`` could give came from (the scenario file, the
+            configuration, or a default), for the run's manifest; empty without a configuration.
     """
 
     folder: Path
@@ -253,6 +299,8 @@ class Scenario:
     prior: PriorSettings = PriorSettings()
     dynamics: DynamicsSource = NoDynamics()
     faults: tuple[FaultSettings, ...] = ()
+    begin: float = 0.0
+    origins: Mapping[str, str] = dataclasses.field(default_factory=dict, compare=False, repr=False)
 
     def __post_init__(self) -> None:
         # the parts are validated when they are read (from_dict); here only what ties them together,
@@ -263,6 +311,8 @@ class Scenario:
             problems.append(
                 Problem(where, "scenario.duration", f"expected a positive number, got {self.duration!r}")
             )
+        if not (isinstance(self.begin, int | float) and 0 <= self.begin < math.inf):
+            problems.append(Problem(where, "scenario.begin", f"expected seconds >= 0, got {self.begin!r}"))
         for kind, part in (("strategy", self.strategy), ("belief", self.belief)):
             if isinstance(part.params, Mapping):
                 problems.append(
@@ -303,6 +353,10 @@ class Scenario:
 
         return scenario_from_dict(data, folder, catalog=catalog, file=file)
 
+    def patrol_graph(self) -> LoadedGraph:
+        """The patrol graph (and its road-network binding) for this scenario's vehicle (memoised)."""
+        return load_graph(self.graph, self.vehicle.max_speed, self.vehicle.vclass)
+
     def replace(self, **changes: Any) -> Scenario:
         """A copy with some fields changed."""
         return dataclasses.replace(self, **changes)
@@ -310,6 +364,7 @@ class Scenario:
     def to_dict(self) -> dict[str, Any]:
         """A JSON-ready dict of the resolved scenario (paths as strings)."""
         doc: dict[str, Any] = _jsonable(dataclasses.asdict(self))
+        doc.pop("origins")  # how it was read, not what it is
         return doc | {
             "graph": {"source": _source_name(self.graph), **_jsonable(dataclasses.asdict(self.graph))},
             "dynamics": {

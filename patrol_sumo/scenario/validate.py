@@ -9,10 +9,11 @@ and connectivity.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
+from patrol_sumo.clock import format_clock, parse_clock
 from patrol_sumo.dynamics import DYNAMICS, DynamicsSource
 from patrol_sumo.dynamics.generated import NoDynamics
 from patrol_sumo.errors import InputError, Problem
@@ -38,6 +39,7 @@ from patrol_sumo.scenario.model import (
     VehicleSettings,
     fault_agent_problem,
 )
+from patrol_sumo.scenario.sumocfg import SumoConfig, read_sumo_config
 from patrol_sumo.world.vehicles import VehicleSpec
 
 SCENARIO_FILE = "scenario.toml"
@@ -157,11 +159,13 @@ def scenario_from_dict(
         if k not in SECTIONS:
             r.problems.append(Problem(label, k, f"unknown section (allowed: {', '.join(SECTIONS)})"))
 
-    run = r.section(RunSettings, r.table("scenario"), "scenario")
-    graph: GraphSource | None = r.tagged(r.table("graph"), "graph", "source", SOURCES, None)
+    run_raw, graph_raw, sumo_raw = r.table("scenario"), r.table("graph"), r.table("sumo")
+    origins = _apply_sumo_config(r, run_raw, graph_raw, sumo_raw)
+    run = r.section(RunSettings, run_raw, "scenario")
+    graph: GraphSource | None = r.tagged(graph_raw, "graph", "source", SOURCES, None)
     road = isinstance(graph, SumoNetSource | PoiGraphSource | GeoJsonRoadsSource)
     vehicle = _vehicle(r, "car" if road else "robot")
-    sumo = r.section(SumoSettings, r.table("sumo"), "sumo")
+    sumo = r.section(SumoSettings, sumo_raw, "sumo")
     team = r.section(TeamSettings, r.table("team"), "team")  # its own check: one start per agent
     strategy = r.component(r.table("strategy"), "strategy", catalog, set())
     belief_raw = r.table("belief")
@@ -183,7 +187,7 @@ def scenario_from_dict(
     if graph is not None and vehicle is not None and team is not None and output is not None:
         loaded = _check_graph(r, graph, vehicle, team, output)
         if loaded is not None and dynamics is not None and run is not None:
-            _check_dynamics(r, dynamics, loaded, float(run.duration), run.seed)
+            _check_dynamics(r, dynamics, loaded, float(run.duration), run.seed, float(run.begin))
     if belief is not None and dynamics is not None:
         # a belief's Params may say it needs the dynamics' future (the oracle does)
         belief_params = catalog.get("belief", {}).get(belief.name)
@@ -206,6 +210,7 @@ def scenario_from_dict(
         description=run.description,
         duration=float(run.duration),
         seed=run.seed,
+        begin=float(run.begin),
         graph=graph,  # type: ignore[arg-type]
         vehicle=vehicle,  # type: ignore[arg-type]
         sumo=sumo,
@@ -217,7 +222,78 @@ def scenario_from_dict(
         prior=prior,
         dynamics=dynamics if dynamics is not None else NoDynamics(),
         faults=faults,  # type: ignore[arg-type]
+        origins=origins,
     )
+
+
+#: Scenario keys a ``.sumocfg`` can give: (table, key) -> how to read it off the configuration.
+_FROM_CONFIG: dict[tuple[str, str], Callable[[SumoConfig], Any]] = {
+    ("graph", "net"): lambda c: str(c.net) if c.net is not None else None,
+    ("sumo", "route_files"): lambda c: [str(p) for p in c.route_files] or None,
+    ("sumo", "additional"): lambda c: [str(p) for p in c.additional] or None,
+    ("sumo", "step_length"): lambda c: c.step_length,
+    ("sumo", "time_to_teleport"): lambda c: c.time_to_teleport,
+    ("scenario", "begin"): lambda c: c.begin,
+}
+
+
+def _apply_sumo_config(
+    r: _Reader, run_raw: dict[str, Any], graph_raw: dict[str, Any], sumo_raw: dict[str, Any]
+) -> dict[str, str]:
+    """Fill the keys the scenario leaves out from its ``sumo.config``; where each value came from.
+
+    The scenario's own keys win. The run's duration defaults to the configuration's end less the
+    run's begin.
+    """
+    given = sumo_raw.get("config")
+    if given is None:
+        return {}
+    if not isinstance(given, str) or not given:
+        return {}  # the section's own check says what is wrong with it
+    path = Path(given).expanduser()
+    path = (path if path.is_absolute() else r.folder / path).resolve()
+    if not path.is_file():
+        return {}  # reported as sumo.config: file not found
+    try:
+        config = read_sumo_config(path)
+    except InputError as exc:
+        r.problems.extend(exc.problems)
+        return {}
+    tables = {"scenario": run_raw, "graph": graph_raw, "sumo": sumo_raw}
+    origins: dict[str, str] = {}
+    if config.net is not None and graph_raw.get("source") != "sumo_net":
+        r.problems.append(
+            Problem(
+                r.file,
+                "graph.source",
+                f'sumo.config {path.name} names a network: expected source = "sumo_net" (POIs on its roads)',
+            )
+        )
+    for (table, key), read in _FROM_CONFIG.items():
+        if key in tables[table]:
+            origins[f"{table}.{key}"] = Path(r.file).name
+            continue
+        value = read(config)
+        if value is not None and not (table == "graph" and graph_raw.get("source") != "sumo_net"):
+            tables[table][key] = value
+            origins[f"{table}.{key}"] = path.name
+    if "duration" in run_raw:
+        origins["scenario.duration"] = Path(r.file).name
+    elif config.end is not None:
+        begin = parse_clock(run_raw.get("begin", 0.0))
+        if begin is not None and config.end > begin:
+            run_raw["duration"] = config.end - begin
+            origins["scenario.duration"] = f"{path.name} (its end less the begin)"
+        elif begin is not None:
+            r.problems.append(
+                Problem(
+                    r.file,
+                    "scenario.begin",
+                    f"{format_clock(begin)} is not before the end of {path.name} "
+                    f"({format_clock(config.end)})",
+                )
+            )
+    return origins
 
 
 def _vehicle(r: _Reader, default_kind: str) -> VehicleSpec | None:
@@ -231,10 +307,12 @@ def _vehicle(r: _Reader, default_kind: str) -> VehicleSpec | None:
             Problem(r.file, "vehicle.type", f"expected one of {', '.join(VehicleSpec.kinds())}, got {kind!r}")
         )
         return None
-    overrides = {
-        k: float(v) for k, v in dataclasses.asdict(settings).items() if k != "type" and v is not None
+    overrides: dict[str, Any] = {
+        k: float(v)
+        for k, v in dataclasses.asdict(settings).items()
+        if k in VehicleSpec.preset_fields() and v is not None
     }
-    return VehicleSpec.preset(kind, **overrides)
+    return VehicleSpec.preset(kind, **overrides, vclass=settings.vclass, routing=settings.routing)
 
 
 def _faults(r: _Reader, team: TeamSettings | None) -> tuple[FaultSettings, ...] | None:
@@ -253,12 +331,14 @@ def _faults(r: _Reader, team: TeamSettings | None) -> tuple[FaultSettings, ...] 
     return tuple(out)
 
 
-def _check_dynamics(r: _Reader, source: DynamicsSource, graph: Any, duration: float, seed: int) -> None:
+def _check_dynamics(
+    r: _Reader, source: DynamicsSource, graph: Any, duration: float, seed: int, begin: float
+) -> None:
     """Open the dynamics' files and check them against the graph, before any SUMO starts."""
     from patrol_sumo.dynamics import BuildContext
 
     try:
-        source.check(BuildContext(graph, duration, seed))
+        source.check(BuildContext(graph, duration, seed, begin=begin))
     except InputError as exc:
         r.problems.extend(exc.problems)
 
@@ -267,7 +347,7 @@ def _check_graph(
     r: _Reader, source: GraphSource, vehicle: VehicleSpec, team: TeamSettings, output: OutputSettings
 ) -> Any:
     try:
-        graph = load_graph(source, vehicle.max_speed).graph
+        graph = load_graph(source, vehicle.max_speed, vehicle.vclass).graph
     except InputError as exc:
         r.problems.extend(exc.problems)
         return None

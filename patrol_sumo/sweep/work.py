@@ -8,7 +8,6 @@ from pathlib import Path
 from typing import Any
 
 from patrol_sumo.errors import InputError, Problem
-from patrol_sumo.graph.sources import load_graph
 from patrol_sumo.run import catalog, run_scenario
 from patrol_sumo.run.runner import RunResult, run_id
 from patrol_sumo.scenario import load_scenario
@@ -82,7 +81,7 @@ def _with_starts(task: Task, cat: Any) -> Task:
     if "start_set" not in task.factors:
         return task
     sc = load_scenario(task.folder, cat, task.overrides | {"team.starts": None})
-    graph = load_graph(sc.graph, sc.vehicle.max_speed).graph
+    graph = sc.patrol_graph().graph
     return resolve_start_set(task, graph.name, graph.n, sc.team.size)
 
 

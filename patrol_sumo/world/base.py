@@ -37,9 +37,26 @@ class Arrival(NamedTuple):
         return self.time - self.departed_at
 
 
+@dataclass(frozen=True)
+class PatrolFigures:
+    """What SUMO measured of one patrol vehicle over the run (its tripinfo and emissions devices).
+
+    Attributes:
+        distance: Distance driven (m).
+        waiting_time: Time stopped in traffic or at lights, not at its own stops (s).
+        co2: CO2 emitted (g; SUMO's default emission model for the vehicle's class).
+        fuel: Fuel used (g).
+    """
+
+    distance: float
+    waiting_time: float
+    co2: float
+    fuel: float
+
+
 @dataclass
 class WorldStats:
-    """Counts of things that went wrong in the simulator.
+    """Counts of things that went wrong in the simulator, and what it measured of the traffic.
 
     Attributes:
         teleports: Teleports of any vehicle.
@@ -51,6 +68,12 @@ class WorldStats:
         speed_edits: Road speed changes the dynamics made.
         speed_calls: Road speeds actually written to SUMO: fewer than ``speed_edits`` where only
             the roads a vehicle is about to drive need their current speed (see ``SumoWorld``).
+        traffic_departed: Vehicles other than the patrol that entered the network.
+        traffic_arrived: Vehicles other than the patrol that reached their destination.
+        traffic_travel_time: Summed travel time of those that arrived (s).
+        insertion_wait: Per agent, seconds its vehicle waited to be let onto a road (jams) beyond
+            SUMO's one insertion step.
+        patrol: Per agent, what SUMO measured of its vehicle (filled when the world closes).
     """
 
     teleports: int = 0
@@ -61,6 +84,11 @@ class WorldStats:
     speed_edits: int = 0
     speed_calls: int = 0
     lost: dict[int, float] = field(default_factory=dict)
+    traffic_departed: int = 0
+    traffic_arrived: int = 0
+    traffic_travel_time: float = 0.0
+    insertion_wait: dict[int, float] = field(default_factory=dict)
+    patrol: dict[int, PatrolFigures] = field(default_factory=dict)
 
 
 class World(ABC):
@@ -121,7 +149,7 @@ class World(ABC):
     @property
     @abstractmethod
     def time(self) -> float:
-        """Current simulation time (s)."""
+        """Current time of the run (s since its begin; SUMO's clock is the begin plus this)."""
 
     @property
     @abstractmethod

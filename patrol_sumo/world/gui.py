@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from patrol_sumo.clock import format_clock
 from patrol_sumo.graph.patrol_graph import PatrolGraph
 
 log = logging.getLogger("patrol_sumo.world.gui")
@@ -98,10 +99,14 @@ class GuiView:
         graph: The patrol graph (vertex positions in network metres).
         scale: Idleness (s) drawn fully red.
         options: The view's options.
+        begin: SUMO's clock at the run's t = 0 (shown beside t when not 0).
     """
 
-    def __init__(self, api: Any, graph: PatrolGraph, scale: float, options: GuiOptions) -> None:
+    def __init__(
+        self, api: Any, graph: PatrolGraph, scale: float, options: GuiOptions, begin: float = 0.0
+    ) -> None:
         self.api, self.graph, self.scale, self.options = api, graph, scale, options
+        self.begin = begin  # SUMO's clock at t = 0
         self._highlighted: dict[str, tuple[tuple[str, ...], list[str]]] = {}  # key -> (roads, polygons)
         self._shots = sorted(options.screenshot_at)
         self.screenshots: list[Path] = []
@@ -134,9 +139,10 @@ class GuiView:
         for v, value in enumerate(idleness.tolist()):
             poi.setColor(f"vertex{v}", idleness_colour(value, self.scale))
         worst = float(idleness.max()) if len(idleness) else 0.0
+        clock = f" ({format_clock(self.begin + t)})" if self.begin else ""
         poi.setType(
             "status",
-            f"t = {t:.0f} s   mean idleness {float(idleness.mean()):.1f} s   max {worst:.0f} s   "
+            f"t = {t:.0f} s{clock}   mean idleness {float(idleness.mean()):.1f} s   max {worst:.0f} s   "
             f"(vertex colour: green 0 s, yellow {self.scale / 2:.0f} s, red >= {self.scale:.0f} s)",
         )
 

@@ -27,12 +27,16 @@ class Trip:
         stop_edge: Edge of the stop at the target vertex.
         stop_pos: Position of that stop along the edge (m).
         depart_pos: Where a newly inserted vehicle starts on ``edges[0]`` (m).
+        stop_lane: Lane index of the stop.
+        depart_lane: Lane index a newly inserted vehicle starts on.
     """
 
     edges: tuple[str, ...]
     stop_edge: str
     stop_pos: float
     depart_pos: float = 0.0
+    stop_lane: int = 0
+    depart_lane: int = 0
 
 
 class Layout(ABC):
@@ -73,6 +77,10 @@ class Layout(ABC):
             step: SUMO's step length; trips last whole steps, rounded up.
             factors: Speed factor per edge (default 1): the time at the slowed speed.
         """
+
+    def lane(self, road: str) -> int:
+        """The lane a patrol vehicle joins ``road`` on (the rightmost one its class may use)."""
+        return 0
 
     def vertex_path(self, at: int, target: int) -> list[int]:
         """Vertices visited from ``at`` to ``target`` (direct if adjacent, else the fastest path)."""
@@ -145,13 +153,16 @@ class RoadLayout(Layout):
             edges.extend(self.road.routes[(a, b)][1:])
         return tuple(edges)
 
+    def lane(self, road: str) -> int:  # noqa: D102
+        return self.road.lane(road)
+
     def first_trip(self, start: int, target: int) -> Trip:  # noqa: D102
-        stop = self.road.stops[target]
-        return Trip(self._route(start, target), stop.edge, stop.pos, depart_pos=self.road.stops[start].pos)
+        stop, first = self.road.stops[target], self.road.stops[start]
+        return Trip(self._route(start, target), stop.edge, stop.pos, first.pos, stop.lane, first.lane)
 
     def trip(self, current_edge: str, at: int, target: int) -> Trip:  # noqa: D102
         stop = self.road.stops[target]
-        return Trip(self._route(at, target), stop.edge, stop.pos)
+        return Trip(self._route(at, target), stop.edge, stop.pos, stop_lane=stop.lane)
 
 
 def whole_steps(seconds: NDArray[np.float64], step: float) -> NDArray[np.float64]:

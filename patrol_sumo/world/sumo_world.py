@@ -27,7 +27,7 @@ from numpy.typing import NDArray
 
 from patrol_sumo.errors import SimulationError
 from patrol_sumo.sumo_env import sumo_binary
-from patrol_sumo.world.base import Arrival, World, WorldStats
+from patrol_sumo.world.base import Arrival, PatrolFigures, World, WorldStats
 from patrol_sumo.world.connection import SumoConnection
 from patrol_sumo.world.gui import GuiOptions, GuiView, default_scale, slowed_roads, view_settings
 from patrol_sumo.world.layout import Layout, Trip
@@ -41,7 +41,10 @@ _SUBSCRIBED = (
     tc.VAR_TELEPORT_STARTING_VEHICLES_IDS,
     tc.VAR_COLLIDING_VEHICLES_IDS,
     tc.VAR_ARRIVED_VEHICLES_IDS,
+    tc.VAR_DEPARTED_VEHICLES_IDS,
 )
+#: SUMO options that say where trip records go; a user who sets them gets our patrol figures from them.
+_TRIPINFO = "--tripinfo-output"
 # tab10: one colour per agent in sumo-gui
 _PALETTE = [
     (31, 119, 180),
@@ -76,6 +79,7 @@ class SumoOptions:
             extra arguments): every road's speed then matters. Without them a speed change is
             written to SUMO only for roads on a patrol vehicle's current route, the others when a
             route first includes them (the same simulation: an empty road's speed moves nobody).
+        begin: SUMO's clock at the run's time 0 (s since midnight; SUMO's ``--begin``).
     """
 
     step_length: float = 1.0
@@ -88,6 +92,7 @@ class SumoOptions:
     speed_headroom: float = 1.0
     view: GuiOptions | None = None
     other_vehicles: bool = True
+    begin: float = 0.0
 
 
 @dataclass
@@ -163,6 +168,7 @@ class _Vehicle:
     back_at: float | None = None  # re-inserted at this time; must be on the road within a few steps
     lost: bool = False
     route: tuple[str, ...] = ()  # the roads of its current route (it may drive on them)
+    added_at: float | None = None  # handed to SUMO then, not yet on the road
 
 
 #: How long a re-inserted patrol vehicle may wait to get back on the road before it counts as lost (s).
@@ -199,10 +205,14 @@ class SumoWorld(World):
         self._view_options = options.view or GuiOptions()  # used only with gui
         self._road_rows: tuple[tuple[str, ...], NDArray[np.int64]] | None = None  # apply_road_factors' rows
         self._route_rows: dict[tuple[str, ...], NDArray[np.int64]] = {}
-        # speed changes wait for a road to be on a route (exact only when nobody else drives)
-        self._defer_speeds = not (options.gui or options.other_vehicles)
+        # speed changes wait for a road to be on a route (exact only when nobody else drives, and
+        # while routes are the layout's)
+        self._defer_speeds = not (options.gui or options.other_vehicles or vehicle.routing == "fastest")
+        self._fastest = vehicle.routing == "fastest"
         self._settings_dir: tempfile.TemporaryDirectory[str] | None = None
         self._next_view = math.inf
+        self._background: dict[str, float] = {}  # other vehicles on the road: id -> departure time
+        self._tripinfo: Path | None = None  # where SUMO writes the patrol vehicles' trip records
 
     # --- lifecycle -----------------------------------------------------------------------
     def command(self) -> list[str]:
@@ -212,6 +222,7 @@ class SumoWorld(World):
             str(sumo_binary("sumo-gui" if o.gui else "sumo")),
             "-n",
             str(self.layout.net_file),
+            *(["--begin", f"{o.begin:g}"] if o.begin else []),
             "--step-length",
             f"{o.step_length:g}",
             "--seed",
@@ -234,12 +245,31 @@ class SumoWorld(World):
             cmd += ["--window-size", "1280,900", "--gui-settings-file", str(self._settings_file())]
             if self._view_options.start:
                 cmd += ["--start", "true"]
-        return cmd + list(o.extra_args)
+        return cmd + self._tripinfo_args() + list(o.extra_args)
+
+    def _tripinfo_args(self) -> list[str]:
+        """SUMO's trip records of the patrol vehicles (distance, waiting, emissions), unfinished ones too.
+
+        Only the patrol vehicles carry the devices (their type says so; everybody else's chance is
+        0), unless the user's own options ask SUMO for trip records: those then hold ours too.
+        """
+        extra = self.options.extra_args
+        if _TRIPINFO in extra:
+            self._tripinfo = Path(extra[extra.index(_TRIPINFO) + 1])
+            unfinished = "--tripinfo-output.write-unfinished"
+            return [] if unfinished in extra else [unfinished, "true"]
+        if self._settings_dir is None:
+            self._settings_dir = tempfile.TemporaryDirectory(prefix="patrol-sumo-")
+        self._tripinfo = Path(self._settings_dir.name) / "patrol.tripinfo.xml"
+        return [
+            _TRIPINFO, str(self._tripinfo), "--tripinfo-output.write-unfinished", "true",
+            "--device.tripinfo.probability", "0", "--device.emissions.probability", "0",
+        ]  # fmt: skip
 
     def _settings_file(self) -> Path:
         """sumo-gui's settings for this network (vehicle size, labels), written once per world."""
         if self._settings_dir is None:
-            self._settings_dir = tempfile.TemporaryDirectory(prefix="patrol-sumo-gui-")
+            self._settings_dir = tempfile.TemporaryDirectory(prefix="patrol-sumo-")
         path = Path(self._settings_dir.name) / "view.xml"
         if not path.exists():
             xmin, ymin, xmax, ymax = GuiView.area(self.layout.graph)
@@ -260,7 +290,7 @@ class SumoWorld(World):
             api.simulation.subscribe(list(_SUBSCRIBED))
             self._vehicles = [_Vehicle(f"patrol{i}", at=v) for i, v in enumerate(starts)]
             self._by_id = {veh.vid: i for i, veh in enumerate(self._vehicles)}
-            self._time = float(api.simulation.getTime())
+            self._time = float(api.simulation.getTime()) - self.options.begin
             if self.options.gui:
                 self._open_view(api, len(starts))
         except Exception:
@@ -279,12 +309,16 @@ class SumoWorld(World):
         vt.setWidth(VTYPE, s.width)
         vt.setImperfection(VTYPE, 0.0)  # sigma = 0: no random dawdling
         vt.setSpeedDeviation(VTYPE, 0.0)
+        if s.vclass != "passenger":  # the default type's class
+            vt.setVehicleClass(VTYPE, s.vclass)
+        for device in ("tripinfo", "emissions"):  # their figures, for the patrol vehicles only
+            vt.setParameter(VTYPE, f"has.{device}.device", "true")
 
     def _open_view(self, api: Any, agents: int) -> None:
         view = self._view_options
         free_flow = self.layout.free_flow_times(self.vehicle, self.options.step_length)
         scale = view.idleness_scale or default_scale(self.layout.graph, free_flow, agents)
-        self._view = GuiView(api, self.layout.graph, scale, view)
+        self._view = GuiView(api, self.layout.graph, scale, view, self.options.begin)
         self._view.setup()
         self._next_view = 0.0
 
@@ -315,8 +349,9 @@ class SumoWorld(World):
 
     def close(self) -> None:  # noqa: D102
         if self._conn is not None:
-            self._conn.close()
+            self._conn.close()  # SUMO writes its trip records now
             self._conn = None
+            self._read_patrol_figures()
         if self._settings_dir is not None:
             self._settings_dir.cleanup()
             self._settings_dir = None
@@ -335,7 +370,7 @@ class SumoWorld(World):
         v = self._api.vehicle
         if veh.edge == "":  # not inserted yet: it appears at its start vertex
             trip = self.layout.first_trip(veh.at, vertex)
-            self._insert(veh, f"{veh.vid}_start", trip.edges, f"{trip.depart_pos:.3f}")
+            self._insert(veh, f"{veh.vid}_start", trip.edges, f"{trip.depart_pos:.3f}", trip.depart_lane)
             if self.options.gui:
                 v.setColor(veh.vid, (*_PALETTE[agent % len(_PALETTE)], 255))
         else:
@@ -348,6 +383,8 @@ class SumoWorld(World):
             self._drive(veh, trip.edges)
             v.setRouteID(veh.vid, known[1])
         self._stop_at(veh, trip)
+        if self._fastest:  # to the same stop by the roads that are fastest now
+            v.rerouteTraveltime(veh.vid, True)
         veh.target = vertex
         veh.trip = trip
         veh.dispatched_at = self._time
@@ -359,8 +396,12 @@ class SumoWorld(World):
             self._api.route.add(rid, list(edges))
         return rid
 
-    def _insert(self, veh: _Vehicle, route_id: str, edges: Sequence[str], depart_pos: str) -> None:
-        """Add ``veh`` to the network now, at rest on ``edges[0]`` at ``depart_pos``."""
+    def _insert(self, veh: _Vehicle, route_id: str, edges: Sequence[str], depart_pos: str, lane: int) -> None:
+        """Add ``veh`` to the network now, at rest on lane ``lane`` of ``edges[0]`` at ``depart_pos``.
+
+        SUMO lets it onto the road at the next step, or later if the road is jammed (the wait is
+        counted when it departs).
+        """
         self._drive(veh, tuple(edges))
         self._api.route.add(route_id, list(edges))
         self._api.vehicle.add(
@@ -370,8 +411,9 @@ class SumoWorld(World):
             depart="now",
             departPos=depart_pos,
             departSpeed="0",
-            departLane="0",
+            departLane=str(lane),
         )
+        veh.added_at = self._time
 
     def _drive(self, veh: _Vehicle, route: tuple[str, ...]) -> None:
         """``veh`` is given ``route`` (() when it leaves the network): keep the used roads' speeds current."""
@@ -399,7 +441,7 @@ class SumoWorld(World):
             veh.vid,
             trip.stop_edge,
             pos=trip.stop_pos,
-            laneIndex=0,
+            laneIndex=trip.stop_lane,
             duration=self.vehicle.dwell,
             flags=1 if self.layout.parking else 0,
         )
@@ -410,13 +452,14 @@ class SumoWorld(World):
         step = api.simulationStep
         by_id = self._by_id
         eps = self.options.step_length * 1e-3
+        begin = self.options.begin
         while self._time < until - eps:
             try:
                 step()
             except Exception as exc:  # SUMO died or refused to go on (libsumo/traci raise their own)
                 raise SimulationError(f"SUMO stopped at t = {self._time:g} s: {exc}") from None
             self._stats.steps += 1
-            self._time = float(sim.getTime())
+            self._time = float(sim.getTime()) - begin
             res = sim.getSubscriptionResults()
             stopped = res[tc.VAR_STOP_STARTING_VEHICLES_IDS]
             teleported = res[tc.VAR_TELEPORT_STARTING_VEHICLES_IDS]
@@ -425,9 +468,12 @@ class SumoWorld(World):
             collided = res[tc.VAR_COLLIDING_VEHICLES_IDS]
             if collided:
                 self._stats.collisions += len(collided)
+            departed = res[tc.VAR_DEPARTED_VEHICLES_IDS]
+            if departed:
+                self._on_departed(departed)
             gone = res[tc.VAR_ARRIVED_VEHICLES_IDS]
             if gone:
-                self._on_left_network([vid for vid in gone if vid in by_id])
+                self._on_arrived(gone)
             if self._pending:
                 self._check_back()
             if stopped:
@@ -444,6 +490,67 @@ class SumoWorld(World):
         arrival = Arrival(agent, veh.target, veh.at, self._time, veh.dispatched_at, veh.interrupted)
         veh.at, veh.edge, veh.target, veh.interrupted = veh.target, veh.trip.stop_edge, None, False
         return arrival
+
+    def _on_departed(self, vids: Sequence[str]) -> None:
+        """Vehicles that entered the network this step: background traffic, or a patrol vehicle let in."""
+        by_id, step = self._by_id, self.options.step_length
+        for vid in vids:
+            agent = by_id.get(vid)
+            if agent is None:
+                self._background[vid] = self._time
+                self._stats.traffic_departed += 1
+                continue
+            veh = self._vehicles[agent]
+            if veh.added_at is not None:
+                wait = self._time - veh.added_at - step  # inserted at the next step when the road is free
+                if wait > 1e-9:
+                    self._stats.insertion_wait[agent] = self._stats.insertion_wait.get(agent, 0.0) + wait
+                    log.info("patrol vehicle %s waited %.0f s to enter the road (jammed)", vid, wait)
+                veh.added_at = None
+
+    def _on_arrived(self, vids: Sequence[str]) -> None:
+        """Vehicles that left the network this step: background trips end, patrol vehicles are put back."""
+        by_id, background = self._by_id, self._background
+        patrol = []
+        for vid in vids:
+            if vid in by_id:
+                patrol.append(vid)
+            elif vid in background:
+                self._stats.traffic_arrived += 1
+                self._stats.traffic_travel_time += self._time - background.pop(vid)
+        if patrol:
+            self._on_left_network(patrol)
+
+    def _read_patrol_figures(self) -> None:
+        """Each patrol vehicle's distance, waiting time, CO2 and fuel from SUMO's trip records."""
+        file = self._tripinfo
+        if file is None or not file.is_file() or not self._vehicles:
+            return
+        import xml.etree.ElementTree as ET
+
+        sums: dict[int, list[float]] = {}
+        try:
+            for _, el in ET.iterparse(file):
+                if el.tag != "tripinfo":
+                    continue
+                agent = self._by_id.get(el.get("id", ""))
+                if agent is not None:  # a vehicle put back is a second record
+                    emissions = el.find("emissions")
+                    mg = (
+                        (float(emissions.get("CO2_abs", 0)), float(emissions.get("fuel_abs", 0)))
+                        if emissions is not None
+                        else (0.0, 0.0)
+                    )
+                    row = sums.setdefault(agent, [0.0, 0.0, 0.0, 0.0])
+                    row[0] += float(el.get("routeLength", 0))
+                    row[1] += float(el.get("waitingTime", 0))
+                    row[2] += mg[0] / 1000.0
+                    row[3] += mg[1] / 1000.0
+                el.clear()
+        except (ET.ParseError, OSError, ValueError) as exc:  # SUMO died before writing them whole
+            log.warning("could not read SUMO's trip records %s: %s", file, exc)
+            return
+        self._stats.patrol = {a: PatrolFigures(*sums.get(a, [0.0] * 4)) for a in range(len(self._vehicles))}
 
     def _on_teleports(self, vids: Sequence[str]) -> None:
         self._stats.teleports += len(vids)
@@ -470,7 +577,8 @@ class SumoWorld(World):
                 vid,
                 self._time,
             )
-            self._insert(veh, f"{vid}_back{self._stats.patrol_reinserted}", (veh.trip.stop_edge,), "0")
+            back = (veh.trip.stop_edge,)
+            self._insert(veh, f"{vid}_back{self._stats.patrol_reinserted}", back, "0", veh.trip.stop_lane)
             self._stop_at(veh, veh.trip)
 
     def _check_back(self) -> None:
@@ -542,7 +650,8 @@ class SumoWorld(World):
         if not rest or veh.trip is None:  # it never left its start vertex
             return
         veh.interrupted = True
-        self._insert(veh, f"{veh.vid}_resume{self._stats.steps}", rest, f"{pos:.3f}")
+        lane = self.layout.lane(rest[0])
+        self._insert(veh, f"{veh.vid}_resume{self._stats.steps}", rest, f"{pos:.3f}", lane)
         self._stop_at(veh, veh.trip)
         veh.back_at = self._time
         self._pending = True

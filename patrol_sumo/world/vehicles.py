@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 
@@ -29,6 +29,10 @@ class VehicleSpec:
         min_gap: Gap kept to the vehicle ahead when stopped (m).
         width: Width (m).
         dwell: Time spent at each vertex before leaving (s).
+        vclass: SUMO vehicle class: which lanes the vehicle may use (stops, routes, insertion).
+        routing: ``"fixed"``: each patrol edge is driven along its free-flow route; ``"fastest"``:
+            each trip is routed when it starts on SUMO's current travel times (as SUMO's rerouting
+            device does for navigation-equipped cars).
     """
 
     kind: str
@@ -39,6 +43,8 @@ class VehicleSpec:
     min_gap: float
     width: float
     dwell: float = 0.0
+    vclass: str = "passenger"
+    routing: Literal["fixed", "fastest"] = "fixed"
 
     @classmethod
     def preset(cls, kind: str, **overrides: Any) -> VehicleSpec:
@@ -47,7 +53,9 @@ class VehicleSpec:
         Raises:
             KeyError: If ``kind`` is not a preset.
         """
-        return replace(cls(kind=kind, **_PRESETS[kind]), **overrides)
+        p = _PRESETS[kind]
+        spec = cls(kind, p["max_speed"], p["accel"], p["decel"], p["length"], p["min_gap"], p["width"])
+        return replace(spec, **overrides)
 
     @staticmethod
     def kinds() -> list[str]:
