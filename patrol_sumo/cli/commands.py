@@ -23,11 +23,43 @@ def cmd_validate(args: argparse.Namespace) -> int:
 
     import_plugins(args.plugin)
     sc = _load(args.scenario, dict(parse_setting(item) for item in args.set))
+    for line in scenario_notes(sc):
+        print(f"note: {line}")
     print(
         f"ok: {args.scenario} ({sc.name}: {sc.strategy.name}/{sc.belief.name}, {sc.team.size} agents, "
-        f"{sc.duration:g} s)"
+        f"{sc.duration:g} s{_window(sc)})"
     )
     return 0
+
+
+def _window(sc: Any) -> str:
+    """`` from 07:00:00`` for a run that begins at a time of day."""
+    from patrol_sumo.clock import format_clock
+
+    return f" from {format_clock(sc.begin)}" if sc.begin else ""
+
+
+def scenario_notes(sc: Any) -> list[str]:
+    """What a user should know of how the scenario was read: POIs moved or spread, a SUMO configuration."""
+    from patrol_sumo.graph.road_net import MOVED_NOTE
+
+    notes = []
+    if sc.origins:
+        taken = sorted(k for k, v in sc.origins.items() if v.startswith(sc.sumo.config.name))
+        notes.append(f"from {sc.sumo.config.name}: {', '.join(taken) or 'nothing'}")
+    road = sc.patrol_graph().road
+    if road is None:
+        return notes
+    if road.generated:
+        notes.append(
+            f"{road.graph.n} POIs spread over {road.net_file.name} (graph.seed {sc.graph.seed}); "
+            "each run writes them to its pois.csv"
+        )
+    for v, snap in road.moved(MOVED_NOTE):
+        stop = road.stops[v]
+        why = f": {snap.note}" if snap.note else ""
+        notes.append(f"POI {snap.label} (vertex {v}) moved {snap.moved:.0f} m to road {stop.edge}{why}")
+    return notes
 
 
 def cmd_run(args: argparse.Namespace) -> int:
@@ -67,6 +99,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     s = result.summary
     print(
         f"{sc.name}: {s['strategy']}/{s['belief']}, {s['agents']} agents, seed {s['seed']}, {sc.duration:g} s"
+        f"{_window(sc)}"
     )
     print(f"  mean idleness  {s['mean_idleness']:.2f} s   max idleness {s['max_idleness']:.2f} s")
     trip = s["mean_trip_time"]
@@ -91,6 +124,19 @@ def cmd_run(args: argparse.Namespace) -> int:
             dropped.append(f"{s['messages_out_of_range']} copies out of range")
         extra = f" ({', '.join(dropped)})" if dropped else ""
         print(f"  messages {s['messages_sent']} broadcast, {s['messages_delivered']} copies read{extra}")
+    if s["traffic_departed"]:
+        mean = s["traffic_mean_travel_time"]
+        print(
+            f"  traffic {s['traffic_departed']} departed, {s['traffic_arrived']} arrived"
+            + (f", mean travel time {mean:.1f} s" if mean is not None else "")
+            + (f", {s['traffic_teleports']} teleports" if s["traffic_teleports"] else "")
+        )
+    if s["patrol_distance"] is not None:
+        print(
+            f"  patrol fleet {s['patrol_distance'] / 1000:.1f} km, waiting {s['patrol_waiting_time']:.0f} s, "
+            f"CO2 {s['patrol_co2'] / 1000:.2f} kg, fuel {s['patrol_fuel'] / 1000:.2f} kg"
+            + (f", {s['patrol_insertion_wait']:.0f} s waiting to enter" if s["patrol_insertion_wait"] else "")
+        )
     if s["teleports"] or s["collisions"]:
         print(f"  teleports {s['teleports']} (patrol {s['patrol_teleports']})   collisions {s['collisions']}")
     if s.get("agents_lost") or sc.faults:

@@ -121,3 +121,74 @@ def cmd_import_osm(args: argparse.Namespace) -> int:
             )
     print(f'network: {args.out} (use it with [graph] source = "sumo_net", net = ..., pois = ...)')
     return 0
+
+
+def cmd_import_sumo(args: argparse.Namespace) -> int:
+    """``import-sumo CONFIG OUTDIR``: a scenario folder that patrols a SUMO scenario as it is."""
+    import os
+
+    from patrol_sumo.atomic import atomic_directory
+    from patrol_sumo.clock import format_clock
+    from patrol_sumo.graph.road_net import load_road_network
+    from patrol_sumo.run import catalog
+    from patrol_sumo.scenario import load_scenario
+    from patrol_sumo.scenario.demand import scan_demand
+    from patrol_sumo.scenario.sumocfg import read_sumo_config
+    from patrol_sumo.scenario.template import scenario_template
+
+    src: Path = args.config
+    if not src.is_file():
+        raise InputError([Problem(str(src), "", "no such SUMO configuration")])
+    config = read_sumo_config(src.resolve())
+    if config.net is None:
+        raise InputError([Problem(str(src), "net-file", "missing: the configuration names no network")])
+    out: Path = args.outdir
+    if out.exists() and any(out.iterdir()) and not args.force:
+        raise InputError([Problem(str(out), "", "exists and is not empty (use --force to replace it)")])
+    pois = args.pois_file if args.pois_file is not None else args.pois
+    road = load_road_network(config.net, pois, "delaunay", seed=args.seed)
+    final = out.resolve()
+
+    def rel(p: Path) -> str:
+        return os.path.relpath(p, final)
+
+    demand = [scan_demand(p) for p in config.route_files]
+    times = [d for d in demand if d.first is not None]
+    sections: dict[str, dict[str, object]] = {
+        "scenario": {
+            "name": final.name,
+            "description": f"a patrol on {src.name} ({road.graph.n} POIs)",
+            "seed": args.seed,
+            # begin and duration come from the configuration (its begin, and its end less the begin)
+            "begin": None,
+            "duration": None if config.end is not None else 3600.0,
+        },
+        "graph": {"source": "sumo_net", "pois": "pois.csv", "edges": "delaunay"},
+        "vehicle": {"type": "car"},
+        "sumo": {"config": rel(src.resolve())},
+        "team": {"size": args.agents},
+        "strategy": {"name": args.strategy},
+    }
+    if config.route_files:  # the demand drives as background traffic, which beliefs may read off SUMO
+        sections["sumo"]["route_files"] = []
+        sections["dynamics"] = {"source": "traffic", "route_files": [rel(p) for p in config.route_files]}
+    comment = (
+        f"Imported from {src.name} by patrol-sumo import-sumo.\n# Its network, demand, additional files,"
+        " begin, end and step length are used (a key set here overrides\n# the configuration's); the"
+        " demand runs as background traffic ([dynamics]), so beliefs may read SUMO's traffic."
+    )
+    with atomic_directory(out) as tmp:
+        (tmp / "pois.csv").write_text(road.pois_csv(), encoding="utf-8")
+        (tmp / "scenario.toml").write_text(scenario_template(sections, comment), encoding="utf-8")
+        sc = load_scenario(tmp, catalog())  # the folder must run as written (paths as from OUTDIR)
+    spread = f"spread over {config.net.name} (seed {args.seed})" if road.generated else f"from {pois}"
+    print(f"imported {src} into {out}: {road.graph.n} POIs {spread}, {len(road.routes)} patrol edges")
+    if times:
+        first = min(d.first for d in times if d.first is not None)
+        last = max(d.last for d in times if d.last is not None)
+        count = sum(d.departures for d in demand)
+        print(
+            f"  demand: {count} departures, {format_clock(first)}-{format_clock(last)}, as background traffic"
+        )
+    print(f"  run: {sc.duration:g} s from {format_clock(sc.begin)} (patrol-sumo run {out})")
+    return 0

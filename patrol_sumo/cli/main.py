@@ -259,6 +259,24 @@ def _parser() -> argparse.ArgumentParser:
     pt.add_argument("--edges", help="edges to draw, e.g. 0-1,5-6 (default: 4 spread out)")
     pt.add_argument("-o", "--output", type=Path, help="PNG (default: travel-times.png here)")
 
+    isc = sub.add_parser(
+        "import-sumo", help="make a scenario folder that patrols an existing SUMO scenario (.sumocfg)"
+    )
+    isc.add_argument("config", type=Path, metavar="CONFIG.sumocfg")
+    isc.add_argument("outdir", type=Path, metavar="OUTDIR")
+    where = isc.add_mutually_exclusive_group()
+    where.add_argument(
+        "--pois", type=_positive_int, default=12, metavar="N",
+        help="spread N POIs evenly over the roads the patrol can drive (default 12)",
+    )  # fmt: skip
+    where.add_argument("--pois-file", type=Path, metavar="CSV", help="your own POIs (x,y or lat,lon)")
+    isc.add_argument(
+        "--seed", type=int, default=1, help="where spread POIs start, and the run seed (default 1)"
+    )
+    isc.add_argument("--agents", type=_positive_int, default=4, help="team size (default 4)")
+    isc.add_argument("--strategy", default="sebs", help="strategy written to the scenario (default sebs)")
+    isc.add_argument("--force", action="store_true", help="replace OUTDIR if it exists")
+
     io = sub.add_parser(
         "import-osm", help="build a SUMO road network from an OSM extract (.osm, .osm.xml, .osm.pbf)"
     )

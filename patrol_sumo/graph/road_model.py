@@ -293,8 +293,8 @@ class RoadModel:
         return convert
 
 
-def _open(path: Path) -> IO[bytes]:
-    """The network's bytes, gunzipped if it is gzip-compressed."""
+def open_xml(path: Path) -> IO[bytes]:
+    """A SUMO XML file's bytes, gunzipped if it is gzip-compressed (SUMO reads both)."""
     fh: IO[bytes] = open(path, "rb")  # noqa: SIM115 (handed to the parser, closed by the caller)
     magic = fh.read(2)
     fh.seek(0)
@@ -320,7 +320,7 @@ def read_road_model(path: Path) -> RoadModel:
     perms: dict[tuple[str | None, str | None], frozenset[str]] = {}
     seen_net = False
     try:
-        with _open(path) as fh:
+        with open_xml(path) as fh:
             # end events only (half the events of start and end); an edge's lanes are still its
             # children when the edge ends
             for _, el in ET.iterparse(fh):
@@ -398,4 +398,4 @@ def read_road_model(path: Path) -> RoadModel:
     )
 
 
-__all__ = ["VEHICLE_CLASSES", "Connection", "Lane", "RoadModel", "permissions", "read_road_model"]
+__all__ = ["VEHICLE_CLASSES", "Connection", "Lane", "RoadModel", "open_xml", "permissions", "read_road_model"]

@@ -36,10 +36,10 @@ log = logging.getLogger("patrol_sumo.graph.road_net")
 EDGE_RULES = ("complete", "delaunay")
 SNAP_RADIUS = 200.0  # metres searched around a POI for a usable road
 MIN_STOP_ROAD = 10.0  # metres: a stop needs a road at least this long
-MOVED_NOTE = 5.0  # metres: a POI moved further than this to its stop is reported
+MOVED_NOTE = 10.0  # metres: a POI moved further than this to its stop is reported
 STOP_MARGINS = (5.0, 1.0)  # metres a stop keeps from the start and the end of its road
 #: Bump when what a cached road network holds, or how it is made, changes.
-CACHE_VERSION = 1
+CACHE_VERSION = 2
 
 
 @dataclass(frozen=True)
@@ -84,6 +84,7 @@ class RoadNetwork:
         vclass: The vehicle class the stops and routes are for.
         snaps: How far each POI moved to its stop.
         roads: ``(length, speed limit)`` of every road a route uses (m, m/s).
+        road_ids: Every normal road of the network (to check demand files against).
         lanes: The rightmost lane the class may use on every road of the drivable part.
         generated: Whether the POIs were spread over the network (``pois = N``) rather than given.
     """
@@ -95,6 +96,7 @@ class RoadNetwork:
     vclass: str = "passenger"
     snaps: tuple[PoiSnap, ...] = ()
     roads: dict[str, tuple[float, float]] | None = None
+    road_ids: frozenset[str] = frozenset()
     lanes: dict[str, int] | None = None
     generated: bool = False
 
@@ -326,7 +328,18 @@ def _build(
     name = Path(net_file.name.removesuffix(".gz")).stem  # city.net.xml(.gz) -> city.net
     graph = PatrolGraph(g, name=name)
     lanes = {model.ids[e]: model.lane_for(int(e), vclass) or 0 for e in np.flatnonzero(part)}
-    return RoadNetwork(graph, net_file, tuple(stops), routes, vclass, tuple(snaps), roads, lanes, generated)
+    return RoadNetwork(
+        graph,
+        net_file,
+        tuple(stops),
+        routes,
+        vclass,
+        tuple(snaps),
+        roads,
+        frozenset(model.ids),
+        lanes,
+        generated,
+    )
 
 
 def _snap(
@@ -380,7 +393,7 @@ def _snap(
             else:
                 what = f"no road for {vclass} within {radius:.0f} m"
                 if found:
-                    why = _why(found, part, usable, model)
+                    why = _why(found, part, model)
                     what += f" in the largest strongly connected part of the network ({why})"
             problems.append(Problem(where, labels[i], what))
             stops.append(RoadStop("", 0.0))
@@ -389,7 +402,6 @@ def _snap(
         (dist, eid), e = next((c for c in candidates if c[0][1] not in used), candidates[0])
         if eid in used:
             problems.append(Problem(where, labels[i], f"snaps to the same road as {labels[used[eid]]}"))
-        used[eid] = i
         lane_index = model.lane_for(e, vclass)
         assert lane_index is not None  # usable roads have a lane the class may use
         lane = model.lanes[e][lane_index]
@@ -400,7 +412,8 @@ def _snap(
         pos = min(max(offset * factor, STOP_MARGINS[0]), lane.length - STOP_MARGINS[1])
         at = positionAtShapeOffset(lane_shape, pos / factor)
         nearest = min(found)
-        note = "" if nearest[1] == e else _why([nearest], part, usable, model)
+        note = "" if nearest[1] == e else _why([nearest], part, model, used, labels)
+        used[eid] = i
         stops.append(RoadStop(eid, float(pos), lane_index))
         snaps.append(PoiSnap(labels[i], float(math.dist((x, y), at)), note))
     if problems:
@@ -408,14 +421,25 @@ def _snap(
     return stops, snaps
 
 
-def _why(found: list[tuple[float, int]], part: np.ndarray, usable: np.ndarray, model: RoadModel) -> str:
-    """Why the nearest of ``found`` cannot hold a stop: ``"road X, 3 m away, is outside it"``."""
+def _why(
+    found: list[tuple[float, int]],
+    part: np.ndarray,
+    model: RoadModel,
+    used: dict[str, int] | None = None,
+    labels: list[str] | None = None,
+) -> str:
+    """Why the nearest of ``found`` holds no stop: ``"the nearest road, X, 3 m away, is outside …"``."""
     d, e = min(found)
+    road = model.ids[e]
     if not part[e]:
         reason = "is outside the largest strongly connected part, or the class may not use it"
-    else:
+    elif model.length[e] <= MIN_STOP_ROAD:
         reason = f"is shorter than {MIN_STOP_ROAD:.0f} m"
-    return f"the nearest road, {model.ids[e]}, {d:.0f} m away, {reason}"
+    elif used is not None and labels is not None and road in used:
+        reason = f"holds the stop of {labels[used[road]]}"
+    else:
+        reason = "holds another POI's stop"
+    return f"the nearest road, {road}, {d:.0f} m away, {reason}"
 
 
 def spread_pois(

@@ -26,11 +26,12 @@ def scenario_template(sections: Mapping[str, Mapping[str, Any]], comment: str = 
 
     Args:
         sections: Tables to write, e.g. ``{"scenario": {"name": "diag"}, "graph": {...}}``; values
-            given for ``scenario`` replace its defaults.
+            given for ``scenario`` replace its defaults (``None`` leaves the key out).
         comment: A first comment line.
     """
     run = {k: v for k, v in field_defaults(RunSettings).items() if v is not None and v != ""}
-    tables: dict[str, dict[str, Any]] = {"scenario": run | dict(sections.get("scenario", {}))}
+    given = run | dict(sections.get("scenario", {}))
+    tables: dict[str, dict[str, Any]] = {"scenario": {k: v for k, v in given.items() if v is not None}}
     tables |= {k: dict(v) for k, v in sections.items() if k != "scenario"}
     for kind, name in DEFAULT_COMPONENTS.items():
         tables.setdefault(kind, {"name": name})

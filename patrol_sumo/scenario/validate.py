@@ -25,7 +25,9 @@ from patrol_sumo.graph.sources import (
     SumoNetSource,
     load_graph,
 )
+from patrol_sumo.graph.sumo_net import edge_id
 from patrol_sumo.params import Rules, build_params
+from patrol_sumo.scenario.demand import check_demand
 from patrol_sumo.scenario.model import (
     CommsSettings,
     Component,
@@ -188,6 +190,8 @@ def scenario_from_dict(
         loaded = _check_graph(r, graph, vehicle, team, output)
         if loaded is not None and dynamics is not None and run is not None:
             _check_dynamics(r, dynamics, loaded, float(run.duration), run.seed, float(run.begin))
+        if loaded is not None and sumo is not None and dynamics is not None and run is not None:
+            _check_demand_files(r, graph, vehicle, sumo, dynamics, float(run.begin), float(run.duration))
     if belief is not None and dynamics is not None:
         # a belief's Params may say it needs the dynamics' future (the oracle does)
         belief_params = catalog.get("belief", {}).get(belief.name)
@@ -341,6 +345,28 @@ def _check_dynamics(
         source.check(BuildContext(graph, duration, seed, begin=begin))
     except InputError as exc:
         r.problems.extend(exc.problems)
+
+
+def _check_demand_files(
+    r: _Reader,
+    source: GraphSource,
+    vehicle: VehicleSpec,
+    sumo: SumoSettings,
+    dynamics: DynamicsSource,
+    begin: float,
+    duration: float,
+) -> None:
+    """The demand's roads against the network, and its departures against the run's time window."""
+    files = [(f"sumo.route_files[{i}]", p) for i, p in enumerate(sumo.route_files)]
+    files += [(f"dynamics.route_files[{i}]", p) for i, p in enumerate(getattr(dynamics, "route_files", ()))]
+    if not files:
+        return
+    loaded = load_graph(source, vehicle.max_speed, vehicle.vclass)
+    if loaded.road is not None:
+        roads, network = loaded.road.road_ids, loaded.road.net_file.name
+    else:  # the network is built from the patrol graph: a road per patrol edge
+        roads, network = frozenset(edge_id(u, v) for u, v in loaded.graph.edges), "the patrol graph's network"
+    r.problems += check_demand(files, roads, network, begin, duration, r.file)
 
 
 def _check_graph(
