@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import csv
 import hashlib
+import io
 import logging
 import os
 import shutil
@@ -13,8 +15,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, ClassVar
 
+import numpy as np
+from numpy.typing import NDArray
+
+from patrol_sumo.clock import parse_clock
 from patrol_sumo.dynamics.base import DYNAMICS, BuildContext, DynamicsPlan, DynamicsSource
-from patrol_sumo.errors import SimulationError
+from patrol_sumo.errors import InputError, Problem, SimulationError, read_text
 from patrol_sumo.graph.sumo_net import default_cache_dir
 from patrol_sumo.params import NON_NEGATIVE, POSITIVE
 from patrol_sumo.sumo_env import sumo_home, sumo_version
@@ -27,7 +33,7 @@ def random_trips(
     *,
     begin: float,
     end: float,
-    period: float,
+    period: float | tuple[float, ...],
     seed: int,
     fringe_factor: float = 1.0,
     min_distance: float = 0.0,
@@ -40,7 +46,8 @@ def random_trips(
         net: The SUMO network.
         begin: First departure (s).
         end: Last departure (s).
-        period: Mean time between departures (s); smaller is heavier traffic.
+        period: Mean time between departures (s); smaller is heavier traffic. Several: one per
+            equal part of ``[begin, end]``, in order (randomTrips' own option).
         seed: randomTrips' seed.
         fringe_factor: Weight of edges at the network's fringe as trip ends.
         min_distance: Shortest straight-line trip (m).
@@ -53,13 +60,14 @@ def random_trips(
     Raises:
         SimulationError: If randomTrips fails.
     """
+    periods = [f"{p:g}" for p in (period if isinstance(period, tuple) else (period,))]
     args = [
         "-b",
         f"{begin:g}",
         "-e",
         f"{end:g}",
         "-p",
-        f"{period:g}",
+        *periods,
         "--seed",
         str(seed),
         "--fringe-factor",
@@ -73,7 +81,8 @@ def random_trips(
         "--trip-attributes",
         'departLane="best" departSpeed="max"',
     ]
-    key = hashlib.sha256("\0".join([net.read_text(encoding="utf-8"), *args, sumo_version()]).encode())
+    key = hashlib.sha256(net.read_bytes())  # the network's bytes (it may be gzipped), then the options
+    key.update("\0".join([*args, sumo_version()]).encode())
     root = (cache_dir or default_cache_dir()) / "traffic"
     final = root / key.hexdigest()[:20] / "background.trips.xml"
     if final.exists():
@@ -83,7 +92,7 @@ def random_trips(
     try:
         tool = sumo_home() / "tools" / "randomTrips.py"
         cmd = [sys.executable, str(tool), "-n", str(net), "-o", str(tmp / "background.trips.xml"), *args]
-        log.info("generating background traffic (period %.3g s) on %s", period, net.name)
+        log.info("generating background traffic (%s s between departures) on %s", " ".join(periods), net.name)
         env = os.environ | {"SUMO_HOME": str(sumo_home())}
         # randomTrips also writes routes.rou.xml into its working directory: keep it in the temp folder
         proc = subprocess.run(cmd, capture_output=True, text=True, check=False, env=env, cwd=tmp)
@@ -110,6 +119,12 @@ class TrafficSource(DynamicsSource):
         min_distance: Shortest straight-line trip (m).
         vclass: SUMO vehicle class of the background vehicles.
         seed: randomTrips' seed (default: the scenario seed).
+        volume: A CSV of how demand varies over the day: a time-of-day column (``hhmm``, as
+            ``07:30``, or ``time``, SUMO seconds) and a multiplier column (``volume_column``).
+            Each ``volume_interval`` of the run departs at ``period / multiplier`` (the
+            multiplier's mean over that interval): e.g. hourly volumes following a city's profile.
+        volume_column: The multiplier's column in ``volume``.
+        volume_interval: How long each demand level holds (s).
         route_files: SUMO route files to use instead of generating trips.
         truth_window: Time constant (s) over which the omniscient belief averages SUMO's current
             edge travel times.
@@ -124,8 +139,39 @@ class TrafficSource(DynamicsSource):
     min_distance: Annotated[float, NON_NEGATIVE] = 0.0
     vclass: str = "passenger"
     seed: Annotated[int, NON_NEGATIVE] | None = None
+    volume: Path | None = None
+    volume_column: str = "multiplier"
+    volume_interval: Annotated[float, POSITIVE] = 3600.0
     route_files: tuple[Path, ...] = ()
     truth_window: Annotated[float, NON_NEGATIVE] = 60.0
+
+    def check(self, ctx: BuildContext) -> None:
+        """Read the volume profile, if any (before SUMO starts)."""
+        if self.volume is not None:
+            self.periods(ctx)
+
+    def periods(self, ctx: BuildContext) -> float | tuple[float, ...]:
+        """The departure period of each ``volume_interval`` of the run (just ``period`` without a volume).
+
+        Raises:
+            InputError: If the volume file lacks its columns or has a value that is not a positive number.
+        """
+        if self.volume is None:
+            return self.period
+        times, values = _read_volume(self.volume, self.volume_column)
+        end = self.end if self.end is not None else ctx.duration
+        parts = max(int(round((end - self.begin) / self.volume_interval)), 1)
+        width = (end - self.begin) / parts
+        out = []
+        for k in range(parts):
+            lo = ctx.begin + self.begin + k * width
+            # the multiplier held over the interval, sampled where it changes and at the interval's start
+            inside = [t for t in times if lo < t < lo + width]
+            at = [lo, *inside]
+            held = [values[max(np.searchsorted(times, t, side="right") - 1, 0)] for t in at]
+            spans = np.diff([*at, lo + width])
+            out.append(self.period / float(np.average(held, weights=spans)))
+        return tuple(out)
 
     def build(self, ctx: BuildContext) -> DynamicsPlan:  # noqa: D102
         if self.route_files:
@@ -140,7 +186,7 @@ class TrafficSource(DynamicsSource):
             ctx.net_file,
             begin=ctx.begin + self.begin,
             end=ctx.begin + (self.end if self.end is not None else ctx.duration),
-            period=self.period,
+            period=self.periods(ctx),
             seed=ctx.seed if self.seed is None else self.seed,
             fringe_factor=self.fringe_factor,
             min_distance=self.min_distance,
@@ -148,3 +194,38 @@ class TrafficSource(DynamicsSource):
             cache_dir=ctx.cache_dir,
         )
         return DynamicsPlan(route_files=(trips,), traffic=True, truth_window=self.truth_window)
+
+
+def _read_volume(path: Path, column: str) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Times of day (s, ascending) and multipliers of a volume profile CSV.
+
+    Raises:
+        InputError: Naming the file, the column and the first bad row.
+    """
+    rows = list(csv.DictReader(io.StringIO(read_text(path), newline="")))
+    name = str(path)
+    if not rows:
+        raise InputError([Problem(name, "", "no rows: expected a time of day and a multiplier per row")])
+    clock = "hhmm" if "hhmm" in rows[0] else "time" if "time" in rows[0] else None
+    if clock is None or column not in rows[0]:
+        missing = column if clock is not None else "hhmm (or time)"
+        raise InputError([Problem(name, missing, f"missing column (dynamics.volume_column is {column!r})")])
+    times, values = [], []
+    for i, row in enumerate(rows, start=2):
+        at = parse_clock(row[clock]) if clock == "hhmm" else parse_clock(_float(row[clock]))
+        value = _float(row[column])
+        if at is None or value is None or not value > 0:
+            raise InputError(
+                [Problem(name, f"line {i}", f"expected a time of day and a positive {column}, got {row!r}")]
+            )
+        times.append(at)
+        values.append(value)
+    order = np.argsort(times, kind="stable")
+    return np.asarray(times)[order], np.asarray(values)[order]
+
+
+def _float(text: str | None) -> float | None:
+    try:
+        return float(text) if text is not None else None
+    except ValueError:
+        return None
