@@ -59,8 +59,9 @@ def feature_city(folder: Path) -> Path:
     )
     net = folder / "city.net.xml"
     subprocess.run(
-        [str(sumo_binary("netconvert")), "-n", str(folder / "city.nod.xml"), "-e", str(folder / "city.edg.xml"),
-         "-x", str(folder / "city.con.xml"), "--no-turnarounds.geometry", "false",
+        [str(sumo_binary("netconvert")), "-n", str(folder / "city.nod.xml"),
+         "-e", str(folder / "city.edg.xml"), "-x", str(folder / "city.con.xml"),
+         "--no-turnarounds.geometry", "false",
          "--offset.disable-normalization", "true", "--no-warnings", "true", "-o", str(net)],
         check=True, capture_output=True,
     )  # fmt: skip

@@ -20,7 +20,10 @@ from patrol_sumo.scenario import load_scenario
 from real_world import BEGIN, END, FORBIDDEN_TURN, FRINGE, departures, feature_city
 
 # two POIs beside the one-way fringe roads, one beside the bus lane, four in the grid
-POIS = "name,x,y\nfringe_in,-75,152\nfringe_out,525,302\nbus_street,225,3\nA,300,160\nB,160,310\nC,450,440\nD,5,420\n"
+POIS = (
+    "name,x,y\nfringe_in,-75,152\nfringe_out,525,302\nbus_street,225,3\n"
+    "A,300,160\nB,160,310\nC,450,440\nD,5,420\n"
+)
 
 
 @pytest.fixture(scope="session")

@@ -181,7 +181,8 @@ def main() -> int:
         cold, warm, load = statistics.median(colds), statistics.median(warms), statistics.median(loads)
         print(
             f"ready: patrol graph {cold:.2f} s with an empty cache (goal <= 3 s), {warm:.3f} s from it; "
-            f"SUMO loading the network alone {load:.2f} s: ratio {cold / load:.2f} (cold) {warm / load:.3f} (warm)"
+            f"SUMO loading the network alone {load:.2f} s: ratio {cold / load:.2f} (cold), "
+            f"{warm / load:.3f} (warm)"
         )
         print(
             f"       patrol-sumo validate as a process: {statistics.median(pc):.2f} s cold, "
