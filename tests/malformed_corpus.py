@@ -120,6 +120,62 @@ def _output_is_a_file(d: Path) -> None:
     (d / "out").write_text("not a folder")
 
 
+def _road_net(allow: str) -> Callable[[Path], None]:
+    """A prepare step: ``net.net.xml``, two 200 m roads each way whose lane admits ``allow`` (netconvert)."""
+
+    def build(d: Path) -> None:
+        import subprocess
+
+        from patrol_sumo.sumo_env import sumo_binary
+
+        (d / "n.nod.xml").write_text('<nodes><node id="a" x="0" y="0"/><node id="b" x="200" y="0"/>'
+                                     '<node id="c" x="200" y="200"/></nodes>')  # fmt: skip
+        roads = [("a", "b"), ("b", "a"), ("b", "c"), ("c", "b")]
+        edges = "".join(f'<edge id="{u}{v}" from="{u}" to="{v}" allow="{allow}"/>' for u, v in roads)
+        (d / "n.edg.xml").write_text(f"<edges>{edges}</edges>")
+        subprocess.run([str(sumo_binary("netconvert")), "-n", str(d / "n.nod.xml"),
+                        "-e", str(d / "n.edg.xml"), "--no-turnarounds.geometry", "false",
+                        "--offset.disable-normalization", "true",
+                        "-o", str(d / "net.net.xml")], check=True, capture_output=True)  # fmt: skip
+        (d / "n.nod.xml").unlink()
+        (d / "n.edg.xml").unlink()
+
+    return build
+
+
+ROAD_TOML = '[graph]\nsource = "sumo_net"\nnet = "net.net.xml"\npois = "pois.csv"\n[team]\nsize = 1\n'
+ROAD_POIS = "name,x,y\nA,100,3\nB,197,100\n"
+
+
+def road(name: str, expect: str, pois: str = ROAD_POIS, allow: str = "passenger", *sets: str) -> Case:
+    """A ``validate`` case on a tiny real road network (built by netconvert before the command)."""
+    files: dict[str, str | bytes] = {"scenario.toml": ROAD_TOML, "pois.csv": pois}
+    return Case(name, ("validate", "{dir}"), expect, files, sets, prepare=_road_net(allow))
+
+
+def sumocfg(
+    name: str, expect: str, config: str, *sets: str, files: dict[str, str | bytes] | None = None
+) -> Case:
+    """A ``validate`` case whose scenario is built on a ``.sumocfg`` (``x.sumocfg``) on the tiny network."""
+    toml = '[graph]\nsource = "sumo_net"\npois = "pois.csv"\n[sumo]\nconfig = "x.sumocfg"\n[team]\nsize = 1\n'
+    body: dict[str, str | bytes] = {"scenario.toml": toml, "pois.csv": ROAD_POIS, "x.sumocfg": config}
+    return Case(
+        name, ("validate", "{dir}"), expect, body | (files or {}), sets, prepare=_road_net("passenger")
+    )
+
+
+def _cfg(inputs: str, time: str = "") -> str:
+    return f"<configuration><input>{inputs}</input><time>{time}</time></configuration>\n"
+
+
+#: a demand on the grid's built network (its roads are v{u}_v{v}), departing in the first minute
+GRID_DEMAND = (
+    '<routes><route id="r" edges="v0_v1 v1_v2"/>'
+    + "".join(f'<vehicle id="c{k}" route="r" depart="{10 * k}"/>' for k in range(6))
+    + "</routes>\n"
+)
+
+
 CASES: list[Case] = [
     # --- values that pass the type check but not the domain -----------------------------------
     v("duration-inf", "scenario.duration: expected a positive number, got inf", "scenario.duration=inf"),
@@ -443,6 +499,103 @@ CASES: list[Case] = [
         files={"bad.rou.xml": "<routes><vehicle id='x' route='nope' depart='0'/></routes>\n"},
         status=1,
     ),  # fmt: skip
+    # --- a user's own SUMO scenario ------------------------------------------------------------
+    sumocfg(
+        "sumocfg-missing-file",
+        "x.sumocfg: route-files: file not found: rush.rou.xml",
+        _cfg('<net-file value="net.net.xml"/><route-files value="rush.rou.xml"/>'),
+    ),
+    sumocfg(
+        "sumocfg-not-found", "sumo.config: file not found: nope.sumocfg", "", 'sumo.config="nope.sumocfg"'
+    ),
+    sumocfg("sumocfg-not-xml", "x.sumocfg: not a SUMO configuration (XML)", "<configuration><input>"),
+    sumocfg(
+        "sumocfg-end-before-begin",
+        "x.sumocfg: end: 600 s is not after the begin (3600 s)",
+        _cfg('<net-file value="net.net.xml"/>', '<begin value="3600"/><end value="600"/>'),
+    ),
+    sumocfg(
+        "sumocfg-begin-text",
+        "x.sumocfg: begin: expected seconds >= 0 or HH:MM:SS, got 'dawn'",
+        _cfg('<net-file value="net.net.xml"/>', '<begin value="dawn"/>'),
+    ),
+    v(
+        "sumocfg-network-for-a-grid",
+        'graph.source: sumo.config x.sumocfg names a network: expected source = "sumo_net"',
+        'sumo.config="x.sumocfg"',
+        files={"x.sumocfg": _cfg('<net-file value="net.net.xml"/>'), "net.net.xml": "<net/>"},
+    ),
+    road(
+        "net-no-road-for-class", "no road allows the patrol's vehicle class 'passenger'", allow="pedestrian"
+    ),
+    road(
+        "pois-outside-network", "B: (5000, 5000) is outside the network", "name,x,y\nA,100,3\nB,5000,5000\n"
+    ),
+    road(
+        "pois-too-many",
+        "graph.pois: 40 POIs need as many roads; the network has 4",
+        ROAD_POIS,
+        "passenger",
+        "graph.pois=40",
+    ),  # fmt: skip
+    road(
+        "vclass-unknown",
+        "vehicle.vclass: 'boat' is not a SUMO vehicle class",
+        ROAD_POIS,
+        "passenger",
+        "vehicle.vclass=boat",
+    ),  # fmt: skip
+    v(
+        "begin-after-demand",
+        "scenario.begin: 00:10:00 is after the last departure of demand.rou.xml (00:00:50",
+        "scenario.begin=600",
+        'sumo.route_files=["demand.rou.xml"]',
+        files={"demand.rou.xml": GRID_DEMAND},
+    ),
+    v(
+        "demand-for-another-network",
+        "sumo.route_files[0]: demand.rou.xml names 2 roads that the patrol graph's network lacks (e.g. 'e1'",
+        'sumo.route_files=["demand.rou.xml"]',
+        files={"demand.rou.xml": GRID_DEMAND.replace("v0_v1 v1_v2", "e1 e2")},
+    ),
+    v(
+        "demand-not-xml",
+        "sumo.route_files[0]: ",
+        'sumo.route_files=["demand.rou.xml"]',
+        files={"demand.rou.xml": "<routes><vehicle"},
+    ),
+    v(
+        "extra-args-begin",
+        "sumo.extra_args: sets --begin: the run's time window is scenario.begin",
+        'sumo.extra_args=["--begin", "25200"]',
+    ),  # fmt: skip
+    v("extra-args-end", "sumo.extra_args: sets -e:", 'sumo.extra_args=["-e", "900"]'),
+    v(
+        "begin-not-a-time",
+        "scenario.begin: expected seconds >= 0 or 'HH:MM' / 'HH:MM:SS', got '7am'",
+        'scenario.begin="7am"',
+    ),  # fmt: skip
+    v("begin-negative", "scenario.begin: expected seconds >= 0", "scenario.begin=-5"),
+    v(
+        "traffic-volume-column",
+        "volume.csv: multiplier: missing column",
+        "dynamics.source=traffic",
+        'dynamics.volume="volume.csv"',
+        files={"volume.csv": "hhmm,level\n07:00,1.2\n"},
+    ),
+    v(
+        "traffic-volume-value",
+        "volume.csv: line 3: expected a time of day and a positive multiplier",
+        "dynamics.source=traffic",
+        'dynamics.volume="volume.csv"',
+        files={"volume.csv": "hhmm,multiplier\n07:00,1.2\n08:00,-1\n"},
+    ),
+    Case(
+        "import-sumo-no-network",
+        ("import-sumo", "{dir}/x.sumocfg", "{dir}/out"),
+        "x.sumocfg: net-file: missing: the configuration names no network",
+        {"x.sumocfg": _cfg("")},
+    ),
     Case(
         "report-corrupt",
         ("report", "{dir}"),

@@ -163,6 +163,7 @@ def scenario_from_dict(
 
     run_raw, graph_raw, sumo_raw = r.table("scenario"), r.table("graph"), r.table("sumo")
     origins = _apply_sumo_config(r, run_raw, graph_raw, sumo_raw)
+    config_failed = origins is None
     run = r.section(RunSettings, run_raw, "scenario")
     graph: GraphSource | None = r.tagged(graph_raw, "graph", "source", SOURCES, None)
     road = isinstance(graph, SumoNetSource | PoiGraphSource | GeoJsonRoadsSource)
@@ -186,6 +187,12 @@ def scenario_from_dict(
     faults = _faults(r, team)
     output = r.section(OutputSettings, r.table("output"), "output")
 
+    if isinstance(graph, SumoNetSource) and graph.net is None:
+        if not config_failed:  # a configuration that could not be read said so already
+            r.problems.append(
+                Problem(label, "graph.net", "missing: expected a .net.xml (or a sumo.config naming one)")
+            )
+        graph = None  # nothing to load the patrol graph on
     if graph is not None and vehicle is not None and team is not None and output is not None:
         loaded = _check_graph(r, graph, vehicle, team, output)
         if loaded is not None and dynamics is not None and run is not None:
@@ -226,7 +233,7 @@ def scenario_from_dict(
         prior=prior,
         dynamics=dynamics if dynamics is not None else NoDynamics(),
         faults=faults,  # type: ignore[arg-type]
-        origins=origins,
+        origins=origins or {},
     )
 
 
@@ -243,26 +250,26 @@ _FROM_CONFIG: dict[tuple[str, str], Callable[[SumoConfig], Any]] = {
 
 def _apply_sumo_config(
     r: _Reader, run_raw: dict[str, Any], graph_raw: dict[str, Any], sumo_raw: dict[str, Any]
-) -> dict[str, str]:
+) -> dict[str, str] | None:
     """Fill the keys the scenario leaves out from its ``sumo.config``; where each value came from.
 
     The scenario's own keys win. The run's duration defaults to the configuration's end less the
-    run's begin.
+    run's begin. ``None`` if a configuration is named but cannot be read (the problem is said).
     """
     given = sumo_raw.get("config")
     if given is None:
         return {}
     if not isinstance(given, str) or not given:
-        return {}  # the section's own check says what is wrong with it
+        return None  # the section's own check says what is wrong with it
     path = Path(given).expanduser()
     path = (path if path.is_absolute() else r.folder / path).resolve()
     if not path.is_file():
-        return {}  # reported as sumo.config: file not found
+        return None  # reported as sumo.config: file not found
     try:
         config = read_sumo_config(path)
     except InputError as exc:
         r.problems.extend(exc.problems)
-        return {}
+        return None
     tables = {"scenario": run_raw, "graph": graph_raw, "sumo": sumo_raw}
     origins: dict[str, str] = {}
     if config.net is not None and graph_raw.get("source") != "sumo_net":
