@@ -319,3 +319,23 @@ def small_osm() -> str:
     )
     body = "\n".join(nodes + ways)
     return f'<?xml version="1.0" encoding="UTF-8"?>\n<osm version="0.6" generator="test">\n{body}\n</osm>\n'
+
+
+def test_fleet_figures_are_on_for_cars_and_asked_for_robots() -> None:
+    grid = REPO / "scenarios" / "synthetic" / "grid"
+    robots = run_scenario(load_scenario(grid, catalog(), {"scenario.duration": 200.0}))
+    assert robots.summary["patrol_distance"] is None and robots.agents["distance_m"].isna().all()
+    asked = run_scenario(
+        load_scenario(grid, catalog(), {"scenario.duration": 200.0, "output.fleet_figures": True})
+    )
+    s = asked.summary
+    trips = asked.visits[asked.visits["trip_time"] > 0]
+    graph = asked.scenario.patrol_graph().graph
+    routed = sum(
+        graph.length(int(a), int(b)) for a, b in zip(trips["from_vertex"], trips["vertex"], strict=True)
+    )
+    # every trip drives its edge, and the trips under way at the end a part of theirs
+    assert routed < s["patrol_distance"] < routed + 4 * max(graph.edge_lengths)
+    assert (
+        s["patrol_co2"] > 0 and s["mean_idleness"] == robots.summary["mean_idleness"]
+    )  # the devices only watch

@@ -54,6 +54,7 @@ LATER_DEFAULTS: dict[tuple[str, ...], Any] = {
     ("vehicle", "routing"): "fixed",
     ("graph", "seed"): 1,
     ("sumo", "config"): None,
+    ("output", "fleet_figures"): None,
 }
 
 
@@ -178,6 +179,9 @@ def sumo_options(
         # files or arguments of the user's may bring vehicles of their own
         other_vehicles=plan.traffic or bool(extra or sc.sumo.extra_args),
         begin=sc.begin,
+        fleet_figures=sc.output.fleet_figures
+        if sc.output.fleet_figures is not None
+        else sc.vehicle.kind == "car",
         speed_headroom=max(
             1.0,
             float(fit.factors.max()) if fit is not None else 1.0,

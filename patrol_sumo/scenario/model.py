@@ -249,12 +249,16 @@ class OutputSettings:
         plot: Also write an idleness-over-time PNG.
         record_edges: Patrol edges whose true and believed weights are recorded at every decision
             (``weights.parquet``), as ``(u, v)`` pairs; empty records none.
+        fleet_figures: SUMO's trip records of every patrol vehicle (distance, waiting time, CO2,
+            fuel: ``agents.parquet`` and the ``patrol_*`` figures); they cost SUMO a little every
+            step for every patrol vehicle. Unset: on for cars, off for robots.
     """
 
     dir: Annotated[Path, OUTPUT] = Path("results")
     idleness_interval: Annotated[float, POSITIVE] = 10.0
     plot: bool = False
     record_edges: Annotated[tuple[tuple[int, int], ...], Described("a list of [u, v] patrol edges")] = ()
+    fleet_figures: bool | None = None
 
 
 @dataclass(frozen=True)

@@ -80,6 +80,8 @@ class SumoOptions:
             written to SUMO only for roads on a patrol vehicle's current route, the others when a
             route first includes them (the same simulation: an empty road's speed moves nobody).
         begin: SUMO's clock at the run's time 0 (s since midnight; SUMO's ``--begin``).
+        fleet_figures: Equip the patrol vehicles with SUMO's trip-info and emission devices, whose
+            records give each one's distance, waiting time, CO2 and fuel (a little work every step).
     """
 
     step_length: float = 1.0
@@ -93,6 +95,7 @@ class SumoOptions:
     view: GuiOptions | None = None
     other_vehicles: bool = True
     begin: float = 0.0
+    fleet_figures: bool = False
 
 
 @dataclass
@@ -254,6 +257,8 @@ class SumoWorld(World):
         0), unless the user's own options ask SUMO for trip records: those then hold ours too.
         """
         extra = self.options.extra_args
+        if not self.options.fleet_figures:
+            return []
         if _TRIPINFO in extra:
             self._tripinfo = Path(extra[extra.index(_TRIPINFO) + 1])
             unfinished = "--tripinfo-output.write-unfinished"
@@ -311,8 +316,8 @@ class SumoWorld(World):
         vt.setSpeedDeviation(VTYPE, 0.0)
         if s.vclass != "passenger":  # the default type's class
             vt.setVehicleClass(VTYPE, s.vclass)
-        for device in ("tripinfo", "emissions"):  # their figures, for the patrol vehicles only
-            vt.setParameter(VTYPE, f"has.{device}.device", "true")
+        for device in ("tripinfo", "emissions") if self.options.fleet_figures else ():
+            vt.setParameter(VTYPE, f"has.{device}.device", "true")  # for the patrol vehicles only
 
     def _open_view(self, api: Any, agents: int) -> None:
         view = self._view_options
