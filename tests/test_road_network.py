@@ -71,3 +71,53 @@ def test_every_strategy_drives_cars_on_the_directed_road_graph(city: Path, strat
         graph.has_edge(int(u), int(v)) for u, v in zip(trips["from_vertex"], trips["vertex"], strict=True)
     )
     assert result.summary["teleports"] == 0
+
+
+def test_stops_and_routes_are_what_sumolib_finds(tmp_path: Path) -> None:
+    # a random city with two-lane roads and traffic lights, and a grid (where equal routes tie)
+    import subprocess
+
+    import numpy as np
+    import sumolib
+
+    from patrol_sumo.graph.road_net import load_road_network
+    from patrol_sumo.sumo_env import sumo_binary
+
+    nets = {
+        "rand": [
+            "--rand",
+            "--rand.iterations",
+            "120",
+            "--seed",
+            "5",
+            "--default.lanenumber",
+            "2",
+            "--tls.guess",
+            "true",
+        ],
+        "grid": ["--grid", "--grid.number", "5", "--grid.length", "100", "--default.lanenumber", "1"],
+    }
+    for name, args in nets.items():
+        net_file = tmp_path / f"{name}.net.xml"
+        subprocess.run([str(sumo_binary("netgenerate")), *args, "--no-turnarounds.geometry", "false", "-o",
+                        str(net_file)], check=True, capture_output=True)  # fmt: skip
+        net = sumolib.net.readNet(str(net_file))
+        edges = [e for e in net.getEdges() if e.getLength() > 30]
+        rng = np.random.default_rng(3)
+        chosen = [edges[k] for k in rng.choice(len(edges), size=15, replace=False)]
+        rows = ["x,y"]
+        for e in chosen:
+            (x1, y1), (x2, y2) = e.getShape()[0], e.getShape()[-1]
+            rows.append(f"{(x1 + x2) / 2 + 0.7:.3f},{(y1 + y2) / 2 + 0.4:.3f}")
+        (tmp_path / f"{name}.csv").write_text("\n".join(rows) + "\n")
+        road = load_road_network(net_file, tmp_path / f"{name}.csv", "complete", cache_dir=tmp_path / "cache")
+        for (x, y), stop in zip(road.graph.positions.tolist(), road.stops, strict=True):
+            near = sorted((d, e.getID()) for e, d in net.getNeighboringEdges(x, y, 200.0)
+                          if e.allows("passenger") and e.getLength() > 10)  # fmt: skip
+            assert stop.edge == near[0][1] and stop.lane == 0  # every road here is drivable, lane 0 too
+            pos, _ = net.getEdge(stop.edge).getLane(0).getClosestLanePosAndDist((x, y))
+            assert stop.pos == min(max(pos, 5.0), net.getEdge(stop.edge).getLength() - 1.0)
+        for (a, b), route in road.routes.items():
+            path, _ = net.getShortestPath(net.getEdge(road.stops[a].edge), net.getEdge(road.stops[b].edge),
+                                          vClass="passenger")  # fmt: skip
+            assert route == tuple(e.getID() for e in path), (name, a, b)
