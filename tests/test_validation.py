@@ -145,3 +145,15 @@ def test_cli_set_reports_bad_values_with_exit_2() -> None:
     assert proc.stderr.strip() == (
         f"error: {grid}/scenario.toml: comms.loss: expected a probability in [0, 1], got 2"
     )
+
+
+def test_a_demand_naming_roads_with_spaces_round_them_is_for_this_network(tmp_path: Path) -> None:
+    # SUMO trims attribute values: from=" v0_v1" names road v0_v1
+    folder = tmp_path / "grid"
+    folder.mkdir()
+    (folder / "scenario.toml").write_text('[graph]\nsource = "grid"\nrows = 3\ncols = 3\n[team]\nsize = 1\n')
+    (folder / "demand.rou.xml").write_text(
+        '<routes><flow id="f" from=" v0_v1" to="v1_v2 " begin="0" end="100" number="3"/></routes>\n'
+    )
+    sc = load_scenario(folder, catalog(), {"sumo.route_files": ["demand.rou.xml"]})
+    assert sc.sumo.route_files == ((folder / "demand.rou.xml").resolve(),)

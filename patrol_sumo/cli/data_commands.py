@@ -126,12 +126,13 @@ def cmd_import_osm(args: argparse.Namespace) -> int:
 def cmd_import_sumo(args: argparse.Namespace) -> int:
     """``import-sumo CONFIG OUTDIR``: a scenario folder that patrols a SUMO scenario as it is."""
     import os
+    import tomllib
 
     from patrol_sumo.atomic import atomic_directory
     from patrol_sumo.clock import format_clock
     from patrol_sumo.graph.road_net import load_road_network
     from patrol_sumo.run import catalog
-    from patrol_sumo.scenario import load_scenario
+    from patrol_sumo.scenario import Scenario
     from patrol_sumo.scenario.demand import scan_demand
     from patrol_sumo.scenario.sumocfg import read_sumo_config
     from patrol_sumo.scenario.template import scenario_template
@@ -180,7 +181,10 @@ def cmd_import_sumo(args: argparse.Namespace) -> int:
     with atomic_directory(out) as tmp:
         (tmp / "pois.csv").write_text(road.pois_csv(), encoding="utf-8")
         (tmp / "scenario.toml").write_text(scenario_template(sections, comment), encoding="utf-8")
-        sc = load_scenario(tmp, catalog())  # the folder must run as written (paths as from OUTDIR)
+        # the folder must run as written: read it from here (beside OUTDIR, so relative paths are the
+        # same), its problems named as in OUTDIR
+        doc = tomllib.loads((tmp / "scenario.toml").read_text(encoding="utf-8"))
+        sc = Scenario.from_dict(doc, tmp, catalog=catalog(), file=str(out / "scenario.toml"))
     spread = f"spread over {config.net.name} (seed {args.seed})" if road.generated else f"from {pois}"
     print(f"imported {src} into {out}: {road.graph.n} POIs {spread}, {len(road.routes)} patrol edges")
     if times:
@@ -188,7 +192,8 @@ def cmd_import_sumo(args: argparse.Namespace) -> int:
         last = max(d.last for d in times if d.last is not None)
         count = sum(d.departures for d in demand)
         print(
-            f"  demand: {count} departures, {format_clock(first)}-{format_clock(last)}, as background traffic"
+            f"  demand: {count} vehicles, trips and flows, {format_clock(first)}-{format_clock(last)},"
+            " as background traffic"
         )
     print(f"  run: {sc.duration:g} s from {format_clock(sc.begin)} (patrol-sumo run {out})")
     return 0

@@ -66,7 +66,9 @@ def _scan(path: str, mtime_ns: int, size: int) -> Demand:
             if tag == "route":
                 names = el.get("edges", "").split()
             elif tag in ("trip", "flow"):
-                names = [el.get(a, "") for a in _ROAD_ATTRS] + el.get("via", "").split()
+                names = [el.get(a, "").strip() for a in _ROAD_ATTRS] + el.get(
+                    "via", ""
+                ).split()  # as SUMO trims
             for road in names:
                 if road:
                     example.setdefault(road, el.get("id", "") or owner)
