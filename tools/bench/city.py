@@ -39,16 +39,21 @@ Edits = tuple[float, list[str], list[float]]  # a step's start time, the roads a
 
 
 def bare(command: list[str], duration: float, edits: Sequence[Edits] = ()) -> tuple[float, float]:
-    """SUMO alone with ``command`` to ``duration`` (libsumo, this process), ``edits`` before their steps.
+    """SUMO alone with ``command`` to ``duration`` on its clock (libsumo), ``edits`` before their steps.
 
     Returns the wall time, and the part of it spent in the edit calls themselves (through the
-    world's own setter, the cheapest call there is).
+    world's own setter, the cheapest call there is). The patrol run's trip records went to a folder
+    it removed; SUMO alone writes its (empty) file to a temporary one.
     """
     import libsumo
 
     from patrol_sumo.world.connection import SumoConnection
 
     set_speed = SumoConnection(libsumo, "libsumo").edge_speed_setter()
+    records = tempfile.TemporaryDirectory()
+    if "--tripinfo-output" in command:
+        k = command.index("--tripinfo-output")
+        command = [*command[: k + 1], str(Path(records.name) / "tripinfo.xml"), *command[k + 2 :]]
     t0 = time.perf_counter()
     libsumo.start(command)
     k, in_edits = 0, 0.0
@@ -63,6 +68,7 @@ def bare(command: list[str], duration: float, edits: Sequence[Edits] = ()) -> tu
             libsumo.simulationStep()
     finally:
         libsumo.close()
+        records.cleanup()
     return time.perf_counter() - t0, in_edits
 
 

@@ -30,7 +30,11 @@ from pathlib import Path
 import numpy as np
 
 REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(REPO))
+
+from city import bare  # noqa: E402
+
 BEGIN = 25200  # 07:00
 
 
@@ -133,26 +137,6 @@ def patrol(folder: Path) -> tuple[float, list[str], float]:
     return time.perf_counter() - t0, list(result.manifest["sumo_command"]), sc.begin + sc.duration
 
 
-def bare(command: list[str], end: float, folder: Path) -> float:
-    """SUMO alone with ``command``, stepped to ``end`` (its clock), in this process.
-
-    The patrol run's trip records went to a folder it removed; SUMO alone writes its (empty) file
-    into ``folder``.
-    """
-    import libsumo
-
-    k = command.index("--tripinfo-output")
-    command = [*command[: k + 1], str(folder / "bare.tripinfo.xml"), *command[k + 2 :]]
-    t0 = time.perf_counter()
-    libsumo.start(command)
-    try:
-        while libsumo.simulation.getTime() < end - 1e-9:
-            libsumo.simulationStep()
-    finally:
-        libsumo.close()
-    return time.perf_counter() - t0
-
-
 def main() -> int:
     """Print the readiness figures and the run's ratio."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -195,7 +179,7 @@ def main() -> int:
         for _ in range(args.repeats):
             wall, command, end = patrol(run)
             walls["patrol"].append(wall)
-            walls["bare"].append(bare(command, end, folder))
+            walls["bare"].append(bare(command, end)[0])
         w, b = statistics.median(walls["patrol"]), statistics.median(walls["bare"])
         print(
             f"run: {args.agents} sebs cars on 20 POIs, {args.duration:g} s from 07:00 with the demand: "
