@@ -215,7 +215,6 @@ class SumoWorld(World):
         self._settings_dir: tempfile.TemporaryDirectory[str] | None = None
         self._next_view = math.inf
         self._background: dict[str, float] = {}  # other vehicles on the road: id -> departure time
-        self._tripinfo: Path | None = None  # where SUMO writes the patrol vehicles' trip records
 
     # --- lifecycle -----------------------------------------------------------------------
     def command(self) -> list[str]:
@@ -260,22 +259,31 @@ class SumoWorld(World):
         if not self.options.fleet_figures:
             return []
         if _TRIPINFO in extra:
-            self._tripinfo = Path(extra[extra.index(_TRIPINFO) + 1])
             unfinished = "--tripinfo-output.write-unfinished"
             return [] if unfinished in extra else [unfinished, "true"]
-        if self._settings_dir is None:
-            self._settings_dir = tempfile.TemporaryDirectory(prefix="patrol-sumo-")
-        self._tripinfo = Path(self._settings_dir.name) / "patrol.tripinfo.xml"
         return [
-            _TRIPINFO, str(self._tripinfo), "--tripinfo-output.write-unfinished", "true",
+            _TRIPINFO, str(self._tripinfo_file()), "--tripinfo-output.write-unfinished", "true",
             "--device.tripinfo.probability", "0", "--device.emissions.probability", "0",
         ]  # fmt: skip
 
-    def _settings_file(self) -> Path:
-        """sumo-gui's settings for this network (vehicle size, labels), written once per world."""
+    def _tripinfo_file(self) -> Path | None:
+        """Where SUMO writes the patrol vehicles' trip records (the user's file, if they asked for one)."""
+        extra = self.options.extra_args
+        if not self.options.fleet_figures:
+            return None
+        if _TRIPINFO in extra:
+            return Path(extra[extra.index(_TRIPINFO) + 1])
+        return Path(self._work_dir()) / "patrol.tripinfo.xml"
+
+    def _work_dir(self) -> str:
+        """A folder of this world's own (sumo-gui's settings, SUMO's trip records), removed on close."""
         if self._settings_dir is None:
             self._settings_dir = tempfile.TemporaryDirectory(prefix="patrol-sumo-")
-        path = Path(self._settings_dir.name) / "view.xml"
+        return self._settings_dir.name
+
+    def _settings_file(self) -> Path:
+        """sumo-gui's settings for this network (vehicle size, labels), written once per world."""
+        path = Path(self._work_dir()) / "view.xml"
         if not path.exists():
             xmin, ymin, xmax, ymax = GuiView.area(self.layout.graph)
             extent = max(xmax - xmin, ymax - ymin)
@@ -528,7 +536,7 @@ class SumoWorld(World):
 
     def _read_patrol_figures(self) -> None:
         """Each patrol vehicle's distance, waiting time, CO2 and fuel from SUMO's trip records."""
-        file = self._tripinfo
+        file = self._tripinfo_file()
         if file is None or not file.is_file() or not self._vehicles:
             return
         import xml.etree.ElementTree as ET
