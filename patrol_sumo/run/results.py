@@ -201,6 +201,7 @@ def summarise(rec: RunRecord, visits: pd.DataFrame) -> dict[str, Any]:
         "belief": sc.belief.name,
         "agents": len(rec.starts),
         "seed": sc.seed,
+        "begin": sc.begin,
         "starts": list(rec.starts),
         "map": graph.name,
         "vertices": graph.n,
