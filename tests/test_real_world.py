@@ -339,3 +339,34 @@ def test_fleet_figures_are_on_for_cars_and_asked_for_robots() -> None:
     assert (
         s["patrol_co2"] > 0 and s["mean_idleness"] == robots.summary["mean_idleness"]
     )  # the devices only watch
+
+
+def test_the_bristol_morning_peak_example_follows_the_council_volumes() -> None:
+    from patrol_sumo.dynamics import BuildContext
+
+    folder = REPO / "scenarios" / "bristol" / "roads-peak"
+    sc = load_scenario(folder, catalog())
+    assert (sc.begin, sc.duration) == (25200.0, 10800.0) and sc.dynamics.volume is not None
+    council = pd.read_csv(REPO / "scenarios" / "bristol" / "data" / "council_weekday_multiplier.csv")
+    hourly = [council[council["hhmm"].str.startswith(h)]["ratio_median"].mean() for h in ("07", "08", "09")]
+    periods = sc.dynamics.periods(BuildContext(sc.patrol_graph().graph, sc.duration, sc.seed, begin=sc.begin))
+    assert np.allclose(periods, [sc.dynamics.period / m for m in hourly])  # volume ∝ the multiplier
+    # ten minutes of it on SUMO: the demand drives, the patrol patrols
+    short = load_scenario(folder, catalog(), {"scenario.duration": 600.0})
+    s = run_scenario(short).summary
+    assert s["traffic_departed"] > 200 and s["trips"] > 0 and s["begin"] == 25200.0
+
+
+def test_a_loaded_road_network_is_cached_by_its_inputs_contents(city: Path, tmp_path: Path) -> None:
+    from patrol_sumo.graph.road_net import load_road_network
+
+    cache = tmp_path / "cache"
+    first = load_road_network(city / "city.net.xml", city / "pois.csv", "delaunay", cache_dir=cache)
+    files = list((cache / "roads").iterdir())
+    assert len(files) == 1
+    again = load_road_network(city / "city.net.xml", city / "pois.csv", "delaunay", cache_dir=cache)
+    assert again.stops == first.stops and again.routes == first.routes and again.graph.same_as(first.graph)
+    moved = tmp_path / "pois.csv"
+    moved.write_text((city / "pois.csv").read_text().replace("75,3", "80,3"))
+    other = load_road_network(city / "city.net.xml", moved, "delaunay", cache_dir=cache)
+    assert len(list((cache / "roads").iterdir())) == 2 and other.stops[0].pos != first.stops[0].pos
