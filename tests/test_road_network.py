@@ -73,6 +73,7 @@ def test_every_strategy_drives_cars_on_the_directed_road_graph(city: Path, strat
     assert result.summary["teleports"] == 0
 
 
+@pytest.mark.filterwarnings("ignore:Module 'rtree' not available")  # sumolib's own search, the reference
 def test_stops_and_routes_are_what_sumolib_finds(tmp_path: Path) -> None:
     # a random city with two-lane roads and traffic lights, and a grid (where equal routes tie)
     import subprocess
