@@ -21,6 +21,7 @@ from patrol_sumo.graph.sources import (
     SOURCES,
     GeoJsonRoadsSource,
     GraphSource,
+    LoadedGraph,
     PoiGraphSource,
     SumoNetSource,
     load_graph,
@@ -196,9 +197,9 @@ def scenario_from_dict(
     if graph is not None and vehicle is not None and team is not None and output is not None:
         loaded = _check_graph(r, graph, vehicle, team, output)
         if loaded is not None and dynamics is not None and run is not None:
-            _check_dynamics(r, dynamics, loaded, float(run.duration), run.seed, float(run.begin))
-        if loaded is not None and sumo is not None and dynamics is not None and run is not None:
-            _check_demand_files(r, graph, vehicle, sumo, dynamics, float(run.begin), float(run.duration))
+            _check_dynamics(r, dynamics, loaded.graph, float(run.duration), run.seed, float(run.begin))
+            if sumo is not None:
+                _check_demand_files(r, loaded, sumo, dynamics, float(run.begin), float(run.duration))
     if belief is not None and dynamics is not None:
         # a belief's Params may say it needs the dynamics' future (the oracle does)
         belief_params = catalog.get("belief", {}).get(belief.name)
@@ -356,8 +357,7 @@ def _check_dynamics(
 
 def _check_demand_files(
     r: _Reader,
-    source: GraphSource,
-    vehicle: VehicleSpec,
+    loaded: LoadedGraph,
     sumo: SumoSettings,
     dynamics: DynamicsSource,
     begin: float,
@@ -368,7 +368,6 @@ def _check_demand_files(
     files += [(f"dynamics.route_files[{i}]", p) for i, p in enumerate(getattr(dynamics, "route_files", ()))]
     if not files:
         return
-    loaded = load_graph(source, vehicle.max_speed, vehicle.vclass)
     if loaded.road is not None:
         roads, network = loaded.road.road_ids, loaded.road.net_file.name
     else:  # the network is built from the patrol graph: a road per patrol edge
@@ -378,12 +377,13 @@ def _check_demand_files(
 
 def _check_graph(
     r: _Reader, source: GraphSource, vehicle: VehicleSpec, team: TeamSettings, output: OutputSettings
-) -> Any:
+) -> LoadedGraph | None:
     try:
-        graph = load_graph(source, vehicle.max_speed, vehicle.vclass).graph
+        loaded = load_graph(source, vehicle.max_speed, vehicle.vclass)
     except InputError as exc:
         r.problems.extend(exc.problems)
         return None
+    graph = loaded.graph
     if not graph.is_strongly_connected():
         import networkx as nx
 
@@ -409,7 +409,7 @@ def _check_graph(
                     f"vertex {v} is not in the graph (vertices are 0..{graph.n - 1})",
                 )
             )
-    return graph
+    return loaded
 
 
 __all__ = ["SCENARIO_FILE", "Catalog", "scenario_from_dict"]
