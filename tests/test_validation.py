@@ -157,3 +157,18 @@ def test_a_demand_naming_roads_with_spaces_round_them_is_for_this_network(tmp_pa
     )
     sc = load_scenario(folder, catalog(), {"sumo.route_files": ["demand.rou.xml"]})
     assert sc.sumo.route_files == ((folder / "demand.rou.xml").resolve(),)
+
+
+def test_keys_added_later_keep_the_ids_of_runs_made_before_them() -> None:
+    # the grid scenario's id as every run of it has had it since the ids were first given out; a new
+    # key at its "as before" value (begin, vclass, routing, fleet_figures, ...) leaves it alone
+    from patrol_sumo.run.setup import run_id
+
+    grid = REPO / "scenarios" / "synthetic" / "grid"
+    assert run_id(load_scenario(grid, catalog())) == "cr-lazy-n4-seed1-a97fe5a7"
+    for key, value in (
+        ("scenario.begin", "07:00"),
+        ("vehicle.routing", "fastest"),
+        ("output.fleet_figures", True),
+    ):
+        assert run_id(load_scenario(grid, catalog(), {key: value})) != "cr-lazy-n4-seed1-a97fe5a7", key

@@ -55,6 +55,9 @@ LATER_DEFAULTS: dict[tuple[str, ...], Any] = {
     ("graph", "seed"): 1,
     ("sumo", "config"): None,
     ("output", "fleet_figures"): None,
+    ("dynamics", "volume"): None,  # the traffic source's
+    ("dynamics", "volume_column"): "multiplier",
+    ("dynamics", "volume_interval"): 3600.0,
 }
 
 
