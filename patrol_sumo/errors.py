@@ -42,6 +42,35 @@ class SimulationError(PatrolSumoError):
     """SUMO failed or behaved in a way the run cannot recover from."""
 
 
+class PluginError(PatrolSumoError):
+    """A strategy or belief broke its contract during a run, or raised: one line naming who, when, where.
+
+    Attributes:
+        plugin: What broke it, e.g. ``"strategy NoBacktrackStrategy (examples/no_backtrack.py)"``.
+        at: The simulated time (s, the run's).
+        agent: The agent whose strategy or belief it was.
+        vertex: The vertex the agent stood on.
+        what: What was wrong (for a raise: the exception, with the plug-in's file and line).
+        run: The run it happened in (``scenario/run-id``), once the run loop knows it.
+    """
+
+    def __init__(self, plugin: str, at: float, agent: int, vertex: int, what: str, run: str = "") -> None:
+        self.plugin, self.at, self.agent, self.vertex, self.what, self.run = (
+            plugin,
+            at,
+            agent,
+            vertex,
+            what,
+            run,
+        )
+        where = f"run {run}: " if run else ""
+        super().__init__(f"{where}{plugin} at t = {at:g} s, agent {agent} at vertex {vertex}: {what}")
+
+    def in_run(self, run: str) -> PluginError:
+        """The same error, saying which run it stopped."""
+        return PluginError(self.plugin, self.at, self.agent, self.vertex, self.what, run)
+
+
 def read_text(path: Path, label: str | None = None) -> str:
     """A UTF-8 text file's contents, or an :class:`InputError` naming it (unreadable, or not text).
 

@@ -176,6 +176,39 @@ GRID_DEMAND = (
 )
 
 
+def bad_strategy(name: str, decide: str) -> str:
+    """A plug-in strategy module whose ``decide`` returns ``decide`` (an expression of ``view``)."""
+    return (
+        "from patrol_sumo.strategies import STRATEGIES, Decision, Strategy\n\n\n"
+        f'@STRATEGIES.register("{name}")\n'
+        "class BrokenStrategy(Strategy):\n"
+        '    summary = "broken on purpose"\n\n'
+        "    def decide(self, view):\n"
+        f"        return {decide}\n"
+    )
+
+
+def bad_belief(name: str, value: str) -> str:
+    """A plug-in belief module that sets every edge's weight to ``value`` once it has observed a trip."""
+    return (
+        "from patrol_sumo.beliefs import BELIEFS, MatrixBelief\n\n\n"
+        f'@BELIEFS.register("{name}")\n'
+        "class BrokenBelief(MatrixBelief):\n"
+        '    summary = "broken on purpose"\n\n'
+        "    def observe(self, edge, weight, t, own):\n"
+        "        w = self.weights(t).copy()\n"
+        f"        w[w > 0] = {value}\n"
+        "        self.set_weights(w)\n"
+    )
+
+
+def plugin(name: str, expect: str, kind: str, module: str, *more: str) -> Case:
+    """A ``run`` of the grid with a plug-in (``plugin.py``) named as the strategy or belief."""
+    args = ("run", "{dir}", "--duration", "60", "--no-progress", "--output", "{dir}/out",
+            "--plugin", "{dir}/plugin.py", f"--{kind}", name, *more)  # fmt: skip
+    return Case(name, args, expect, {"plugin.py": module})
+
+
 CASES: list[Case] = [
     # --- values that pass the type check but not the domain -----------------------------------
     v("duration-inf", "scenario.duration: expected a positive number, got inf", "scenario.duration=inf"),
@@ -595,6 +628,56 @@ CASES: list[Case] = [
         ("import-sumo", "{dir}/x.sumocfg", "{dir}/out"),
         "x.sumocfg: net-file: missing: the configuration names no network",
         {"x.sumocfg": _cfg("")},
+    ),
+    # --- plug-ins that break their contract as the run goes -------------------------------------
+    plugin(
+        "plugin-strategy-far",
+        "strategy BrokenStrategy (plugin.py) at t = 0 s, agent 0 at vertex 6: chose vertex 8, not a "
+        "neighbour of vertex 6 (its neighbours: [3, 7])",
+        "strategy",
+        bad_strategy("plugin-strategy-far", "Decision(8 if view.vertex != 8 else 0)"),
+        "--starts",
+        "6,2",
+    ),  # fmt: skip
+    plugin(
+        "plugin-strategy-stays",
+        "chose to stay at vertex 6: expected one of its neighbours [3, 7]",
+        "strategy",
+        bad_strategy("plugin-strategy-stays", "Decision(view.vertex)"),
+        "--starts",
+        "6,2",
+    ),  # fmt: skip
+    plugin(
+        "plugin-strategy-none",
+        "strategy BrokenStrategy (plugin.py) at t = 0 s, agent 0 at vertex 6: decide returned NoneType: "
+        "expected a Decision(target, messages)",
+        "strategy",
+        bad_strategy("plugin-strategy-none", "None"),
+        "--starts",
+        "6,2",
+    ),  # fmt: skip
+    plugin(
+        "plugin-strategy-raises",
+        "raised ZeroDivisionError: division by zero (at plugin.py:9)",
+        "strategy",
+        bad_strategy("plugin-strategy-raises", "1 / 0"),
+    ),
+    *(
+        plugin(
+            f"plugin-belief-{label}",
+            "belief BrokenBelief (plugin.py) at t = 8 s, agent 0 at vertex 7: handed the strategy weight "
+            f"{shown} for edge (0, 1) (and 23 more edges): expected finite, positive trip times",
+            "belief",
+            bad_belief(f"plugin-belief-{label}", value),
+            "--starts",
+            "6,2",
+        )  # fmt: skip
+        for label, value, shown in (
+            ("nan", "float('nan')", "nan"),
+            ("negative", "-1.0", "-1.0"),
+            ("zero", "0.0", "0.0"),
+            ("inf", "float('inf')", "inf"),
+        )
     ),
     Case(
         "report-corrupt",

@@ -7,7 +7,9 @@ import logging
 import pytest
 
 from conftest import REPO
+from patrol_sumo.errors import PluginError
 from patrol_sumo.run import catalog, run_scenario
+from patrol_sumo.run.setup import run_id
 from patrol_sumo.scenario import load_scenario
 from patrol_sumo.strategies import STRATEGIES, Decision, DecisionView, Strategy
 
@@ -47,8 +49,15 @@ class CrashingStrategy(Strategy):
 
 def test_sumo_is_closed_when_a_run_fails() -> None:
     sc = load_scenario(GRID, catalog(), {"strategy.name": "test-crash-after-5", "team.size": 1})
-    with pytest.raises(RuntimeError, match="plug-in bug"):
+    with pytest.raises(PluginError) as caught:
         run_scenario(sc)
+    # one line: the run, the strategy with its file, when, who, where, what it raised and at which line
+    line = str(caught.value)
+    assert line.startswith(f"run grid/{run_id(sc)}: strategy CrashingStrategy (tests/test_world_failures.py)")
+    assert (
+        "agent 0 at vertex" in line and "raised RuntimeError: plug-in bug (at test_world_failures.py:" in line
+    )
+    assert isinstance(caught.value.__cause__, PluginError) and "\n" not in line
     # libsumo holds one simulation per process: this works only if the failed run closed its SUMO
     again = load_scenario(GRID, catalog(), {"scenario.duration": 100.0})
     assert run_scenario(again).summary["visits"] > 4

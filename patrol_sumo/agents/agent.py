@@ -2,9 +2,16 @@
 
 from __future__ import annotations
 
+import numpy as np
+
+from patrol_sumo.agents.contract import bad_decision, bad_weights, describe, raised, trusted
 from patrol_sumo.beliefs.base import Belief, Observation
 from patrol_sumo.comms import CommsBus
-from patrol_sumo.strategies.base import AgentContext, DecisionView, IdlenessEstimate, Strategy
+from patrol_sumo.errors import PluginError
+from patrol_sumo.strategies.base import AgentContext, Decision, DecisionView, IdlenessEstimate, Strategy
+
+#: Marks a belief of patrol-sumo's own, whose weights are not checked (its tests hold them).
+_TRUSTED = object()
 
 
 class Agent:
@@ -28,14 +35,29 @@ class Agent:
         #: ``(believed, measured)`` trip time of each own trip along an edge, believed when it was chosen
         self.predictions: list[tuple[float, float]] = []
         self._believed: tuple[int, int, float] | None = None
+        # the patrol edges, to check the weights a plug-in belief hands over (once per array)
+        n = context.n
+        self._edges = np.array(
+            [u * n + v for u, out in enumerate(context.neighbours) for v in out], dtype=np.int64
+        )
+        self._checked: object = None if not trusted(belief) else _TRUSTED
 
     def begin(self, vertex: int, t: float) -> int:
-        """Stand at ``vertex`` at the start and return the first target."""
-        self._read_inbox(t)
-        self.vertex = vertex
-        self.idleness.visit(vertex, t)
-        self.strategy.begin(self.idleness, vertex)
-        return self._decide(t, vertex, vertex)
+        """Stand at ``vertex`` at the start and return the first target.
+
+        Raises:
+            PluginError: If the strategy or belief breaks its contract, or raises.
+        """
+        try:
+            self._read_inbox(t)
+            self.vertex = vertex
+            self.idleness.visit(vertex, t)
+            self.strategy.begin(self.idleness, vertex)
+            return self._decide(t, vertex, vertex)
+        except PluginError:
+            raise
+        except Exception as exc:
+            raise self._raised(exc, t, vertex) from exc
 
     def arrive(self, vertex: int, from_vertex: int, t: float, trip_time: float, measured: bool = True) -> int:
         """Handle an arrival and return the next target.
@@ -43,7 +65,23 @@ class Agent:
         Order as in the reference model (spec §0.1): read the inbox, record the visit, share and
         learn from the measured trip time, then decide. An interrupted trip (``measured=False``: a
         breakdown on the way) teaches the belief nothing.
+
+        Raises:
+            PluginError: If the strategy or belief breaks its contract, or raises.
         """
+        try:
+            return self._arrive(vertex, from_vertex, t, trip_time, measured)
+        except PluginError:
+            raise
+        except Exception as exc:
+            raise self._raised(exc, t, vertex) from exc
+
+    def _raised(self, exc: Exception, t: float, vertex: int) -> Exception:
+        """``exc`` as the plug-in error of the strategy or belief it came from (itself if neither)."""
+        found = raised(exc, {"strategy": self.strategy, "belief": self.belief}, t, self.index, vertex)
+        return found if found is not None else exc
+
+    def _arrive(self, vertex: int, from_vertex: int, t: float, trip_time: float, measured: bool) -> int:
         self._read_inbox(t)
         self.vertex = vertex
         self.strategy.arrived(self.idleness, vertex, t)
@@ -70,17 +108,26 @@ class Agent:
         self.strategy.receive_inbox(rest, self.idleness)
 
     def _decide(self, t: float, vertex: int, previous: int) -> int:
+        weights = self.belief.weights(t)
+        if weights is not self._checked and self._checked is not _TRUSTED:  # a plug-in's new array
+            wrong = bad_weights(weights, self._edges, self.context.n)
+            if wrong is not None:
+                raise PluginError(describe("belief", self.belief), t, self.index, vertex, wrong)
+            self._checked = weights
+        neighbours = self.context.neighbours[vertex]
         view = DecisionView(
             time=t,
             vertex=vertex,
             previous=previous,
-            neighbours=self.context.neighbours[vertex],
+            neighbours=neighbours,
             idleness=self.idleness,
-            weights=self.belief.weights(t),
+            weights=weights,
         )
         decision = self.strategy.decide(view)
-        if decision.target == vertex:
-            raise RuntimeError(f"strategy {type(self.strategy).__name__} chose to stay at vertex {vertex}")
+        if type(decision) is not Decision or decision.target not in neighbours:
+            wrong = bad_decision(decision, neighbours, vertex)
+            if wrong is not None:
+                raise PluginError(describe("strategy", self.strategy), t, self.index, vertex, wrong)
         for payload in decision.messages:
             self.bus.broadcast(self.index, t, payload)
         believed = float(view.weights[vertex, decision.target])

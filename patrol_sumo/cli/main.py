@@ -315,6 +315,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_FAULT
     except PatrolSumoError as exc:
+        if args.verbose and exc.__cause__ is not None:  # a plug-in's own traceback, asked for
+            import traceback
+
+            traceback.print_exception(exc, file=sys.stderr)
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_INPUT
     except OSError as exc:  # the file system: read-only, full, not a folder, …

@@ -56,7 +56,14 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     )
     print(f"results: {outcome.folder / 'runs.parquet'}")
     if outcome.failed:
-        print(f"failures: {outcome.folder / 'failures'} (rerun the command to retry them)", file=sys.stderr)
+        from patrol_sumo.sweep.runner import grouped_errors
+
+        for line in grouped_errors(outcome.errors):
+            print(f"failed: {line}", file=sys.stderr)
+        print(
+            f"failures: {outcome.folder / 'failures'} (each with its traceback; rerun to retry them)",
+            file=sys.stderr,
+        )
         return 1
     return 0
 

@@ -26,7 +26,7 @@ from patrol_sumo.beliefs import BELIEFS
 from patrol_sumo.clock import format_clock
 from patrol_sumo.dynamics import SpeedProfile
 from patrol_sumo.dynamics.profile import with_changes
-from patrol_sumo.errors import SimulationError
+from patrol_sumo.errors import PluginError, SimulationError
 from patrol_sumo.monitor import IdlenessMonitor
 from patrol_sumo.run.recorder import WeightRecorder
 from patrol_sumo.run.results import (
@@ -222,6 +222,9 @@ class Simulation:
                 self._monitor.visit(v, 0.0, agent.index)
                 self._dispatch(agent.index, agent.begin(v, 0.0))
                 self._recorder.record(agent, 0.0)
+        except PluginError as exc:
+            self.close()
+            raise exc.in_run(self._label()) from exc
         except BaseException:
             self.close()
             raise
@@ -320,7 +323,12 @@ class Simulation:
         for a in arrivals:
             agent = self._agents[a.agent]
             self._monitor.visit(a.vertex, a.time, a.agent, a.from_vertex, a.trip_time)
-            target = agent.arrive(a.vertex, a.from_vertex, a.time, a.trip_time, measured=not a.interrupted)
+            try:
+                target = agent.arrive(
+                    a.vertex, a.from_vertex, a.time, a.trip_time, measured=not a.interrupted
+                )
+            except PluginError as exc:  # the run stops: say which
+                raise exc.in_run(self._label()) from exc
             self._dispatch(a.agent, target)
             self._recorder.record(agent, a.time)
         if world.time >= view_at - 1e-9:
@@ -328,6 +336,10 @@ class Simulation:
         if self._progress is not None:
             self._progress(world.time)
         return arrivals
+
+    def _label(self) -> str:
+        """``scenario/run-id``, as the results folder will be named."""
+        return f"{self.scenario.name}/{run_id(self.scenario)}"
 
     def _dispatch(self, agent: int, target: int) -> None:
         self._targets[agent] = target

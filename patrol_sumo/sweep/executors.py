@@ -20,12 +20,14 @@ from multiprocessing.connection import Connection, wait
 from pathlib import Path
 from typing import Any
 
+from patrol_sumo.errors import PatrolSumoError
 from patrol_sumo.run.runner import RunResult
 from patrol_sumo.sweep.work import PreparedRun, RunWritten, execute
 
 log = logging.getLogger("patrol_sumo.sweep")
 
-#: Called in the driver for every run: the run, its result (``None`` if it failed), the error.
+#: Called in the driver for every run: the run, its result (``None`` if it failed), the error: its
+#: one line, then (after a newline) the traceback where there is one.
 OnDone = Callable[[PreparedRun, RunResult | RunWritten | None, str | None], None]
 
 
@@ -53,9 +55,13 @@ class Executor(ABC):
 
 
 def _describe(exc: BaseException) -> str:
+    """The error's one line (ours as it is; another exception's type, text and line), then its traceback."""
+    trace = "".join(traceback.format_exception(exc))
+    if isinstance(exc, PatrolSumoError):
+        return f"{exc}\n{trace}"
     frames = traceback.extract_tb(exc.__traceback__)
     where = f" (at {frames[-1].filename.rsplit('/', 1)[-1]}:{frames[-1].lineno})" if frames else ""
-    return f"{type(exc).__name__}: {exc}{where}"
+    return f"{type(exc).__name__}: {exc}{where}\n{trace}"
 
 
 def _worker_main(conn: Connection, plugins: tuple[str, ...], write_to: Path | None = None) -> None:

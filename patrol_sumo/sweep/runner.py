@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import json
 import logging
+import re
 import shutil
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -37,8 +38,9 @@ class SweepOutcome:
         total: Runs in the sweep.
         skipped: Runs already finished before this invocation.
         finished: Runs finished now.
-        failed: Runs that failed now (recorded in ``failures/``).
+        failed: Runs that failed now (recorded in ``failures/``, each with its traceback).
         wall_time: Seconds this invocation took.
+        errors: Each failed run's one-line error, by run key.
     """
 
     folder: Path
@@ -47,6 +49,7 @@ class SweepOutcome:
     finished: int
     failed: int
     wall_time: float
+    errors: dict[str, str] = field(default_factory=dict)
 
 
 def sweep_folder(spec: SweepSpec, output: Path | None = None) -> Path:
@@ -94,6 +97,7 @@ def run_sweep(
     skipped = len(runs) - len(todo)
     log.info("sweep %s: %d runs, %d finished before, %d to do", spec.name, len(runs), skipped, len(todo))
     counts = {"ok": 0, "failed": 0}
+    errors: dict[str, str] = {}
 
     def on_done(run: PreparedRun, result: RunResult | RunWritten | None, error: str | None) -> None:
         record = fail_dir / f"{run.name}--{run.run_id}.json"
@@ -103,11 +107,14 @@ def run_sweep(
             record.unlink(missing_ok=True)
             counts["ok"] += 1
         else:
+            line, _, trace = (error or "failed").partition("\n")
+            errors[run.key] = line
             doc = {
                 "key": run.key,
                 "factors": run.task.factors,
-                "error": error,
+                "error": line,
                 "at": datetime.now(UTC).isoformat(),
+                **({"traceback": trace} if trace else {}),
             }
             write_text_atomic(record, json.dumps(doc, indent=2, default=str))
             counts["failed"] += 1
@@ -136,7 +143,29 @@ def run_sweep(
         "wall_time_s": wall,
     }
     write_text_atomic(folder / "manifest.json", json.dumps(manifest, indent=2, default=str))
-    return SweepOutcome(folder, len(runs), skipped, counts["ok"], counts["failed"], wall)
+    return SweepOutcome(folder, len(runs), skipped, counts["ok"], counts["failed"], wall, errors)
+
+
+def grouped_errors(errors: dict[str, str], show: int = 3) -> list[str]:
+    """One line per kind of failure: the first run's error, and how many runs failed alike.
+
+    Errors alike differ only in their numbers (times, vertices, run ids), e.g. the same plug-in
+    bug in every run of a sweep.
+    """
+    groups: dict[str, list[tuple[str, str]]] = {}
+    for key, line in errors.items():
+        shape = re.sub(r"[0-9a-f]{8}\b|\d+(\.\d+)?", "#", line)
+        groups.setdefault(shape, []).append((key, line))
+    out = []
+    for items in sorted(groups.values(), key=len, reverse=True):
+        first = items[0][1]
+        if len(items) == 1:
+            out.append(first)
+            continue
+        keys = [k for k, _ in items[1:]]
+        more = f" and {len(keys) - show} more" if len(keys) > show else ""
+        out.append(f"{first} (and {len(keys)} more runs alike: {', '.join(keys[:show])}{more})")
+    return out
 
 
 def _flat(value: Any) -> Any:
