@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import signal
@@ -172,12 +173,33 @@ def test_crashes_and_timeouts_are_recorded_and_the_sweep_goes_on(
     assert (out.finished, out.failed) == (2, 3)
     df = pd.read_parquet(out.folder / "runs.parquet").set_index("strategy")
     assert df.loc["cr", "status"] == df.loc["sebs", "status"] == "ok"
-    assert (
-        df.loc["test-raise", "status"] == "failed" and "RuntimeError: boom" in df.loc["test-raise", "error"]
+    raised = df.loc["test-raise", "error"]
+    assert df.loc["test-raise", "status"] == "failed" and raised.startswith(
+        "run grid/test-raise-lazy-n4-seed1-"
     )
+    assert "strategy Raise (" in raised and "raised RuntimeError: boom (at crashy_plugin.py:14)" in raised
     assert "worker died (exit code 3)" in df.loc["test-die", "error"]
     assert "timed out after 8 s" in df.loc["test-hang", "error"]
-    assert len(list((out.folder / "failures").glob("*.json"))) == 3
+    docs = [json.loads(p.read_text()) for p in (out.folder / "failures").glob("*.json")]
+    assert len(docs) == 3
+    boom = next(d for d in docs if "boom" in d["error"])  # the one line, and its traceback beside it
+    assert "Traceback" in boom["traceback"] and 'raise RuntimeError("boom")' in boom["traceback"]
+    assert set(out.errors.values()) == set(df[df["status"] == "failed"]["error"])
+
+
+def test_failed_runs_alike_are_grouped_into_one_line() -> None:
+    from patrol_sumo.sweep.runner import grouped_errors
+
+    keys = [f"grid/x-n4-seed{k}-{k}a{k}b{k}c{k}d" for k in range(1, 6)]
+    errors = {
+        key: f"run {key}: strategy S (s.py) at t = {10 * k} s, agent {k} at vertex {k + 1}: chose vertex 9"
+        for k, key in enumerate(keys, start=1)
+    } | {"diag/y": "run diag/y: timed out after 8 s"}
+    lines = grouped_errors(errors)
+    assert len(lines) == 2 and lines[1] == "run diag/y: timed out after 8 s"
+    assert lines[0].startswith("run grid/x-n4-seed1-1a1b1c1d: strategy S (s.py) at t = 10 s")
+    assert lines[0].endswith("(and 4 more runs alike: grid/x-n4-seed2-2a2b2c2d, grid/x-n4-seed3-3a3b3c3d, "
+                             "grid/x-n4-seed4-4a4b4c4d and 1 more)")  # fmt: skip
 
 
 KILL_SWEEP = """

@@ -61,3 +61,18 @@ def test_sumo_is_closed_when_a_run_fails() -> None:
     # libsumo holds one simulation per process: this works only if the failed run closed its SUMO
     again = load_scenario(GRID, catalog(), {"scenario.duration": 100.0})
     assert run_scenario(again).summary["visits"] > 4
+
+
+def test_a_plugins_traceback_is_shown_only_when_asked(capsys: pytest.CaptureFixture[str]) -> None:
+    from patrol_sumo.cli.main import main
+
+    args = ["run", str(GRID), "--strategy", "test-crash-after-5", "--agents", "1", "--no-progress"]
+    CrashingStrategy.calls = 0
+    assert main(args) == 2
+    quiet = capsys.readouterr().err.strip().splitlines()
+    assert len(quiet) == 1 and quiet[0].startswith("error: run grid/") and "plug-in bug" in quiet[0]
+    CrashingStrategy.calls = 0
+    assert main(["-v", *args]) == 2
+    loud = capsys.readouterr().err
+    assert "Traceback (most recent call last)" in loud and 'raise RuntimeError("plug-in bug")' in loud
+    assert loud.strip().splitlines()[-1] == quiet[0]
