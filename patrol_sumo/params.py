@@ -325,9 +325,13 @@ def build_params(
         resolved = _resolve(value, hint, rules, dotted, problems)
         if resolved is not None:
             values[field] = resolved
+    wrong_defaults = _wrong_defaults(cls)  # type: ignore[arg-type]
     for name, f in fields.items():
         required = f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING
         alias = reverse.get(name, name)
+        if name in wrong_defaults and alias not in raw:  # the class's own default breaks its domain
+            where, what = wrong_defaults[name]
+            problems.append(Problem(where, f"{key}.{alias}" if key else alias, what))
         if required and alias not in raw:
             dotted = f"{key}.{alias}" if key else alias
             is_path = _path_fields(hints[name])[0]
@@ -343,6 +347,33 @@ def build_params(
         head, sep, rest = text.partition(": ")
         where = f"{key}.{head}" if sep and head in fields else key
         return None, problems or [Problem(file, where, rest if where != key else text)]
+
+
+@functools.cache
+def _wrong_defaults(cls: Any) -> dict[str, tuple[str, str]]:
+    """Fields whose default is outside their own declared type or domain: ``name -> (file, what)``.
+
+    A plug-in's parameter class is checked like the values a user gives (once per class).
+    """
+    import inspect
+
+    hints, fields = _schema(cls)
+    out = {}
+    for name, f in fields.items():
+        if f.default is dataclasses.MISSING:
+            continue
+        hint = hints[name]
+        if not _type_ok(f.default, hint) or not _domain_ok(f.default, hint):
+            try:
+                file = inspect.getsourcefile(cls) or cls.__module__
+            except TypeError:
+                file = cls.__module__
+            what = (
+                f"the default of {cls.__name__}.{name}, {f.default!r}, is not {describe_type(hint, False)}: "
+                "its parameter class must declare a default inside its own domain"
+            )
+            out[name] = (file, what)
+    return out
 
 
 @functools.cache

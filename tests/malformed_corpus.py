@@ -111,6 +111,10 @@ SWEEP_HEAD = '[sweep]\nname = "s"\n'
 PATROLLING_SIM_TOML = '[graph]\nsource = "patrolling_sim"\nfile = "map.graph"\n'
 
 
+def _a_scenario_here(d: Path) -> None:
+    (d / "scenario.toml").write_text(GRID_TOML)
+
+
 def _file_where_results_go(d: Path) -> None:
     (d / "out").mkdir()
     (d / "out" / "case").write_text("a file where the results folder should go")
@@ -209,6 +213,29 @@ def plugin(name: str, expect: str, kind: str, module: str, *more: str) -> Case:
     return Case(name, args, expect, {"plugin.py": module})
 
 
+#: A plug-in strategy whose parameter class declares a default outside its own domain.
+BAD_DEFAULT = """from dataclasses import dataclass
+from typing import Annotated
+
+from patrol_sumo.params import Range
+from patrol_sumo.strategies import STRATEGIES, Strategy
+
+
+@dataclass(frozen=True)
+class BadParams:
+    g: Annotated[float, Range(gt=0, lt=1)] = 5.0
+
+
+@STRATEGIES.register("bad-default")
+class BadDefault(Strategy):
+    Params = BadParams
+    summary = "a default outside its domain"
+
+    def decide(self, view):
+        raise AssertionError
+"""
+
+
 CASES: list[Case] = [
     # --- values that pass the type check but not the domain -----------------------------------
     v("duration-inf", "scenario.duration: expected a positive number, got inf", "scenario.duration=inf"),
@@ -221,7 +248,12 @@ CASES: list[Case] = [
     v("seed-negative", "scenario.seed: expected an integer >= 0", "scenario.seed=-1"),
     v("seed-fraction", "scenario.seed: expected an integer >= 0, got 1.5", "scenario.seed=1.5"),
     v("grid-rows-zero", "graph.rows: expected an integer >= 1", "graph.rows=0"),
-    v("grid-one-vertex", "graph: a 1x1 grid has one vertex", "graph.rows=1", "graph.cols=1"),
+    v(
+        "grid-one-vertex",
+        "--set: graph.rows (graph): a 1x1 grid has one vertex",
+        "graph.rows=1",
+        "graph.cols=1",
+    ),
     v("grid-spacing-zero", "graph.spacing: expected a positive number", "graph.spacing=0"),
     v("grid-origin-shape", "graph.origin: expected [x, y] in metres", "graph.origin=[1]"),
     v("team-size-zero", "team.size: expected an integer >= 1, got 0", "team.size=0"),
@@ -272,7 +304,7 @@ CASES: list[Case] = [
         "output.record_edges[0]: [0, 8] is not a patrol edge",
         "output.record_edges=[[0, 8]]",
     ),
-    v("unknown-section", "weather: unknown section", "weather.rain=1"),
+    v("unknown-section", "--set: weather.rain (weather): unknown section", "weather.rain=1"),
     v("unknown-key", "team.colour: unknown key (allowed: size, starts)", "team.colour=red"),
     v("dynamics-unknown", "dynamics.source: expected one of", "dynamics.source=rain"),
     v(
@@ -532,6 +564,12 @@ CASES: list[Case] = [
         files={"bad.rou.xml": "<routes><vehicle id='x' route='nope' depart='0'/></routes>\n"},
         status=1,
     ),  # fmt: skip
+    v(
+        "closure-not-an-edge",
+        "--set: dynamics.edges: [0, 7]: not patrol edges (an edge joins two neighbours, e.g. [0, 1])",
+        "dynamics.source=closures",
+        "dynamics.edges=[[0, 7]]",
+    ),
     # --- a user's own SUMO scenario ------------------------------------------------------------
     sumocfg(
         "sumocfg-missing-file",
@@ -678,6 +716,37 @@ CASES: list[Case] = [
             ("zero", "0.0", "0.0"),
             ("inf", "float('inf')", "inf"),
         )
+    ),
+    Case(
+        "sweep-not-a-table",
+        ("sweep", "{dir}", "--dry-run"),
+        "sweep.toml: sweep: expected a [sweep] table (name, scenarios, …), got 3",
+        {"sweep.toml": 'sweep = 3\n[factors]\n"team.size" = [1]\n'},
+        prepare=_a_scenario_here,
+    ),
+    Case(
+        "sweep-parts-not-tables",
+        ("sweep", "{dir}", "--dry-run"),
+        "sweep.toml: part: expected [[part]] tables",
+        {"sweep.toml": "part = 3\n"},
+        prepare=_a_scenario_here,
+    ),
+    sweep(
+        "sweep-exclude-matches-nothing",
+        "sweep.toml: exclude[0].strategy.name: 'sebz' matches no run: not a value of the factor",
+        SWEEP_HEAD + '[factors]\n"strategy.name" = ["cr", "sebs"]\n[[exclude]]\n"strategy.name" = "sebz"\n',
+    ),
+    sweep(
+        "sweep-factor-typo-once",
+        "sweep.toml: factors.strategy.name: unknown strategy 'sebz' (known: ",
+        SWEEP_HEAD
+        + '[factors]\n"strategy.name" = ["sebz"]\n"team.size" = [1, 2]\n"scenario.seed" = [1, 2]\n',
+    ),
+    Case(
+        "plugin-default-outside-its-domain",
+        ("validate", "{dir}", "--plugin", "{dir}/plugin.py", "--set", "strategy.name=bad-default"),
+        "strategy.params.g: the default of BadParams.g, 5.0, is not a number in (0, 1): its parameter class",
+        {"plugin.py": BAD_DEFAULT},
     ),
     Case(
         "report-corrupt",

@@ -49,3 +49,18 @@ def test_builtin_catalogue_lists_parameters(capsys: pytest.CaptureFixture[str]) 
     assert "start_offset (a number >= 0, default 0.1)" in out  # the domain is shown
     assert main(["beliefs"]) == 0
     assert "lazy" in capsys.readouterr().out
+
+
+def test_the_catalogues_list_a_plugin(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from patrol_sumo.cli.main import main
+
+    plugin = tmp_path / "catalogued.py"
+    plugin.write_text(
+        "from patrol_sumo.strategies import STRATEGIES, Decision, Strategy\n\n\n"
+        '@STRATEGIES.register("catalogued-one")\nclass Catalogued(Strategy):\n'
+        '    summary = "listed with --plugin"\n\n    def decide(self, view):\n'
+        "        return Decision(view.neighbours[0])\n"
+    )
+    assert main(["strategies", "--plugin", str(plugin)]) == 0
+    listed = capsys.readouterr().out
+    assert "catalogued-one" in listed and "listed with --plugin" in listed

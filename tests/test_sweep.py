@@ -247,7 +247,8 @@ def test_ray_executor_gives_the_local_rows(tmp_path: Path) -> None:
     pytest.importorskip("ray", reason="the ray extra is not installed")
     from patrol_sumo.sweep import RayExecutor
 
-    body = SMALL.replace('"team.size" = [1, 2, 4]', '"team.size" = [4]')
+    # n = 4 only: the exclusion of small cr teams would match nothing, which a sweep refuses
+    body = SMALL.replace('"team.size" = [1, 2, 4]', '"team.size" = [4]').split("[[exclude]]")[0]
     spec = load_sweep(make_sweep(tmp_path / "ray", body))
     local = run_sweep(spec, LocalExecutor(2), output=tmp_path / "local")
     ray = run_sweep(spec, RayExecutor(2), output=tmp_path / "ray-results")

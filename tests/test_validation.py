@@ -142,9 +142,8 @@ def test_cli_set_reports_bad_values_with_exit_2() -> None:
         check=False,
     )
     assert proc.returncode == 2
-    assert proc.stderr.strip() == (
-        f"error: {grid}/scenario.toml: comms.loss: expected a probability in [0, 1], got 2"
-    )
+    # the mistake is in the command, not in the scenario's file
+    assert proc.stderr.strip() == "error: --set: comms.loss: expected a probability in [0, 1], got 2"
 
 
 def test_a_demand_naming_roads_with_spaces_round_them_is_for_this_network(tmp_path: Path) -> None:
@@ -172,3 +171,22 @@ def test_keys_added_later_keep_the_ids_of_runs_made_before_them() -> None:
         ("output.fleet_figures", True),
     ):
         assert run_id(load_scenario(grid, catalog(), {key: value})) != "cr-lazy-n4-seed1-a97fe5a7", key
+
+
+def test_a_dict_given_in_code_is_named_as_such() -> None:
+    from patrol_sumo import Scenario
+
+    with pytest.raises(InputError) as caught:
+        Scenario.from_dict({"graph": {"source": "grid"}, "team": {"size": 0}})
+    assert str(caught.value) == "Scenario.from_dict(data): team.size: expected an integer >= 1, got 0"
+
+
+def test_a_refused_sweep_says_each_problem_once_and_how_many_more() -> None:
+    from patrol_sumo.errors import Problem
+    from patrol_sumo.sweep.work import grouped_problems
+
+    same = [Problem("s.toml", "factors.x", f"bad (in the run x={k})") for k in range(30)]
+    many = [Problem("s.toml", f"factors.y{k}", "bad") for k in range(60)]
+    out = grouped_problems(same + many, limit=50)
+    assert out[0] == Problem("s.toml", "factors.x", "bad (in 30 runs, e.g. the run x=0)")
+    assert len(out) == 50 and out[-1].message == "and 12 more problems"  # 61 in all, 49 shown

@@ -9,11 +9,13 @@ from pathlib import Path
 from typing import Any
 
 
-def _load(folder: Path, overrides: dict[str, Any] | None = None) -> Any:
+def _load(
+    folder: Path, overrides: dict[str, Any] | None = None, origins: dict[str, tuple[str, str]] | None = None
+) -> Any:
     from patrol_sumo.run import catalog
     from patrol_sumo.scenario import load_scenario
 
-    return load_scenario(folder, catalog(), overrides)
+    return load_scenario(folder, catalog(), overrides, origins)
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
@@ -71,7 +73,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     from patrol_sumo.run import run_scenario, write_run
 
     import_plugins(args.plugin)
-    sc = _load(args.scenario, overrides_from(args))
+    sc = _load(args.scenario, *overrides_from(args))
     gui = (
         gui_options_from(args, sc.output.dir / sc.name / "screenshots")
         if args.gui or args.screenshot_at
@@ -175,8 +177,11 @@ def cmd_doctor(args: argparse.Namespace) -> int:
     return 0 if ok else 1
 
 
-def _catalogue(registry: Any, params_of: Any = lambda cls: cls.Params) -> int:
+def _catalogue(args: argparse.Namespace, registry: Any, params_of: Any = lambda cls: cls.Params) -> int:
     from patrol_sumo.catalog import describe_params
+    from patrol_sumo.plugins import import_plugins
+
+    import_plugins(args.plugin)
 
     for name, cls in registry:
         print(f"{name:<12} {cls.summary}")
@@ -190,21 +195,21 @@ def cmd_strategies(args: argparse.Namespace) -> int:
     """``strategies``: the catalogue of registered strategies."""
     from patrol_sumo.strategies import STRATEGIES
 
-    return _catalogue(STRATEGIES)
+    return _catalogue(args, STRATEGIES)
 
 
 def cmd_beliefs(args: argparse.Namespace) -> int:
     """``beliefs``: the catalogue of registered beliefs."""
     from patrol_sumo.beliefs import BELIEFS
 
-    return _catalogue(BELIEFS)
+    return _catalogue(args, BELIEFS)
 
 
 def cmd_dynamics(args: argparse.Namespace) -> int:
     """``dynamics``: the catalogue of dynamics sources."""
     from patrol_sumo.dynamics import DYNAMICS
 
-    return _catalogue(DYNAMICS, params_of=lambda cls: cls)
+    return _catalogue(args, DYNAMICS, params_of=lambda cls: cls)
 
 
 def cmd_watch(args: argparse.Namespace) -> int:

@@ -284,9 +284,12 @@ def _parser() -> argparse.ArgumentParser:
     io.add_argument("out", type=Path, metavar="OUT.net.xml")
     io.add_argument("--force", action="store_true", help="replace OUT if it exists")
 
-    sub.add_parser("strategies", help="list the registered strategies and their parameters")
-    sub.add_parser("beliefs", help="list the registered beliefs and their parameters")
-    sub.add_parser("dynamics", help="list the dynamics sources and their parameters")
+    for name, what in (
+        ("strategies", "strategies"),
+        ("beliefs", "beliefs"),
+        ("dynamics", "dynamics sources"),
+    ):
+        _add_plugin_option(sub.add_parser(name, help=f"list the registered {what} and their parameters"))
     return p
 
 
@@ -332,36 +335,44 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 0
 
 
-def overrides_from(args: Any) -> dict[str, Any]:
-    """Dotted scenario overrides from ``run`` options."""
+#: ``run``'s options that set one scenario key each.
+OPTION_KEYS = {
+    "strategy": "strategy.name",
+    "belief": "belief.name",
+    "dynamics": "dynamics.source",
+    "agents": "team.size",
+    "seed": "scenario.seed",
+    "duration": "scenario.duration",
+}
+
+
+def overrides_from(args: Any) -> tuple[dict[str, Any], dict[str, tuple[str, str]]]:
+    """Dotted scenario overrides from ``run`` options, and the option each came from (for messages)."""
     out: dict[str, Any] = {}
-    if args.strategy is not None:
-        out["strategy.name"] = args.strategy
-    if args.belief is not None:
-        out["belief.name"] = args.belief
-    if args.dynamics is not None:
-        out["dynamics.source"] = args.dynamics
-    if args.agents is not None:
-        out["team.size"] = args.agents
-        if args.starts is None:
-            out["team.starts"] = None  # a new team size needs new starts (drawn from the seed)
+    origins: dict[str, tuple[str, str]] = {}
+
+    def given(key: str, value: Any, option: str) -> None:
+        out[key] = value
+        origins[key] = (option, key)
+
+    for option, key in OPTION_KEYS.items():
+        if getattr(args, option) is not None:
+            given(key, getattr(args, option), f"--{option}")
+    if args.agents is not None and args.starts is None:
+        out["team.starts"] = None  # a new team size needs new starts (drawn from the seed)
     if args.starts is not None:
         try:
-            out["team.starts"] = [int(x) for x in args.starts.split(",") if x.strip()]
+            given("team.starts", [int(x) for x in args.starts.split(",") if x.strip()], "--starts")
         except ValueError:
             raise InputError(
                 [Problem("--starts", "", f"expected comma-separated vertex ids, got {args.starts!r}")]
             ) from None
-    if args.seed is not None:
-        out["scenario.seed"] = args.seed
-    if args.duration is not None:
-        out["scenario.duration"] = args.duration
     if args.output is not None:
-        out["output.dir"] = str(args.output)
+        given("output.dir", str(args.output), "--output")
     for item in getattr(args, "set", []):
         key, value = parse_setting(item)
-        out[key] = value
-    return out
+        given(key, value, "--set")
+    return out, origins
 
 
 def parse_setting(item: str) -> tuple[str, Any]:

@@ -147,13 +147,25 @@ class ClosuresSource(DynamicsSource):
     end: Annotated[float, POSITIVE] | None = None
     both_directions: bool = True
 
-    def build(self, ctx: BuildContext) -> DynamicsPlan:  # noqa: D102
+    def check(self, ctx: BuildContext) -> None:
+        """The closed pairs must be patrol edges (before SUMO starts)."""
+        self._closed(ctx)
+
+    def _closed(self, ctx: BuildContext) -> set[tuple[int, int]]:
         chosen = {(int(e[0]), int(e[1])) for e in self.edges}
         if self.both_directions:
             chosen |= {(v, u) for u, v in chosen if ctx.graph.has_edge(v, u)}
         missing = sorted(e for e in chosen if not ctx.graph.has_edge(*e))
         if missing:
-            raise InputError([Problem("scenario.toml", "dynamics.edges", f"not patrol edges: {missing}")])
+            shown = ", ".join(f"[{u}, {v}]" for u, v in missing[:5]) + (" …" if len(missing) > 5 else "")
+            what = (
+                f"{shown}: not patrol edges (an edge joins two neighbours, e.g. {list(ctx.graph.edges[0])})"
+            )
+            raise InputError([Problem("", "dynamics.edges", what)])  # the scenario's file: validation says it
+        return chosen
+
+    def build(self, ctx: BuildContext) -> DynamicsPlan:  # noqa: D102
+        chosen = self._closed(ctx)
         end = math.inf if self.end is None else self.end
         times = sorted({0.0, *(t for t in (self.start, end) if 0 < t < ctx.duration)})
         t = np.array(times)

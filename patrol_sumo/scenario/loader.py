@@ -32,7 +32,10 @@ def _set_dotted(doc: dict[str, Any], dotted: str, value: Any) -> None:
 
 
 def load_scenario(
-    folder: Path, catalog: Catalog | None = None, overrides: Mapping[str, Any] | None = None
+    folder: Path,
+    catalog: Catalog | None = None,
+    overrides: Mapping[str, Any] | None = None,
+    origins: Mapping[str, tuple[str, str]] | None = None,
 ) -> Scenario:
     """Load and validate the scenario in ``folder``.
 
@@ -42,6 +45,9 @@ def load_scenario(
         overrides: Dotted keys replacing file values (``{"team.size": 4}``), validated like the file;
             a ``None`` value removes the key. Overriding ``strategy.name`` or ``belief.name`` with a
             different name drops the file's parameters for the old one.
+        origins: Where each override came from, ``(file, key)`` (``("--set", "team.size")``, a
+            sweep's ``("sweep.toml", "factors.team.size")``): a problem with an override's key is
+            reported there, not in ``scenario.toml``. Default: ``--set`` and the key.
 
     Returns:
         The scenario.
@@ -78,4 +84,23 @@ def load_scenario(
                 del old["params"]
         _set_dotted(doc, dotted, value)
 
-    return Scenario.from_dict(doc, folder, catalog=catalog, file=label)
+    try:
+        return Scenario.from_dict(doc, folder, catalog=catalog, file=label)
+    except InputError as exc:
+        given = dict(origins) if origins is not None else {k: ("--set", k) for k in overrides or {}}
+        raise InputError([_from_override(p, label, given) for p in exc.problems]) from None
+
+
+def _from_override(problem: Problem, label: str, origins: Mapping[str, tuple[str, str]]) -> Problem:
+    """``problem`` named where the override it is about came from (itself if it is the file's own)."""
+    if problem.file != label:
+        return problem
+    for dotted, (file, key) in origins.items():
+        if (
+            problem.key == dotted
+            or problem.key.startswith(dotted + ".")
+            or dotted.startswith(problem.key + ".")
+        ):
+            where = key if key.endswith(problem.key) else f"{key} ({problem.key})"
+            return Problem(file, where, problem.message)
+    return problem

@@ -348,7 +348,7 @@ class Scenario:
             folder: Where relative paths start and the default name comes from (default: the
                 working directory).
             catalog: Parameter classes of the strategies and beliefs (default: the registered ones).
-            file: The file name problems are reported under (default: ``<folder>/scenario.toml``).
+            file: The file name problems are reported under (default: ``Scenario.from_dict(data)``).
 
         Raises:
             InputError: With every problem, each naming its key.

@@ -155,7 +155,7 @@ def scenario_from_dict(
     if not isinstance(data, Mapping):
         raise InputError([Problem(file or "scenario", "", "expected a table of sections")])
     folder = (folder or Path.cwd()).resolve()
-    label = file or str(folder / SCENARIO_FILE)
+    label = file or "Scenario.from_dict(data)"  # a dict built in code: no file holds the mistake
     catalog = catalog if catalog is not None else _default_catalog()
     r = _Reader(data, label, folder)
     for k in data:
@@ -351,8 +351,8 @@ def _check_dynamics(
 
     try:
         source.check(BuildContext(graph, duration, seed, begin=begin))
-    except InputError as exc:
-        r.problems.extend(exc.problems)
+    except InputError as exc:  # a problem of the scenario's own keys names no file of its own
+        r.problems.extend(Problem(p.file or r.file, p.key, p.message) for p in exc.problems)
 
 
 def _check_demand_files(

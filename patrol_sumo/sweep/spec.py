@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import tomllib
 from dataclasses import dataclass, field
@@ -86,6 +87,11 @@ class SweepSpec:
     plugins: tuple[str, ...] = ()
     output: Path = Path("results")
 
+    @property
+    def file(self) -> str:
+        """The ``sweep.toml``, as problems name it."""
+        return str(self.folder / SWEEP_FILE)
+
 
 @dataclass(frozen=True)
 class Task:
@@ -97,6 +103,8 @@ class Task:
         folder: The scenario folder.
         factors: Its factor values (dotted key -> value; table-valued factors spread out).
         overrides: Scenario overrides that make it (dotted keys).
+        origins: Where in ``sweep.toml`` each override comes from: ``(file, key)``, e.g.
+            ``("…/sweep.toml", "part[1].factors.team.size")``, so problems are reported there.
     """
 
     part: str
@@ -104,6 +112,7 @@ class Task:
     folder: Path
     factors: dict[str, Any]
     overrides: dict[str, Any]
+    origins: dict[str, tuple[str, str]] = field(default_factory=dict)
 
 
 def _matches(values: dict[str, Any], rule: dict[str, Any]) -> bool:
@@ -140,6 +149,11 @@ def load_sweep(folder: Path) -> SweepSpec:
         if k not in allowed
     ]
     head = doc.get("sweep", {})
+    if not isinstance(head, dict):
+        problems.append(
+            Problem(label, "sweep", f"expected a [sweep] table (name, scenarios, …), got {head!r}")
+        )
+        head = {}
     for k in head:
         if k not in {"name", "scenarios", "timeout", "plugins", "output"}:
             problems.append(
@@ -177,6 +191,11 @@ def load_sweep(folder: Path) -> SweepSpec:
         problems.append(
             Problem(label, "factors", "use either top-level [factors] or [[part]] tables, not both")
         )
+    if not isinstance(raw_parts, list) or not all(isinstance(rp, dict) for rp in raw_parts):
+        problems.append(
+            Problem(label, "part", "expected [[part]] tables (name, factors, fixed, exclude, only)")
+        )
+        raw_parts = []
     parts = []
     for i, rp in enumerate(raw_parts):
         where = f"part[{i}]" if "part" in doc else ""
@@ -225,13 +244,25 @@ def load_sweep(folder: Path) -> SweepSpec:
                 )
                 continue
             for j, rule in enumerate(rules):
-                for key in rule:
+                for key, want in rule.items():
                     if key not in known:
                         problems.append(
                             Problem(
                                 label,
                                 f"{pre}{rule_kind}[{j}].{key}",
                                 f"not a factor of this part (factors: {', '.join(sorted(known))})",
+                            )
+                        )
+                        continue
+                    values = _factor_values(factors, key)
+                    unmatched = [w for w in (want if isinstance(want, list) else [want]) if w not in values]
+                    if unmatched:
+                        shown = ", ".join(repr(v) for v in values)
+                        problems.append(
+                            Problem(
+                                label,
+                                f"{pre}{rule_kind}[{j}].{key}",
+                                f"{unmatched[0]!r} matches no run: not a value of the factor ({shown})",
                             )
                         )
         fixed = rp.get("fixed", {})
@@ -265,7 +296,9 @@ def load_sweep(folder: Path) -> SweepSpec:
 def expand(spec: SweepSpec) -> list[Task]:
     """Every run of the sweep: the product of each part's factors, filtered, in a stable order."""
     tasks = []
-    for part in spec.parts:
+    several = len(spec.parts) > 1
+    for i, part in enumerate(spec.parts):
+        pre = f"part[{i}]." if several else ""
         keys = list(part.factors)
         for combo in itertools.product(*(part.factors[k] for k in keys)):
             values = flatten(dict(zip(keys, combo, strict=True)))
@@ -275,8 +308,27 @@ def expand(spec: SweepSpec) -> list[Task]:
                 continue
             scenario = values.get("scenario", next(iter(spec.scenarios)))
             overrides = dict(part.fixed) | {k: v for k, v in values.items() if k not in SPECIAL}
-            tasks.append(Task(part.name, scenario, spec.scenarios[scenario], values, overrides))
+            where = {k: (spec.file, _origin(part, pre, k)) for k in overrides}
+            tasks.append(Task(part.name, scenario, spec.scenarios[scenario], values, overrides, where))
     return tasks
+
+
+def _factor_values(factors: dict[str, Any], key: str) -> list[Any]:
+    """The values a factor key takes over a part's runs (a table factor's key: its entries' values)."""
+    if key in factors and isinstance(factors[key], list):
+        return list(factors[key])
+    table, _, sub = key.partition(".")
+    if isinstance(factors.get(table), list):
+        return [x[sub] for x in factors[table] if isinstance(x, dict) and sub in x]
+    return []
+
+
+def _origin(part: Part, pre: str, key: str) -> str:
+    """The ``sweep.toml`` key an override comes from: its factor (a table factor's, for its keys) or fixed."""
+    if key in part.factors:
+        return f"{pre}factors.{key}"
+    table = next((f for f in part.factors if key.startswith(f + ".")), None)
+    return f"{pre}factors.{table}" if table is not None else f"{pre}fixed.{key}"
 
 
 def resolve_start_set(task: Task, map_name: str, n_vertices: int, team_size: int) -> Task:
@@ -287,4 +339,5 @@ def resolve_start_set(task: Task, map_name: str, n_vertices: int, team_size: int
     if not isinstance(r, int):
         raise InputError([Problem(SWEEP_FILE, "factors.start_set", f"expected integers 1..5, got {r!r}")])
     starts = list(magesim_start_set(map_name, n_vertices, team_size, r))
-    return Task(task.part, task.scenario, task.folder, task.factors, task.overrides | {"team.starts": starts})
+    overrides = task.overrides | {"team.starts": starts}
+    return dataclasses.replace(task, overrides=overrides)

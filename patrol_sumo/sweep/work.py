@@ -58,7 +58,7 @@ def prepare(spec: SweepSpec) -> list[PreparedRun]:
     for task in expand(spec):
         try:
             task = _with_starts(task, cat)
-            sc = load_scenario(task.folder, cat, task.overrides)
+            sc = load_scenario(task.folder, cat, task.overrides, task.origins)
         except InputError as exc:
             where = ", ".join(f"{k}={v}" for k, v in task.factors.items())
             problems += [Problem(p.file, p.key, f"{p.message} (in the run {where})") for p in exc.problems]
@@ -73,8 +73,35 @@ def prepare(spec: SweepSpec) -> list[PreparedRun]:
             continue
         runs[pr.key] = pr
     if problems:
-        raise InputError(problems[:50])
+        raise InputError(grouped_problems(problems))
     return list(runs.values())
+
+
+#: How many problems a sweep's refusal lists before it says how many more there are.
+SHOWN_PROBLEMS = 50
+
+
+def grouped_problems(problems: list[Problem], limit: int = SHOWN_PROBLEMS) -> list[Problem]:
+    """Problems that differ only in the run they were found in, once each with a count; cut at ``limit``.
+
+    A factor's typo is in every run with it: said once, ``(in 24 runs, e.g. the run …)``.
+    """
+    groups: dict[tuple[str, str, str], list[str]] = {}
+    for p in problems:
+        message, sep, run = p.message.rpartition(" (in the run ")
+        groups.setdefault((p.file, p.key, message if sep else p.message), []).append(
+            run.removesuffix(")") if sep else ""
+        )
+    out = []
+    for (file, key, message), runs in groups.items():
+        if len(runs) == 1:
+            out.append(Problem(file, key, f"{message} (in the run {runs[0]})" if runs[0] else message))
+        else:
+            out.append(Problem(file, key, f"{message} (in {len(runs)} runs, e.g. the run {runs[0]})"))
+    if len(out) > limit:
+        rest = len(out) - (limit - 1)
+        out = [*out[: limit - 1], Problem(out[0].file, "", f"and {rest} more problems")]
+    return out
 
 
 def _with_starts(task: Task, cat: Any) -> Task:
