@@ -213,6 +213,27 @@ def plugin(name: str, expect: str, kind: str, module: str, *more: str) -> Case:
     return Case(name, args, expect, {"plugin.py": module})
 
 
+#: A plug-in strategy that kills the SUMO process (traci's, a child of this one) at its fifth decision.
+KILLS_SUMO = """import os, signal
+from patrol_sumo.strategies import STRATEGIES, Decision, Strategy
+
+
+@STRATEGIES.register("kills-sumo")
+class KillsSumo(Strategy):
+    summary = "kills SUMO mid-run"
+    calls = 0
+
+    def decide(self, view):
+        KillsSumo.calls += 1
+        if KillsSumo.calls == 5:
+            me = os.getpid()
+            with open(f"/proc/{me}/task/{me}/children") as fh:
+                for pid in fh.read().split():
+                    os.kill(int(pid), signal.SIGKILL)
+        return Decision(view.neighbours[0])
+"""
+
+
 #: A plug-in strategy whose parameter class declares a default outside its own domain.
 BAD_DEFAULT = """from dataclasses import dataclass
 from typing import Annotated
@@ -551,18 +572,16 @@ CASES: list[Case] = [
         status=1,
         prepare=_file_where_results_go,
     ),  # fmt: skip
-    r(
+    r(  # the user's options: their input, exit status 2
         "sumo-extra-args",
         "sumo.extra_args: SUMO rejected its options",
         'sumo.extra_args=["--bogus"]',
-        status=1,
     ),
     r(
         "sumo-route-file",
         "sumo.route_files[0]: SUMO rejected bad.rou.xml",
         'sumo.route_files=["bad.rou.xml"]',
         files={"bad.rou.xml": "<routes><vehicle id='x' route='nope' depart='0'/></routes>\n"},
-        status=1,
     ),  # fmt: skip
     v(
         "closure-not-an-edge",
@@ -748,6 +767,27 @@ CASES: list[Case] = [
         "strategy.params.g: the default of BadParams.g, 5.0, is not a number in (0, 1): its parameter class",
         {"plugin.py": BAD_DEFAULT},
     ),
+    Case(
+        "sumo-killed-mid-run-traci",
+        (
+            "run",
+            "{dir}",
+            "--duration",
+            "200",
+            "--no-progress",
+            "--output",
+            "{dir}/out",
+            "--backend",
+            "traci",
+            "--plugin",
+            "{dir}/plugin.py",
+            "--strategy",
+            "kills-sumo",
+        ),
+        "SUMO stopped at t = ",
+        {"plugin.py": KILLS_SUMO},
+        status=1,
+    ),  # fmt: skip
     Case(
         "report-corrupt",
         ("report", "{dir}"),

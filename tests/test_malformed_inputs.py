@@ -64,7 +64,7 @@ def _exit_status(args: list[str]) -> int:
 def test_a_run_that_starts_sumo_after_a_fault_still_works(tmp_path: Path) -> None:
     # SUMO refusing its options must not leave libsumo half-open for the next run in the process
     (tmp_path / "scenario.toml").write_text(GRID_TOML)
-    assert main(["run", str(tmp_path), "--no-progress", "--set", 'sumo.extra_args=["--bogus"]']) == 1
+    assert main(["run", str(tmp_path), "--no-progress", "--set", 'sumo.extra_args=["--bogus"]']) == 2
     assert (
         main(["run", str(tmp_path), "--no-progress", "--duration", "20", "--output", str(tmp_path / "o")])
         == 0
@@ -117,3 +117,17 @@ def test_a_full_or_read_only_disk_is_one_line_with_exit_1(
         len(err) == 1 and err[0] == f"error: {target / 'case'}/{err[0].split('/')[-1].split(':')[0]}: {said}"
     )
     assert not target.exists() or not any(target.rglob("*.json"))
+
+
+def test_a_full_disk_names_the_folder_being_written(tmp_path: Path) -> None:
+    # pyarrow's writers raise ENOSPC without a file name; the atomic writers name the destination
+    import errno
+
+    from patrol_sumo.atomic import atomic_directory, atomic_path
+    from patrol_sumo.cli.main import _os_error
+
+    for target, writer in ((tmp_path / "run", atomic_directory), (tmp_path / "t.csv", atomic_path)):
+        with pytest.raises(OSError) as caught, writer(target):
+            raise OSError(errno.ENOSPC, "No space left on device")
+        assert _os_error(caught.value) == f"{target}: no space left on the device"
+        assert not target.exists() and not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]

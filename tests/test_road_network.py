@@ -122,3 +122,15 @@ def test_stops_and_routes_are_what_sumolib_finds(tmp_path: Path) -> None:
             path, _ = net.getShortestPath(net.getEdge(road.stops[a].edge), net.getEdge(road.stops[b].edge),
                                           vClass="passenger")  # fmt: skip
             assert route == tuple(e.getID() for e in path), (name, a, b)
+
+
+def test_loading_and_running_on_a_road_network_warns_of_nothing(city: Path, tmp_path: Path) -> None:
+    # sumolib's "Module 'rtree' not available" reached users on every road-network run
+    import warnings
+
+    from patrol_sumo.graph.road_net import load_road_network
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        load_road_network(city / "city.net.xml", city / "pois.csv", "delaunay", cache_dir=tmp_path)
+        run_scenario(load_scenario(city, catalog(), {"scenario.duration": 60.0}))

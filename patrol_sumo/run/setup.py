@@ -24,7 +24,7 @@ from patrol_sumo.beliefs.prior import noisy_prior
 from patrol_sumo.catalog import default_catalog
 from patrol_sumo.comms import CommsBus
 from patrol_sumo.dynamics import BuildContext, DynamicsPlan
-from patrol_sumo.errors import InputError, Problem
+from patrol_sumo.errors import InputError, PatrolSumoError, Problem, SimulationError
 from patrol_sumo.graph.patrol_graph import PatrolGraph
 from patrol_sumo.graph.sumo_net import RoadStyle, build_sumo_net
 from patrol_sumo.run.seeds import RunSeeds
@@ -247,11 +247,12 @@ def make_agents(
     return agents
 
 
-def sumo_start_message(scenario: Scenario, exc: SumoStartError) -> str:
-    """``FILE: KEY: SUMO did not start: …``, naming what SUMO rejected where it can be told.
+def sumo_start_error(scenario: Scenario, exc: SumoStartError) -> PatrolSumoError:
+    """What SUMO refusing to start means: the user's input where it names it, else a fault.
 
-    SUMO's complaint about its command line points at ``sumo.extra_args``; one naming a file, a
-    route or a vehicle points at the route or additional file it came from.
+    SUMO's complaint about its command line points at ``sumo.extra_args`` (or the options of the
+    ``sumo.config``); one naming a file, a route or a vehicle points at the route or additional file
+    it came from. Those are the user's input (exit status 2); anything else is SUMO's fault.
     """
     where = str(scenario.folder / "scenario.toml")
     said = f"{exc.said} {exc.reason}"
@@ -262,10 +263,14 @@ def sumo_start_message(scenario: Scenario, exc: SumoStartError) -> str:
     for key, files in (("sumo.route_files", sumo.route_files), ("sumo.additional", sumo.additional)):
         for i, f in enumerate(files):
             if Path(f).name in said:
-                return f"{where}: {key}[{i}]: SUMO rejected {Path(f).name}: {detail}"
+                return InputError([Problem(where, f"{key}[{i}]", f"SUMO rejected {Path(f).name}: {detail}")])
     if "option" in said.lower() and sumo.extra_args:
-        return f"{where}: sumo.extra_args: SUMO rejected its options {list(sumo.extra_args)}: {detail}"
+        what = f"SUMO rejected its options {list(sumo.extra_args)}: {detail}"
+        return InputError([Problem(where, "sumo.extra_args", what)])
+    if "option" in said.lower() and sumo.config is not None:
+        what = f"SUMO rejected an option of {sumo.config.name}: {detail}"
+        return InputError([Problem(where, "sumo.config", what)])
     if route_files and ("route" in said.lower() or "vehicle" in said.lower()):
         key = "sumo.route_files[0]" if sumo.route_files else "dynamics.route_files[0]"
-        return f"{where}: {key}: SUMO rejected {Path(route_files[0]).name}: {detail}"
-    return f"{where}: sumo: SUMO did not start: {detail}"
+        return InputError([Problem(where, key, f"SUMO rejected {Path(route_files[0]).name}: {detail}")])
+    return SimulationError(f"{where}: sumo: SUMO did not start: {detail}")

@@ -46,7 +46,7 @@ from patrol_sumo.run.setup import (
     run_id,
     starting_prior,
     sumo_options,
-    sumo_start_message,
+    sumo_start_error,
 )
 from patrol_sumo.run.truth import TripOracle, TrueWeights, edge_matrix
 from patrol_sumo.scenario import Scenario
@@ -216,7 +216,7 @@ class Simulation:
             try:
                 world.start(self.starts)
             except SumoStartError as exc:
-                raise SimulationError(sumo_start_message(sc, exc)) from None
+                raise sumo_start_error(sc, exc) from None
             self._targets = list(self.starts)
             for agent, v in zip(self._agents, self.starts, strict=True):
                 self._monitor.visit(v, 0.0, agent.index)

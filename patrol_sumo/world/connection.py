@@ -58,6 +58,19 @@ def _captured_stderr() -> Iterator[Callable[[], str]]:
 _libsumo_running = False  # libsumo holds one simulation per process; a second start would replace it
 
 
+def _fatal(backend: str) -> type[BaseException]:
+    """The exception a backend raises when SUMO has gone away."""
+    if backend == "traci":
+        import traci.exceptions
+
+        gone: type[BaseException] = traci.exceptions.FatalTraCIError
+        return gone
+    import libsumo
+
+    fatal: type[BaseException] = libsumo.FatalTraCIError
+    return fatal
+
+
 class SumoConnection:
     """A started SUMO simulation reached through libsumo or traci.
 
@@ -66,12 +79,27 @@ class SumoConnection:
         backend: ``"libsumo"`` or ``"traci"``.
     """
 
-    def __init__(self, api: Any, backend: str, proc: subprocess.Popen[bytes] | None = None) -> None:
+    def __init__(
+        self, api: Any, backend: str, proc: subprocess.Popen[bytes] | None = None, stderr: Any = None
+    ) -> None:
         self.api = api
         self.backend = backend
         self._proc = proc
+        self._stderr = stderr  # traci: where the SUMO process writes its errors
         self._closed = False
         self._speed_setter: Any = None
+        #: The exceptions that mean SUMO is gone (crashed, killed, its window closed).
+        self.gone: tuple[type[BaseException], ...] = (_fatal(backend),)
+
+    def said(self) -> str:
+        """What the SUMO process wrote to its standard error (traci), its last line first; "" if nothing."""
+        if self._stderr is None:
+            return ""
+        self._stderr.seek(0)
+        lines = [
+            ln.strip() for ln in self._stderr.read().decode("utf-8", "replace").splitlines() if ln.strip()
+        ]
+        return " ".join(reversed(lines[-2:]))
 
     @classmethod
     def open(cls, cmd: list[str], backend: str) -> SumoConnection:
@@ -105,7 +133,10 @@ class SumoConnection:
             import traci
 
             port = sumolib.miscutils.getFreeSocketPort()
-            proc = subprocess.Popen([*cmd, "--remote-port", str(port)], stdout=subprocess.DEVNULL)
+            stderr = tempfile.TemporaryFile()  # noqa: SIM115 (SUMO's complaints; the connection closes it)
+            proc = subprocess.Popen(
+                [*cmd, "--remote-port", str(port)], stdout=subprocess.DEVNULL, stderr=stderr
+            )
             label = f"patrol-sumo-{port}"
             try:
                 # traci prints every connection retry; a short retry interval avoids its 1 s start-up sleep
@@ -114,8 +145,12 @@ class SumoConnection:
                 conn = traci.getConnection(label)
             except Exception as exc:
                 proc.kill()
-                raise SumoStartError(str(exc), "") from None
-            return cls(conn, backend, proc)
+                proc.wait()
+                stderr.seek(0)
+                complaint = stderr.read().decode("utf-8", "replace")
+                stderr.close()
+                raise SumoStartError(str(exc), complaint) from None
+            return cls(conn, backend, proc, stderr)
         raise ValueError(f"backend must be one of {BACKENDS}")
 
     def edge_speed_setter(self) -> Any:
@@ -149,3 +184,5 @@ class SumoConnection:
                     self._proc.wait(timeout=5)
                 except subprocess.TimeoutExpired:
                     self._proc.kill()
+            if self._stderr is not None:
+                self._stderr.close()

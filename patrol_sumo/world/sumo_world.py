@@ -8,11 +8,12 @@ collisions and vehicles that left the network), never from polling vehicles.
 from __future__ import annotations
 
 import contextlib
+import functools
 import logging
 import math
 import tempfile
 from collections import deque
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -172,6 +173,30 @@ class _Vehicle:
     lost: bool = False
     route: tuple[str, ...] = ()  # the roads of its current route (it may drive on them)
     added_at: float | None = None  # handed to SUMO then, not yet on the road
+
+
+def _sumo_calls(method: Callable[..., Any]) -> Callable[..., Any]:
+    """``method`` of the world, with SUMO gone away (crashed, killed, its window closed) as one line.
+
+    Its exception would otherwise surface from whichever call first noticed it.
+    """
+
+    @functools.wraps(method)
+    def calling(self: SumoWorld, *args: Any, **kwargs: Any) -> Any:
+        try:
+            return method(self, *args, **kwargs)
+        except SimulationError:
+            raise
+        except Exception as exc:
+            conn = self._conn
+            if conn is None or not isinstance(exc, conn.gone):
+                raise
+            said = conn.said()
+            raise SimulationError(
+                f"SUMO stopped at t = {self._time:g} s: {exc}" + (f" (SUMO said: {said})" if said else "")
+            ) from None
+
+    return calling
 
 
 #: How long a re-inserted patrol vehicle may wait to get back on the road before it counts as lost (s).
@@ -376,6 +401,7 @@ class SumoWorld(World):
             raise SimulationError("world is not started")
         return self._conn.api
 
+    @_sumo_calls
     def dispatch(self, agent: int, vertex: int) -> None:  # noqa: D102
         veh = self._vehicles[agent]
         if vertex == veh.at:
@@ -459,6 +485,7 @@ class SumoWorld(World):
             flags=1 if self.layout.parking else 0,
         )
 
+    @_sumo_calls
     def advance(self, until: float) -> list[Arrival]:  # noqa: D102
         api = self._api
         sim = api.simulation
@@ -469,11 +496,14 @@ class SumoWorld(World):
         while self._time < until - eps:
             try:
                 step()
+                now = float(sim.getTime())
+                res = sim.getSubscriptionResults()
             except Exception as exc:  # SUMO died or refused to go on (libsumo/traci raise their own)
-                raise SimulationError(f"SUMO stopped at t = {self._time:g} s: {exc}") from None
+                said = self._conn.said() if self._conn is not None else ""
+                more = f" (SUMO said: {said})" if said else ""
+                raise SimulationError(f"SUMO stopped at t = {self._time:g} s: {exc}{more}") from None
             self._stats.steps += 1
-            self._time = float(sim.getTime()) - begin
-            res = sim.getSubscriptionResults()
+            self._time = now - begin
             stopped = res[tc.VAR_STOP_STARTING_VEHICLES_IDS]
             teleported = res[tc.VAR_TELEPORT_STARTING_VEHICLES_IDS]
             if teleported:
@@ -626,6 +656,7 @@ class SumoWorld(World):
         with contextlib.suppress(Exception):  # it may be in SUMO's insertion queue, or gone
             self._api.vehicle.remove(veh.vid)
 
+    @_sumo_calls
     def remove(self, agent: int) -> None:  # noqa: D102
         veh = self._vehicles[agent]
         if veh.down is not None or veh.lost:
@@ -652,6 +683,7 @@ class SumoWorld(World):
             v.remove(veh.vid)
         self._drive(veh, ())
 
+    @_sumo_calls
     def restore(self, agent: int) -> None:  # noqa: D102
         veh = self._vehicles[agent]
         if veh.down is None or veh.lost:
@@ -679,6 +711,7 @@ class SumoWorld(World):
                         m.users[self._rows_of(veh.route)] += 1
         return self._edges
 
+    @_sumo_calls
     def apply_speed_factors(self, factors: NDArray[np.float64]) -> None:  # noqa: D102
         m = self._edge_map()
         # a road shared by several patrol edges' routes takes the mean of their factors
@@ -712,6 +745,7 @@ class SumoWorld(World):
         m.stale[rows] = False
         self._stats.speed_calls += len(rows)
 
+    @_sumo_calls
     def apply_road_factors(self, roads: tuple[str, ...], factors: NDArray[np.float64]) -> None:  # noqa: D102
         m = self._edge_map()
         if self._road_rows is None or self._road_rows[0] != roads:  # the same roads every step
@@ -722,6 +756,7 @@ class SumoWorld(World):
         changed = np.flatnonzero(np.abs(speeds - m.applied[idx]) > 1e-9)
         self._set_speeds(m, idx[changed], speeds[changed])
 
+    @_sumo_calls
     def current_edge_times(self) -> NDArray[np.float64]:  # noqa: D102
         if self._edge_times is not None and self._edge_times[0] == self._time:
             return self._edge_times[1]
@@ -739,6 +774,7 @@ class SumoWorld(World):
         self._edge_times = (self._time, times)
         return times
 
+    @_sumo_calls
     def agent_positions(self) -> NDArray[np.float64]:  # noqa: D102
         # queried only when a finite comms range needs it, at most once per step
         if self._positions is not None and self._positions[0] == self._time:
