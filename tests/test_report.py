@@ -126,21 +126,116 @@ def test_report_shows_our_layers_against_decay_and_the_bound(tmp_path: Path) -> 
     assert robust.loc["oracle vs decay", "pairs"] == 8
 
 
-def test_idleness_over_time_draws_one_run_per_method_of_one_profile_instance() -> None:
-    from patrol_sumo.report.figures import one_run_per_method
+def test_idleness_over_time_draws_every_start_set_of_each_method_on_one_profile_instance() -> None:
+    from patrol_sumo.report.figures import matched_runs
 
-    base = {"map": "grid", "strategy": "sebs", "agents": 4, "starts": "1,2", "dynamics": "blockages"}
+    base = {"map": "grid", "strategy": "sebs", "agents": 4, "dynamics": "blockages"}
     rows = [
-        base | {"belief": b, "profile_digest": d, "prior_noise": 0.0, "run_id": f"{b}-{d}-{k}"}
+        base | {"belief": b, "profile_digest": d, "prior_noise": 0.0, "starts": s, "run_id": f"{b}{d}{s}{k}"}
         for d, beliefs in (("i2", ("lazy", "decay")), ("i1", ("lazy", "decay", "kalman")))
         for b in beliefs
+        for s in ("1,2", "3,4")
         for k in range(2)  # the same run twice (e.g. from two parts)
     ]
-    rows.append(base | {"belief": "lazy", "profile_digest": "i1", "prior_noise": 0.2, "run_id": "noisy"})
-    other_team = {"belief": "lazy", "profile_digest": "i1", "prior_noise": 0.0, "run_id": "x", "agents": 8}
-    rows.append(base | other_team)
+    lazy = {"belief": "lazy", "profile_digest": "i1", "starts": "1,2"}
+    rows.append(base | lazy | {"prior_noise": 0.2, "run_id": "noisy"})
+    rows.append(base | lazy | {"prior_noise": 0.0, "run_id": "x", "agents": 8})  # another team
     df = pd.DataFrame(rows)
-    picked = one_run_per_method(df, df.iloc[0], "blockages")
-    assert sorted(picked["belief"]) == ["decay", "kalman", "lazy"]  # one line per method
+    picked = matched_runs(df, df.iloc[0], "blockages")
+    assert sorted(picked["belief"].unique()) == ["decay", "kalman", "lazy"]  # a line per method
     assert set(picked["profile_digest"]) == {"i1"}  # the instance with every method, only it
-    assert set(picked["run_id"]) == {"lazy-i1-0", "decay-i1-0", "kalman-i1-0"}
+    starts = picked.groupby("belief")["starts"].apply(sorted).to_dict()
+    assert starts == {b: ["1,2", "3,4"] for b in ("decay", "kalman", "lazy")}
+    assert len(picked) == 6  # each start set once: the band is over start sets
+
+
+def _user_sweep(folder: Path, body: str, rows: int = 5) -> Path:
+    """A sweep folder of the user's: a rows x 6 grid (not the paper's 5 x 5), a sweep.toml."""
+    import textwrap
+
+    grid = folder / "grid6"
+    grid.mkdir(parents=True)
+    (grid / "scenario.toml").write_text(
+        f'[scenario]\nduration = 300.0\n[graph]\nsource = "grid"\nrows = {rows}\ncols = 6\n[team]\nsize = 4\n'
+    )
+    (folder / "sweep.toml").write_text(textwrap.dedent(body))
+    return folder
+
+
+def _tidy(path: Path, columns: set[str]) -> pd.DataFrame:
+    table = pd.read_csv(path)
+    assert columns <= set(table.columns), (path.name, list(table.columns))
+    assert not table.columns.str.startswith("Unnamed").any()  # one header row: a tidy table
+    return table
+
+
+def test_a_plugin_strategy_against_sebs_gets_its_comparison(tmp_path: Path) -> None:
+    plugin = REPO / "examples" / "no_backtrack_strategy.py"
+    folder = _user_sweep(
+        tmp_path / "s",
+        f"""
+        [sweep]
+        name = "mine"
+        scenarios = ["grid6"]
+        plugins = ["{plugin}"]
+        [factors]
+        "strategy.name" = ["no-backtrack", "sebs"]
+        start_set = [1, 2, 3]
+        [report]
+        baseline = {{ "strategy.name" = "sebs" }}
+        """,
+        rows=6,
+    )
+    spec = load_sweep(folder)
+    out = run_sweep(spec, LocalExecutor(2, None, spec.plugins), output=tmp_path / "r")
+    assert out.finished == 6
+    report = write_report(out.folder)
+    md = (report / "report.md").read_text()
+    assert "Factors: strategy (2 levels); replications: start_set (3)" in md
+    assert "**strategy** against sebs (paired by start_set" in md
+    paired = _tidy(report / "tables" / "paired_strategy.csv", {"strategy", "baseline", "pairs", "mean_ratio",
+                                                               "p_two_sided", "rank_biserial"})  # fmt: skip
+    runs = pd.read_parquet(out.folder / "runs.parquet").set_index(["strategy", "start_set"])["mean_idleness"]
+    ratios = [runs["no-backtrack", k] / runs["sebs", k] for k in (1, 2, 3)]
+    row = paired.set_index("strategy").loc["no-backtrack"]
+    assert row["pairs"] == 3 and row["mean_ratio"] == pytest.approx(np.mean(ratios))
+    by = _tidy(
+        report / "tables" / "by_strategy.csv",
+        {"strategy", "runs", "mean_idleness_mean", "mean_idleness_ci95_low"},
+    )
+    assert by.set_index("strategy").loc["sebs", "mean_idleness_mean"] == pytest.approx(runs["sebs"].mean())
+    for figure in ("paired_ratios.png", "idleness_over_time_by_strategy.png"):
+        assert (report / "figures" / figure).stat().st_size > 10_000 and f"figures/{figure}" in md
+    # a 6 x 6 grid is not the paper's map: no paper numbers anywhere, and the paper's comparisons say why
+    assert "no paper values: the runs' maps, dynamics or team sizes are not the paper's" in md
+    assert "paper in brackets" not in md and "paper Table" not in md
+    assert "beliefs relative to lazy under dynamics" in md.split("## Not made")[1]
+
+
+def test_a_plugin_belief_against_decay_without_lazy(tmp_path: Path) -> None:
+    plugin = REPO / "examples" / "ewma_belief.py"
+    folder = _user_sweep(
+        tmp_path / "b",
+        f"""
+        [sweep]
+        name = "layers"
+        scenarios = ["grid6"]
+        plugins = ["{plugin}"]
+        [factors]
+        "belief.name" = ["decay", "ewma"]
+        dynamics = [{{ source = "blockages", seed = 1 }}]
+        start_set = [1, 2, 3, 4]
+        [fixed]
+        "strategy.name" = "sebs"
+        """,
+    )
+    spec = load_sweep(folder)
+    out = run_sweep(spec, LocalExecutor(2, None, spec.plugins), output=tmp_path / "r")
+    assert out.finished == 8
+    report = write_report(out.folder)
+    md = (report / "report.md").read_text()
+    assert "**belief** against decay (paired by start_set" in md  # the first level: no [report] needed
+    paired = _tidy(report / "tables" / "paired_belief.csv", {"belief", "baseline", "pairs", "mean_ratio"})
+    assert paired.set_index("belief").loc["ewma", "pairs"] == 4
+    assert "figures/idleness_over_time_by_belief.png" in md and "figures/paired_ratios.png" in md
+    assert "no lazy run to pair with (beliefs: decay, ewma" in md

@@ -71,22 +71,34 @@ def figures(dyn: pd.DataFrame, df: pd.DataFrame, results: Path, out: Path, profi
     plt.close(fig)
     md += ["![relative idleness per method](figures/relative_idleness.png)", ""]
 
-    # idleness over time for one matched scenario, every method
+    # idleness over time for one matched scenario, every method: mean and band over its start sets
     pick = _representative(dyn, "map", "starts")
     if not pick.empty:
         first = pick.iloc[0]
-        same = one_run_per_method(df, first, profiles[0] if profiles else first["dynamics"])
+        profile = profiles[0] if profiles else first["dynamics"]
+        same = matched_runs(df, first, profile)
         fig, ax = plt.subplots(figsize=(9, 4), dpi=110)
-        for row in same.sort_values("belief").itertuples():
-            f = results / "runs" / str(row.scenario) / str(row.run_id) / "idleness.parquet"
-            if f.exists():
-                s = pd.read_parquet(f).groupby("time")["idleness"].mean()
-                ax.plot(s.index, s.to_numpy(), linewidth=1.0, label=str(row.belief))
-        ax.set_xlabel("simulation time (s)")
+        sets = 0
+        for belief, runs in same.groupby("belief", sort=True):
+            files = [
+                results / "runs" / str(r.scenario) / str(r.run_id) / "idleness.parquet"
+                for r in runs.itertuples()
+            ]
+            series = [pd.read_parquet(f).groupby("time")["idleness"].mean() for f in files if f.exists()]
+            if not series:
+                continue
+            wide = pd.concat(series, axis=1)
+            mean = wide.mean(axis=1)
+            half = 1.96 * wide.std(axis=1, ddof=1) / np.sqrt(wide.shape[1]) if wide.shape[1] > 1 else 0 * mean
+            line = ax.plot(mean.index, mean.to_numpy(), linewidth=1.0, label=str(belief))
+            ax.fill_between(mean.index, (mean - half).to_numpy(), (mean + half).to_numpy(),
+                            color=line[0].get_color(), alpha=0.15, linewidth=0)  # fmt: skip
+            sets = max(sets, wide.shape[1])
+        ax.set_xlabel("time since the run's begin (s)")
         ax.set_ylabel("mean idleness over vertices (s)")
         ax.set_title(
-            f"{first['map']}, {first['strategy']}, n = {first['agents']}, starts {first['starts']}, "
-            f"{profiles[0] if profiles else ''}",
+            f"{first['map']}, {first['strategy']}, n = {first['agents']}, {profile}: "
+            f"mean over {sets} start sets, band: 95 % CI",
             fontsize=9,
         )
         ax.grid(alpha=0.3)
@@ -148,20 +160,20 @@ def run_maps(df: pd.DataFrame, results: Path, out: Path) -> list[str]:
     return ["## Maps", "", *md] if md else []
 
 
-def one_run_per_method(df: pd.DataFrame, first: pd.Series, profile: str) -> pd.DataFrame:
-    """The runs matched to ``first`` (map, strategy, team, starts, ``profile``, exact prior), one per method.
+def matched_runs(df: pd.DataFrame, first: pd.Series, profile: str) -> pd.DataFrame:
+    """The runs matched to ``first`` but for their start set and method (map, strategy, team, ``profile``).
 
-    With several instances of the profile (a robustness part), the instance with the most methods.
+    No prior noise; with several instances of the profile (a robustness part), the instance with
+    the most methods, so that every method's runs share it.
     """
     same = df[
         (df["map"] == first["map"])
         & (df["strategy"] == first["strategy"])
         & (df["agents"] == first["agents"])
-        & (df["starts"] == first["starts"])
         & (df["dynamics"] == profile)
         & (df["prior_noise"] == 0)
     ]
     if "profile_digest" in same and same["profile_digest"].nunique() > 1:
         digest = same.groupby("profile_digest", sort=False)["belief"].nunique().idxmax()
         same = same[same["profile_digest"] == digest]
-    return same.drop_duplicates("belief")
+    return same.drop_duplicates(["belief", "starts"])

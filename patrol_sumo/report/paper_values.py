@@ -113,3 +113,8 @@ REAL_BY_TEAM_SIZE: dict[str, dict[int, tuple[float, float, float]]] = {
 REAL_CORRELATION = 0.736
 #: Kinds of dynamics that are city travel-time profiles (the real-world tables apply).
 CITY_PROFILES = ("synthetic-city", "travel-times")
+
+#: The paper's maps as a dataset names them: (map, vertices, directed edges).
+MAPS = {("grid", 25, 80), ("DIAG_floor1", 60, 126), ("pois", 16, 78)}
+#: The paper's team sizes.
+TEAM_SIZES = (1, 2, 4, 8, 16)

@@ -15,6 +15,7 @@ import pandas as pd
 
 from patrol_sumo.atomic import atomic_path, write_text_atomic
 from patrol_sumo.report import paper_values as paper
+from patrol_sumo.report.factors import write_factor_report
 from patrol_sumo.report.figures import figures, profile_statistics, run_maps
 from patrol_sumo.report.tables import (
     ALL_METHODS,
@@ -58,7 +59,13 @@ def write_report(results: Path, output: Path | None = None) -> Path:
     (out / "figures").mkdir(parents=True, exist_ok=True)
     manifest = _read_json(results / "manifest.json")
     md: list[str] = [f"# Study report: {manifest.get('sweep', results.name)}", ""]
-    md += _header(df, manifest)
+    paper_ok = paper_like(df)
+    md += _header(df, manifest, paper_ok)
+    md += write_factor_report(df, results, out, manifest)
+    not_made: list[str] = []
+
+    def theirs_if(value: Any) -> Any:
+        return value if paper_ok else None  # the paper's numbers only beside runs like the paper's
 
     strategies = [s for s in ("sebs", "er", "mns") if s in set(df["strategy"])] or sorted(set(df["strategy"]))
     profiles = [p for p in ("blockages", "fast-walk", "smooth-walk") if p in set(df["dynamics"])]
@@ -80,10 +87,12 @@ def write_report(results: Path, output: Path | None = None) -> Path:
                         if p in paper.CITY_PROFILES
                         else paper.RELATIVE_TO_NO_DYNAMICS.get(p, {}).get(int(n))
                     )
+                    theirs = theirs_if(theirs)
                     row.append(_cell(_get(t1, n, (p, s)), theirs[k] if theirs and k is not None else None))
             rows.append(row)
         md += [
-            "## Lazy baseline: idleness relative to no dynamics (paper Table 1; Table 5 for city profiles)",
+            "## Lazy baseline: idleness relative to no dynamics"
+            + (" (paper Table 1; Table 5 for city profiles)" if paper_ok else ""),
             "",
             "Mean over maps and start sets of (mean idleness under the profile) / (same run, no dynamics).",
             "",
@@ -104,13 +113,14 @@ def write_report(results: Path, output: Path | None = None) -> Path:
             for m in METHODS:
                 for s in strategies:
                     k = _paper_index(s)
-                    theirs = paper.BY_PROFILE.get(m, {}).get(p)
+                    theirs = theirs_if(paper.BY_PROFILE.get(m, {}).get(p))
                     row.append(_cell(_get(t2, p, (m, s)), theirs[k] if theirs and k is not None else None))
             rows.append(row)
         md += [
-            "## Idleness relative to lazy by profile (paper Table 2)",
+            "## Idleness relative to lazy by profile" + (" (paper Table 2)" if paper_ok else ""),
             "",
-            "Mean over maps, team sizes and start sets of (method) / (lazy, same run); paper in brackets.",
+            "Mean over maps, team sizes and start sets of (method) / (lazy, same run)"
+            + ("; paper in brackets." if paper_ok else "."),
             "",
             markdown_table(["profile", *[f"{m} {s.upper()}" for m in METHODS for s in strategies]], rows),
             "",
@@ -125,13 +135,12 @@ def write_report(results: Path, output: Path | None = None) -> Path:
                 for s in strategies:
                     k = _paper_index(s)
                     table = paper.REAL_BY_TEAM_SIZE if city else paper.BY_TEAM_SIZE
-                    theirs = table.get(m, {}).get(int(n))
+                    theirs = theirs_if(table.get(m, {}).get(int(n)))
                     row.append(_cell(_get(t3, n, (m, s)), theirs[k] if theirs and k is not None else None))
             rows.append(row)
         md += [
-            "## Idleness relative to lazy by team size (paper Table 6)"
-            if city
-            else "## Idleness relative to lazy by team size (paper Table 3)",
+            "## Idleness relative to lazy by team size"
+            + ((" (paper Table 6)" if city else " (paper Table 3)") if paper_ok else ""),
             "",
             "Mean over maps, profiles and start sets.",
             "",
@@ -139,7 +148,9 @@ def write_report(results: Path, output: Path | None = None) -> Path:
             "",
         ]
         grand = dyn.groupby("belief")["ratio"].mean()
-        if city:  # the paper gives no grand means for its real-world scenario: average its Table 6
+        if not paper_ok:
+            paper_grand: dict[str, float] = {}
+        elif city:  # the paper gives no grand means for its real-world scenario: average its Table 6
             paper_grand = {m: float(np.mean(list(paper.REAL_BY_TEAM_SIZE[m].values()))) for m in METHODS}
         else:
             paper_grand = dict(paper.GRAND_MEANS)
@@ -181,7 +192,9 @@ def write_report(results: Path, output: Path | None = None) -> Path:
                 "lazy the ratio is tested against 1. One-sided: the first method lower. Effect: "
                 "matched-pairs rank-biserial correlation (positive = first lower). "
                 + (
-                    "The paper reports no test for its real-world scenario."
+                    ""
+                    if not paper_ok
+                    else "The paper reports no test for its real-world scenario."
                     if city
                     else f"Paper: decay vs simple p = {paper.WILCOXON_DECAY_VS_SIMPLE_P}."
                 ),
@@ -214,7 +227,7 @@ def write_report(results: Path, output: Path | None = None) -> Path:
         _save_csv(t4, out / "tables" / "noise.csv")
         rows = []
         for sigma in t4.index:
-            theirs = paper.NOISE.get(round(float(sigma), 2))
+            theirs = theirs_if(paper.NOISE.get(round(float(sigma), 2)))
             rows.append(
                 [f"{sigma:g}"]
                 + [
@@ -226,7 +239,7 @@ def write_report(results: Path, output: Path | None = None) -> Path:
                 ]
             )
         md += [
-            "## Noisy prior: idleness relative to no noise (paper Table 4)",
+            "## Noisy prior: idleness relative to no noise" + (" (paper Table 4)" if paper_ok else ""),
             "",
             "Lazy, no dynamics; mean over maps, team sizes and start sets.",
             "",
@@ -236,8 +249,62 @@ def write_report(results: Path, output: Path | None = None) -> Path:
     if not dyn.empty:
         md += profile_statistics(df, results, profiles)
         md += figures(dyn, df, results, out, profiles)
-    md += run_maps(df, results, out)
+    not_made += _not_made(df, rel_none, dyn, nodyn, rel_noise)
+    maps = run_maps(df, results, out)
+    if not maps:
+        not_made.append("maps: no run's folder is in runs/ (rerun the sweep: it resumes and writes them)")
+    md += maps
+    if not_made:
+        md += ["## Not made", "", *[f"- {line}" for line in not_made], ""]
     write_text_atomic(out / "report.md", "\n".join(md) + "\n")
+    return out
+
+
+def paper_like(df: pd.DataFrame) -> bool:
+    """Whether every run is on one of the paper's maps with its dynamics and team sizes (its values apply)."""
+    maps: set[Any]
+    known: set[Any]
+    if {"vertices", "edges"} <= set(df.columns):
+        maps = {
+            (str(m), int(v), int(e)) for m, v, e in df[["map", "vertices", "edges"]].itertuples(index=False)
+        }
+        known = paper.MAPS
+    else:  # a dataset without the graph's size: by name
+        maps, known = set(df["map"]), {m for m, _, _ in paper.MAPS}
+    dynamics = set(df["dynamics"]) - {"none"}
+    return (
+        maps <= known
+        and dynamics <= {*paper.PROFILES, *paper.CITY_PROFILES}
+        and set(int(a) for a in df["agents"]) <= set(paper.TEAM_SIZES)
+    )
+
+
+def _not_made(
+    df: pd.DataFrame, rel_none: pd.DataFrame, dyn: pd.DataFrame, nodyn: pd.DataFrame, noise: pd.DataFrame
+) -> list[str]:
+    """One line for each of the paper's comparisons this sweep cannot make, and why."""
+    beliefs = ", ".join(sorted(set(df["belief"])))
+    dynamics = ", ".join(sorted(set(df["dynamics"])))
+    lazy = "lazy" in set(df["belief"])
+    out = []
+    if rel_none.empty:
+        out.append(
+            "idleness relative to no dynamics (the paper's Table 1): it needs lazy runs with and without "
+            f"dynamics, matched (beliefs: {beliefs}; dynamics: {dynamics})"
+        )
+    if dyn.empty:
+        why = "no lazy run to pair with" if not lazy else "no lazy and other belief under the same dynamics"
+        out.append(
+            "beliefs relative to lazy under dynamics (the paper's Tables 2, 3 and 6, the grand means and its "
+            f"Wilcoxon tests): {why} (beliefs: {beliefs}; dynamics: {dynamics}); the paired comparisons "
+            "above compare every level with the sweep's own baseline"
+        )
+    if nodyn.empty and "none" in set(df["dynamics"]) and not dyn.empty:
+        out.append(
+            "beliefs relative to lazy with no dynamics: no lazy and other belief both without dynamics"
+        )
+    if noise.empty:
+        out.append("noisy prior (the paper's Table 4): the sweep varies no belief.noise with lazy runs")
     return out
 
 
@@ -333,6 +400,11 @@ def _get(t: pd.DataFrame, row: Any, col: Any) -> float | None:
 
 
 def _save_csv(t: pd.DataFrame, path: Path, index: bool = True) -> None:
+    """A table as tidy CSV: a pivot's column levels become columns, one row per cell with a value."""
+    if index and (t.columns.nlevels > 1 or t.columns.name is not None):
+        value = "ratio"
+        t = t.stack(list(range(t.columns.nlevels))).rename(value).reset_index().dropna(subset=[value])
+        index = False
     with atomic_path(path) as tmp:
         t.to_csv(tmp, index=index)
 
@@ -344,7 +416,7 @@ def _read_json(path: Path) -> dict[str, Any]:
     return doc
 
 
-def _header(df: pd.DataFrame, manifest: dict[str, Any]) -> list[str]:
+def _header(df: pd.DataFrame, manifest: dict[str, Any], paper_ok: bool = True) -> list[str]:
     wall = manifest.get("wall_time_s")
     lines = [
         f"- runs: {len(df)} finished"
@@ -369,7 +441,12 @@ def _header(df: pd.DataFrame, manifest: dict[str, Any]) -> list[str]:
         + "; strategies: "
         + ", ".join(sorted(set(df["strategy"]))),
         "- ratios are formed per matched run (same map, strategy, team size, start set, profile instance), "
-        "then averaged (arithmetic mean); paper values in brackets where the paper has one",
+        "then averaged (arithmetic mean); "
+        + (
+            "paper values in brackets where the paper has one"
+            if paper_ok
+            else "no paper values: the runs' maps, dynamics or team sizes are not the paper's"
+        ),
         "",
     ]
     return lines

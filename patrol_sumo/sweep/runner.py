@@ -21,7 +21,7 @@ from patrol_sumo.run.manifest import environment_manifest
 from patrol_sumo.run.results import write_run
 from patrol_sumo.run.runner import RunResult
 from patrol_sumo.sweep.executors import Executor, LocalExecutor
-from patrol_sumo.sweep.spec import SweepSpec, column_of
+from patrol_sumo.sweep.spec import SweepSpec, column_of, flat_value
 from patrol_sumo.sweep.work import PreparedRun, RunWritten, prepare, results_folder
 
 log = logging.getLogger("patrol_sumo.sweep")
@@ -141,6 +141,8 @@ def run_sweep(
         "started_at": started.isoformat(),
         "finished_at": datetime.now(UTC).isoformat(),
         "wall_time_s": wall,
+        "factors": spec.factors(),  # what the report compares, and in which order
+        "report": spec.report,
     }
     write_text_atomic(folder / "manifest.json", json.dumps(manifest, indent=2, default=str))
     return SweepOutcome(folder, len(runs), skipped, counts["ok"], counts["failed"], wall, errors)
@@ -168,10 +170,7 @@ def grouped_errors(errors: dict[str, str], show: int = 3) -> list[str]:
     return out
 
 
-def _flat(value: Any) -> Any:
-    if isinstance(value, list | tuple):
-        return ",".join(str(v) for v in value)
-    return value
+_flat = flat_value  # the dataset's cells (tools/check_study.py matches rows with it)
 
 
 def write_dataset(runs: list[PreparedRun], runs_dir: Path, fail_dir: Path, folder: Path) -> pd.DataFrame:

@@ -77,6 +77,9 @@ class SweepSpec:
         timeout: Wall-time limit per run (s), or ``None``.
         plugins: Modules imported in every worker before runs (to register plug-in strategies).
         output: Results root.
+        report: The ``[report]`` table: ``baseline`` (factor key -> the level every other level is
+            compared with; default: each factor's first level) and ``metrics`` (what the report
+            tabulates; default: its main metrics).
     """
 
     folder: Path
@@ -86,11 +89,38 @@ class SweepSpec:
     timeout: float | None = None
     plugins: tuple[str, ...] = ()
     output: Path = Path("results")
+    report: dict[str, Any] = field(default_factory=dict)
 
     @property
     def file(self) -> str:
         """The ``sweep.toml``, as problems name it."""
         return str(self.folder / SWEEP_FILE)
+
+    def factors(self) -> dict[str, dict[str, list[Any]]]:
+        """Each factor the sweep varies: its dataset columns and its levels in ``sweep.toml``'s order.
+
+        A table-valued factor (``dynamics = [{source = …, seed = …}]``) is one factor of several
+        columns; each level lists its columns' values (as the dataset holds them; ``None`` where a
+        table leaves a key out).
+        """
+        out: dict[str, dict[str, list[Any]]] = {}
+        for part in self.parts:
+            for key, values in part.factors.items():
+                entry = out.setdefault(key, {"columns": [], "levels": []})
+                subs = list(dict.fromkeys(f"{key}.{sub}" for v in values if isinstance(v, dict) for sub in v))
+                for col in [column_of(k) for k in subs or [key]]:
+                    if col not in entry["columns"]:
+                        entry["columns"].append(col)
+                for v in values:
+                    cells = (
+                        {column_of(f"{key}.{k}"): x for k, x in v.items()}
+                        if isinstance(v, dict)
+                        else {column_of(key): v}
+                    )
+                    level = [flat_value(cells.get(c)) for c in entry["columns"]]
+                    if level not in entry["levels"]:
+                        entry["levels"].append(level)
+        return out
 
 
 @dataclass(frozen=True)
@@ -113,6 +143,13 @@ class Task:
     factors: dict[str, Any]
     overrides: dict[str, Any]
     origins: dict[str, tuple[str, str]] = field(default_factory=dict)
+
+
+def flat_value(value: Any) -> Any:
+    """A factor value as the dataset holds it (a list as ``"1,2,3"``)."""
+    if isinstance(value, list | tuple):
+        return ",".join(str(v) for v in value)
+    return value
 
 
 def _matches(values: dict[str, Any], rule: dict[str, Any]) -> bool:
@@ -142,7 +179,7 @@ def load_sweep(folder: Path) -> SweepSpec:
     except tomllib.TOMLDecodeError as exc:
         raise InputError([Problem(label, "", f"not valid TOML: {exc}")]) from None
     problems: list[Problem] = []
-    allowed = {"sweep", "factors", "fixed", "exclude", "only", "part"}
+    allowed = {"sweep", "factors", "fixed", "exclude", "only", "part", "report"}
     problems += [
         Problem(label, k, f"unknown section (allowed: {', '.join(sorted(allowed))})")
         for k in doc
@@ -279,6 +316,37 @@ def load_sweep(folder: Path) -> SweepSpec:
                 only=list(rp.get("only", [])),
             )
         )
+    report = doc.get("report", {})
+    factor_keys = {k for p in parts for k in p.factors}
+    if not isinstance(report, dict):
+        problems.append(Problem(label, "report", "expected a [report] table (baseline, metrics)"))
+        report = {}
+    for k in report:
+        if k not in ("baseline", "metrics"):
+            problems.append(Problem(label, f"report.{k}", "unknown key (allowed: baseline, metrics)"))
+    baseline = report.get("baseline", {})
+    if not isinstance(baseline, dict):
+        problems.append(
+            Problem(label, "report.baseline", "expected a table: factor = the level to compare with")
+        )
+    else:
+        for key, level in baseline.items():
+            levels = [v for p in parts for v in p.factors.get(key, [])]
+            if key not in factor_keys:
+                shown = ", ".join(sorted(factor_keys))
+                problems.append(
+                    Problem(label, f"report.baseline.{key}", f"not a factor of the sweep ({shown})")
+                )
+            elif level not in levels:
+                shown = ", ".join(repr(v) for v in levels)
+                problems.append(
+                    Problem(
+                        label, f"report.baseline.{key}", f"{level!r} is not a level of the factor ({shown})"
+                    )
+                )
+    metrics = report.get("metrics", [])
+    if not isinstance(metrics, list) or not all(isinstance(m, str) for m in metrics):
+        problems.append(Problem(label, "report.metrics", "expected a list of summary metric names"))
     if problems:
         raise InputError(problems)
     out = head.get("output", "results")
@@ -290,6 +358,7 @@ def load_sweep(folder: Path) -> SweepSpec:
         timeout=float(timeout) if timeout is not None else None,
         plugins=tuple(plugins),
         output=Path(out),
+        report=dict(report),
     )
 
 
