@@ -577,6 +577,12 @@ CASES: list[Case] = [
         "sumo.extra_args: SUMO rejected its options",
         'sumo.extra_args=["--bogus"]',
     ),
+    Case(  # traci shows SUMO's own words too (its stderr), named where the options were given
+        "sumo-extra-args-traci",
+        ("run", "{dir}", "--duration", "20", "--no-progress", "--output", "{dir}/out", "--backend", "traci"),
+        "--set: sumo.extra_args: SUMO rejected its options ['--bogus']: Error: On processing option",
+        sets=('sumo.extra_args=["--bogus"]',),
+    ),  # fmt: skip
     r(
         "sumo-route-file",
         "sumo.route_files[0]: SUMO rejected bad.rou.xml",

@@ -202,6 +202,21 @@ def test_failed_runs_alike_are_grouped_into_one_line() -> None:
                              "grid/x-n4-seed4-4a4b4c4d and 1 more)")  # fmt: skip
 
 
+def test_sumo_refusing_a_factors_options_is_named_at_the_factor(tmp_path: Path) -> None:
+    body = """
+        [sweep]
+        scenarios = ["grid"]
+        [factors]
+        "sumo.extra_args" = [["--bogus"]]
+        [fixed]
+        "scenario.duration" = 20.0
+    """
+    spec = load_sweep(make_sweep(tmp_path / "bogus", body))
+    out = run_sweep(spec, LocalExecutor(1, spec.timeout, spec.plugins), output=tmp_path / "r")
+    (error,) = out.errors.values()
+    assert f"{tmp_path / 'bogus' / 'sweep.toml'}: factors.sumo.extra_args: SUMO rejected its options" in error
+
+
 KILL_SWEEP = """
     [sweep]
     name = "killed"

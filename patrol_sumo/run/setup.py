@@ -254,7 +254,6 @@ def sumo_start_error(scenario: Scenario, exc: SumoStartError) -> PatrolSumoError
     ``sumo.config``); one naming a file, a route or a vehicle points at the route or additional file
     it came from. Those are the user's input (exit status 2); anything else is SUMO's fault.
     """
-    where = str(scenario.folder / "scenario.toml")
     said = f"{exc.said} {exc.reason}"
     lines = [ln.strip() for ln in exc.said.splitlines() if ln.strip()]
     detail = " ".join(lines[:2]) or exc.reason
@@ -263,14 +262,16 @@ def sumo_start_error(scenario: Scenario, exc: SumoStartError) -> PatrolSumoError
     for key, files in (("sumo.route_files", sumo.route_files), ("sumo.additional", sumo.additional)):
         for i, f in enumerate(files):
             if Path(f).name in said:
-                return InputError([Problem(where, f"{key}[{i}]", f"SUMO rejected {Path(f).name}: {detail}")])
+                return InputError(
+                    [scenario.problem(f"{key}[{i}]", f"SUMO rejected {Path(f).name}: {detail}")]
+                )
     if "option" in said.lower() and sumo.extra_args:
         what = f"SUMO rejected its options {list(sumo.extra_args)}: {detail}"
-        return InputError([Problem(where, "sumo.extra_args", what)])
+        return InputError([scenario.problem("sumo.extra_args", what)])
     if "option" in said.lower() and sumo.config is not None:
         what = f"SUMO rejected an option of {sumo.config.name}: {detail}"
-        return InputError([Problem(where, "sumo.config", what)])
+        return InputError([scenario.problem("sumo.config", what)])
     if route_files and ("route" in said.lower() or "vehicle" in said.lower()):
         key = "sumo.route_files[0]" if sumo.route_files else "dynamics.route_files[0]"
-        return InputError([Problem(where, key, f"SUMO rejected {Path(route_files[0]).name}: {detail}")])
-    return SimulationError(f"{where}: sumo: SUMO did not start: {detail}")
+        return InputError([scenario.problem(key, f"SUMO rejected {Path(route_files[0]).name}: {detail}")])
+    return SimulationError(f"{scenario.folder / 'scenario.toml'}: sumo: SUMO did not start: {detail}")

@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from patrol_sumo.errors import InputError, Problem, read_text
-from patrol_sumo.scenario.model import Scenario
+from patrol_sumo.scenario.model import Scenario, named_where_given
 from patrol_sumo.scenario.validate import SCENARIO_FILE, Catalog
 
 log = logging.getLogger("patrol_sumo.scenario")
@@ -84,23 +84,9 @@ def load_scenario(
                 del old["params"]
         _set_dotted(doc, dotted, value)
 
+    given = dict(origins) if origins is not None else {k: ("--set", k) for k in overrides or {}}
     try:
-        return Scenario.from_dict(doc, folder, catalog=catalog, file=label)
+        scenario = Scenario.from_dict(doc, folder, catalog=catalog, file=label)
     except InputError as exc:
-        given = dict(origins) if origins is not None else {k: ("--set", k) for k in overrides or {}}
-        raise InputError([_from_override(p, label, given) for p in exc.problems]) from None
-
-
-def _from_override(problem: Problem, label: str, origins: Mapping[str, tuple[str, str]]) -> Problem:
-    """``problem`` named where the override it is about came from (itself if it is the file's own)."""
-    if problem.file != label:
-        return problem
-    for dotted, (file, key) in origins.items():
-        if (
-            problem.key == dotted
-            or problem.key.startswith(dotted + ".")
-            or dotted.startswith(problem.key + ".")
-        ):
-            where = key if key.endswith(problem.key) else f"{key} ({problem.key})"
-            return Problem(file, where, problem.message)
-    return problem
+        raise InputError([named_where_given(p, label, given) for p in exc.problems]) from None
+    return scenario.replace(given=given) if given else scenario

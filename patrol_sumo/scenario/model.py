@@ -231,6 +231,27 @@ class FaultSettings:
             raise ValueError("agent: missing: a breakdown needs the agent that breaks down")
 
 
+def named_where_given(problem: Problem, label: str, given: Mapping[str, tuple[str, str]]) -> Problem:
+    """``problem`` named where the override it is about came from (itself if it is the file's own).
+
+    Args:
+        problem: A problem found in the scenario file ``label`` with its overrides applied.
+        label: The scenario file's name in problems.
+        given: Where each override came from, ``(file, key)`` by dotted key.
+
+    Returns:
+        The problem in ``given``'s file and key where one of the overrides covers its key.
+    """
+    if problem.file != label:
+        return problem
+    for dotted, (file, key) in given.items():
+        if problem.key == dotted or problem.key.startswith((dotted + ".", dotted + "[")):
+            return Problem(file, key + problem.key[len(dotted) :], problem.message)
+        if dotted.startswith(problem.key + "."):
+            return Problem(file, f"{key} ({problem.key})", problem.message)
+    return problem
+
+
 def fault_agent_problem(index: int, fault: FaultSettings, team_size: int, file: str) -> Problem | None:
     """The problem with ``faults[index]`` naming an agent the team does not have, if it does."""
     if fault.agent is None or fault.agent < team_size:
@@ -285,6 +306,8 @@ class Scenario:
         begin: SUMO's clock at the run's t = 0 (s since midnight).
         origins: Where each value a ``sumo.config`` could give came from (the scenario file, the
             configuration, or a default), for the run's manifest; empty without a configuration.
+        given: Where each override of the file came from, ``(file, key)`` (``("--set",
+            "sumo.extra_args")``, a sweep's factor), so a later problem with its value is named there.
     """
 
     folder: Path
@@ -305,6 +328,7 @@ class Scenario:
     faults: tuple[FaultSettings, ...] = ()
     begin: float = 0.0
     origins: Mapping[str, str] = dataclasses.field(default_factory=dict, compare=False, repr=False)
+    given: Mapping[str, tuple[str, str]] = dataclasses.field(default_factory=dict, compare=False, repr=False)
 
     def __post_init__(self) -> None:
         # the parts are validated when they are read (from_dict); here only what ties them together,
@@ -361,6 +385,19 @@ class Scenario:
         """The patrol graph (and its road-network binding) for this scenario's vehicle (memoised)."""
         return load_graph(self.graph, self.vehicle.max_speed, self.vehicle.vclass)
 
+    def problem(self, key: str, message: str) -> Problem:
+        """A problem with this scenario's value at ``key``, named where that value came from.
+
+        Args:
+            key: The dotted key (``"sumo.extra_args"``).
+            message: What is wrong with it.
+
+        Returns:
+            The problem, in the scenario file or where the override of ``key`` was given.
+        """
+        label = str(self.folder / "scenario.toml")
+        return named_where_given(Problem(label, key, message), label, self.given)
+
     def replace(self, **changes: Any) -> Scenario:
         """A copy with some fields changed."""
         return dataclasses.replace(self, **changes)
@@ -368,7 +405,8 @@ class Scenario:
     def to_dict(self) -> dict[str, Any]:
         """A JSON-ready dict of the resolved scenario (paths as strings)."""
         doc: dict[str, Any] = _jsonable(dataclasses.asdict(self))
-        doc.pop("origins")  # how it was read, not what it is
+        for how_read in ("origins", "given"):  # how it was read, not what it is
+            doc.pop(how_read)
         return doc | {
             "graph": {"source": _source_name(self.graph), **_jsonable(dataclasses.asdict(self.graph))},
             "dynamics": {

@@ -107,7 +107,7 @@ def grouped_problems(problems: list[Problem], limit: int = SHOWN_PROBLEMS) -> li
 def _with_starts(task: Task, cat: Any) -> Task:
     if "start_set" not in task.factors:
         return task
-    sc = load_scenario(task.folder, cat, task.overrides | {"team.starts": None})
+    sc = load_scenario(task.folder, cat, task.overrides | {"team.starts": None}, task.origins)
     graph = sc.patrol_graph().graph
     return resolve_start_set(task, graph.name, graph.n, sc.team.size)
 
@@ -132,7 +132,7 @@ def execute(
     run, and the pipe their tables; the folder is written atomically, as the driver would.
     """
     import_plugins(plugins)
-    sc = load_scenario(run.task.folder, catalog(), run.overrides)
+    sc = load_scenario(run.task.folder, catalog(), run.overrides, run.task.origins)
     result = run_scenario(sc)
     if write_to is None:
         return result
