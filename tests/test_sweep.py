@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -179,7 +180,9 @@ def test_crashes_and_timeouts_are_recorded_and_the_sweep_goes_on(
     )
     assert "strategy Raise (" in raised and "raised RuntimeError: boom (at crashy_plugin.py:14)" in raised
     assert "worker died (exit code 3)" in df.loc["test-die", "error"]
-    assert "timed out after 8 s" in df.loc["test-hang", "error"]
+    assert re.fullmatch(
+        r"run grid/test-hang-lazy-n4-seed1-\w{8}: timed out after 8 s", df.loc["test-hang", "error"]
+    )
     docs = [json.loads(p.read_text()) for p in (out.folder / "failures").glob("*.json")]
     assert len(docs) == 3
     boom = next(d for d in docs if "boom" in d["error"])  # the one line, and its traceback beside it
@@ -213,8 +216,9 @@ def test_sumo_refusing_a_factors_options_is_named_at_the_factor(tmp_path: Path) 
     """
     spec = load_sweep(make_sweep(tmp_path / "bogus", body))
     out = run_sweep(spec, LocalExecutor(1, spec.timeout, spec.plugins), output=tmp_path / "r")
-    (error,) = out.errors.values()
-    assert f"{tmp_path / 'bogus' / 'sweep.toml'}: factors.sumo.extra_args: SUMO rejected its options" in error
+    ((key, error),) = out.errors.items()
+    where = f"{tmp_path / 'bogus' / 'sweep.toml'}: factors.sumo.extra_args"
+    assert error.startswith(f"run {key}: {where}: SUMO rejected its options ['--bogus']"), error
 
 
 KILL_SWEEP = """

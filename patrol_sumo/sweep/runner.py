@@ -108,6 +108,8 @@ def run_sweep(
             counts["ok"] += 1
         else:
             line, _, trace = (error or "failed").partition("\n")
+            if not line.startswith(f"run {run.key}"):  # every failed run's line says which run it was
+                line = f"run {run.key}: {line}"
             errors[run.key] = line
             doc = {
                 "key": run.key,
