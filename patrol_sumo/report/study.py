@@ -425,7 +425,7 @@ def _header(df: pd.DataFrame, manifest: dict[str, Any], paper_ok: bool = True) -
             if "runs" in manifest
             else ""
         ),
-        f"- command: `{manifest.get('command', 'patrol-sumo sweep ...')}`",
+        f"- command: `{manifest['command']}`" if manifest.get("command") else "- command: run from Python",
         f"- SUMO {manifest.get('sumo_version', '?')}, patrol-sumo {manifest.get('package_version', '?')}, "
         f"Python {manifest.get('python_version', '?')}, git {manifest.get('git_commit', '?')}",
     ]
