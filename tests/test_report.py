@@ -239,3 +239,25 @@ def test_a_plugin_belief_against_decay_without_lazy(tmp_path: Path) -> None:
     assert paired.set_index("belief").loc["ewma", "pairs"] == 4
     assert "figures/idleness_over_time_by_belief.png" in md and "figures/paired_ratios.png" in md
     assert "no lazy run to pair with (beliefs: decay, ewma" in md
+
+
+def test_a_part_of_extra_instances_pairs_with_the_baseline_runs_of_another_part() -> None:
+    from patrol_sumo.report.factors import Factor, paired, pairing_keys
+
+    # a main part with no dynamics and seed 1; a part with seed 2 only (its baseline lives in "main")
+    rows = [("main", "none", None, k, 10.0 + k) for k in (1, 2, 3)]
+    rows += [("main", "blockages", 1, k, 20.0 + k) for k in (1, 2, 3)]
+    rows += [("extra", "blockages", 2, k, 30.0 + 2 * k) for k in (1, 2, 3)]
+    df = pd.DataFrame(rows, columns=["part", "dynamics", "dynamics_seed", "start_set", "mean_idleness"])
+    levels = (("none", None), ("blockages", 1), ("blockages", 2))
+    dynamics = Factor("dynamics", ("dynamics", "dynamics_seed"), levels, ("none", None))
+    starts = Factor("start_set", ("start_set",), ((1,), (2,), (3,)))
+    assert pairing_keys(df, dynamics, [starts]) == ["start_set"]
+    table, ratios = paired(df, dynamics, [starts], "mean_idleness")
+    assert table["pairs"].tolist() == [3, 3]
+    assert ratios[("blockages", 2)] == pytest.approx([32 / 11, 34 / 12, 36 / 13])
+    # baseline runs alike in every factor but from two parts (a fixed value differs): pair within parts
+    twice = pd.concat([df, df[df["dynamics"] == "none"].assign(part="extra", mean_idleness=40.0)])
+    assert pairing_keys(twice, dynamics, [starts]) == ["start_set", "part"]
+    _, within = paired(twice, dynamics, [starts], "mean_idleness")
+    assert within[("blockages", 2)] == pytest.approx([32 / 40, 34 / 40, 36 / 40])

@@ -7,6 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -166,8 +167,9 @@ def test_cli_run_on_the_grid_writes_readable_results(tmp_path: Path) -> None:
     assert idleness["idleness"].mean() == pytest.approx(summary["mean_idleness"], rel=0.1)
     manifest = json.loads((run_dir / "manifest.json").read_text())
     assert manifest["sumo_version"] == "1.28.0" and manifest["seed"] == 1
-    for key in ("python_version", "package_version", "started_at", "finished_at", "git_commit"):
+    for key in ("python_version", "package_version", "started_at", "finished_at", "git_commit", "cpu"):
         assert key in manifest
+    assert manifest["libraries"]["numpy"] == np.__version__  # what can move a result's last bits
     assert (run_dir / "idleness.png").stat().st_size > 10_000
     assert json.loads((run_dir / "config.json").read_text())["team"]["size"] == 4
     assert not [p for p in (out / "grid").iterdir() if p.name.startswith(".")]  # no temp leftovers

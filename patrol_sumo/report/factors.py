@@ -240,6 +240,21 @@ def _mean_ci(mean: float, low: float, high: float) -> str:
     return f"{mean:.2f} ± {(high - low) / 2:.2f}"
 
 
+def pairing_keys(df: pd.DataFrame, factor: Factor, others: list[Factor]) -> list[str]:
+    """The columns a level's run and its baseline run share: every other factor and replication.
+
+    Runs pair across the sweep's parts (a part's runs against the baseline level's runs of another
+    part, e.g. extra profile instances against no dynamics) unless baseline runs equal in all of
+    those differ in something only their part says (a fixed value): then they pair within parts.
+    """
+    keys = [c for f in others for c in f.columns]
+    if "part" in df.columns and keys:
+        base = df[level_column(df, factor) == factor.baseline]
+        if base.duplicated(keys).any():
+            keys.append("part")
+    return keys
+
+
 def paired(
     df: pd.DataFrame, factor: Factor, others: list[Factor], metric: str
 ) -> tuple[pd.DataFrame, dict[tuple[Any, ...], np.ndarray]]:
@@ -252,7 +267,7 @@ def paired(
     from scipy.stats import t as student
     from scipy.stats import wilcoxon
 
-    keys = [c for f in others for c in f.columns] + (["part"] if "part" in df.columns else [])
+    keys = pairing_keys(df, factor, others)
     frame = df.assign(_level=level_column(df, factor))
     base = frame[frame["_level"] == factor.baseline]
     base_idx = base.set_index(keys)[metric] if keys else base[metric]
@@ -336,9 +351,13 @@ def write_factor_report(df: pd.DataFrame, results: Path, out: Path, manifest: di
                    f"({f.label(f.baseline)}) equal in every other factor.", ""]  # fmt: skip
             continue
         all_ratios[f.name] = ratios
-        pairing = ", ".join(c for g in others for c in g.columns) or "nothing else varies"
+        pairing = ", ".join(pairing_keys(df, f, others)) or "nothing else varies"
         md += [f"**{f.name}** against {f.label(f.baseline)} (paired by {pairing}; `tables/{file.name}`):", ""]
-        md += [_paired_table(table, f.name), ""]
+        unpaired = table[table["pairs"] == 0]
+        md += [_paired_table(table[table["pairs"] > 0], f.name), ""]
+        if len(unpaired):
+            md += [f"Not compared (no baseline run equal in every other factor): "
+                   f"{', '.join(str(v) for v in unpaired[f.name])}.", ""]  # fmt: skip
     md += _figures(df, results, out, factors, reps, all_ratios, main)
     return md
 
@@ -377,16 +396,22 @@ def _figures(
     md: list[str] = []
     shown = [f for f in factors if f.name in ratios]
     if shown:
-        width = max(4.0, 2.2 + 1.1 * max(len(f.levels) for f in shown))
-        fig, axes = plt.subplots(1, len(shown), figsize=(width * len(shown), 4.0), dpi=110, squeeze=False)
-        for ax, f in zip(axes[0], shown, strict=True):
+        most = max(len(f.levels) for f in shown)
+        width = min(9.0, max(4.0, 1.5 + 0.6 * most))  # a panel per factor, in rows of two or three
+        cols = min(len(shown), 2 if most > 6 else 3)
+        rows = -(-len(shown) // cols)
+        fig, axes = plt.subplots(rows, cols, figsize=(width * cols, 3.8 * rows), dpi=110, squeeze=False)
+        for ax in axes.flat[len(shown) :]:
+            ax.set_visible(False)
+        for ax, f in zip(axes.flat, shown, strict=False):
             levels = [lv for lv in f.levels if lv in ratios[f.name] and len(ratios[f.name][lv])]
             ax.boxplot([ratios[f.name][lv] for lv in levels], showfliers=False)
             ax.set_xticks(range(1, len(levels) + 1), [f.label(lv) for lv in levels], rotation=30, fontsize=8)
             ax.axhline(1.0, color="0.5", linewidth=0.8, linestyle="--")
             ax.set_title(f"{f.name} / {f.label(f.baseline)}", fontsize=9)
             ax.grid(alpha=0.3, axis="y")
-        axes[0, 0].set_ylabel(f"{_metric_label(metric)}: level / baseline (paired runs)")
+        for ax in axes[:, 0]:
+            ax.set_ylabel(f"{_metric_label(metric)}: level / baseline")
         fig.tight_layout()
         with atomic_path(out / "figures" / "paired_ratios.png") as tmp:
             fig.savefig(tmp, format="png")
@@ -394,7 +419,10 @@ def _figures(
         md += ["![paired ratios against each baseline](figures/paired_ratios.png)", ""]
     missing = 0
     for f in factors:
-        fig, ax = plt.subplots(figsize=(9, 4), dpi=110)
+        many = len(f.levels) > 6  # the legend goes beside the plot, and colours from a longer cycle
+        fig, ax = plt.subplots(figsize=(11.5 if many else 9, 4), dpi=110)
+        if len(f.levels) > 10:
+            ax.set_prop_cycle(color=plt.get_cmap("tab20").colors)
         drew = False
         levels = level_column(df, f)
         rep_cols = [c for r in reps for c in r.columns]
@@ -429,7 +457,10 @@ def _figures(
                 fontsize=9,
             )
             ax.grid(alpha=0.3)
-            ax.legend(fontsize=8)
+            if many:
+                ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
+            else:
+                ax.legend(fontsize=8)
             fig.tight_layout()
             name = f"idleness_over_time_by_{f.name}.png"
             with atomic_path(out / "figures" / name) as tmp:

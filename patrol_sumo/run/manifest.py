@@ -26,6 +26,35 @@ def git_commit() -> str | None:
     return proc.stdout.strip() or None if proc.returncode == 0 else None
 
 
+#: The numeric libraries whose versions can move a result's last bits (and so a chaotic run's path).
+NUMERIC_LIBRARIES = ("numpy", "scipy", "pandas", "pyarrow", "torch")
+
+
+@lru_cache(maxsize=1)
+def _libraries() -> dict[str, str | None]:
+    from importlib.metadata import PackageNotFoundError, version
+
+    found: dict[str, str | None] = {}
+    for name in NUMERIC_LIBRARIES:
+        try:
+            found[name] = version(name)
+        except PackageNotFoundError:
+            found[name] = None
+    return found
+
+
+@lru_cache(maxsize=1)
+def _cpu() -> str:
+    """The processor's model name (numpy's vector code, and so a result's last bits, can depend on it)."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text(encoding="utf-8").splitlines():
+            if line.startswith("model name"):
+                return line.partition(":")[2].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
 def environment_manifest() -> dict[str, Any]:
     """Versions and provenance common to every run."""
     return {
@@ -34,5 +63,7 @@ def environment_manifest() -> dict[str, Any]:
         "sumo_version": sumo_version(),
         "python_version": sys.version.split()[0],
         "platform": platform.platform(),
+        "cpu": _cpu(),
+        "libraries": _libraries(),
         "git_commit": git_commit(),
     }
