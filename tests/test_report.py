@@ -210,6 +210,14 @@ def test_a_plugin_strategy_against_sebs_gets_its_comparison(tmp_path: Path) -> N
     assert "no paper values: the runs' maps, dynamics or team sizes are not the paper's" in md
     assert "paper in brackets" not in md and "paper Table" not in md
     assert "beliefs relative to lazy under dynamics" in md.split("## Not made")[1]
+    # a run's folder gone (a sweep copied without them): its factor's picture is not drawn from the rest
+    import shutil
+
+    shutil.rmtree(next((out.folder / "runs").glob("*/*")))
+    md = (write_report(out.folder, output=tmp_path / "partial") / "report.md").read_text()
+    assert "figures/idleness_over_time_by_strategy.png" not in md
+    assert "Idleness over time by strategy not drawn: some of the runs' folders are not in" in md
+    assert not (tmp_path / "partial" / "figures" / "idleness_over_time_by_strategy.png").exists()
 
 
 def test_a_plugin_belief_against_decay_without_lazy(tmp_path: Path) -> None:

@@ -417,12 +417,12 @@ def _figures(
             fig.savefig(tmp, format="png")
         plt.close(fig)
         md += ["![paired ratios against each baseline](figures/paired_ratios.png)", ""]
-    missing = 0
+    missing: list[str] = []
     for f in factors:
         many = len(f.levels) > 6  # the legend goes beside the plot, and colours from a longer cycle
         fig, ax = plt.subplots(figsize=(11.5 if many else 9, 4), dpi=110)
         if len(f.levels) > 10:
-            ax.set_prop_cycle(color=plt.get_cmap("tab20").colors)
+            ax.set_prop_cycle(color=[plt.get_cmap("tab20")(i) for i in range(20)])
         drew = False
         levels = level_column(df, f)
         rep_cols = [c for r in reps for c in r.columns]
@@ -430,11 +430,13 @@ def _figures(
             runs = df[levels == lv]
             spread = np.linspace(0, len(runs) - 1, min(len(runs), SERIES_PER_LEVEL)).astype(int)
             by_rep: dict[Any, list[pd.Series]] = {}
-            for row in runs.iloc[np.unique(spread)].itertuples():
-                file = results / "runs" / str(row.scenario) / str(row.run_id) / "idleness.parquet"
-                if not file.exists():
-                    missing += 1
-                    continue
+            chosen = list(runs.iloc[np.unique(spread)].itertuples())
+            files = [results / "runs" / str(r.scenario) / str(r.run_id) / "idleness.parquet" for r in chosen]
+            if not all(f.exists() for f in files):  # a level drawn from some of its runs would mislead
+                missing.append(f.name)
+                drew = False
+                break
+            for row, file in zip(chosen, files, strict=True):
                 rep = tuple(getattr(row, c) for c in rep_cols) if rep_cols else row.Index
                 by_rep.setdefault(rep, []).append(pd.read_parquet(file).groupby("time")["idleness"].mean())
             if not by_rep:
@@ -467,9 +469,9 @@ def _figures(
                 fig.savefig(tmp, format="png")
             md += [f"![idleness over time by {f.name}](figures/{name})", ""]
         plt.close(fig)
-    if missing and not any("idleness_over_time_by" in m for m in md):
-        md += [f"Idleness over time not drawn: the runs' folders are not in {results / 'runs'} "
-               "(rerun the sweep: it resumes and writes them).", ""]  # fmt: skip
+    if missing:
+        md += [f"Idleness over time by {', '.join(missing)} not drawn: some of the runs' folders are not in "
+               f"{results / 'runs'} (rerun the sweep: it resumes and writes them).", ""]  # fmt: skip
     return md
 
 

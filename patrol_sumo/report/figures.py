@@ -73,24 +73,31 @@ def figures(dyn: pd.DataFrame, df: pd.DataFrame, results: Path, out: Path, profi
 
     # idleness over time for one matched scenario, every method: mean and band over its start sets
     pick = _representative(dyn, "map", "starts")
+    curves: dict[str, pd.DataFrame] = {}
     if not pick.empty:
         first = pick.iloc[0]
         profile = profiles[0] if profiles else first["dynamics"]
         same = matched_runs(df, first, profile)
-        fig, ax = plt.subplots(figsize=(9, 4), dpi=110)
-        sets = 0
         for belief, runs in same.groupby("belief", sort=True):
             files = [
                 results / "runs" / str(r.scenario) / str(r.run_id) / "idleness.parquet"
                 for r in runs.itertuples()
             ]
-            series = [pd.read_parquet(f).groupby("time")["idleness"].mean() for f in files if f.exists()]
-            if not series:
-                continue
-            wide = pd.concat(series, axis=1)
+            if not all(f.exists() for f in files):  # every run of every method, or the picture misleads
+                curves.clear()
+                break
+            series = [pd.read_parquet(f).groupby("time")["idleness"].mean() for f in files]
+            curves[str(belief)] = pd.concat(series, axis=1)
+    if not curves:
+        md += [f"Idleness over time not drawn: the runs' folders are not in {results / 'runs'} "
+               "(rerun the sweep: it resumes and writes them).", ""]  # fmt: skip
+    else:
+        fig, ax = plt.subplots(figsize=(9, 4), dpi=110)
+        sets = 0
+        for belief, wide in curves.items():
             mean = wide.mean(axis=1)
             half = 1.96 * wide.std(axis=1, ddof=1) / np.sqrt(wide.shape[1]) if wide.shape[1] > 1 else 0 * mean
-            line = ax.plot(mean.index, mean.to_numpy(), linewidth=1.0, label=str(belief))
+            line = ax.plot(mean.index, mean.to_numpy(), linewidth=1.0, label=belief)
             ax.fill_between(mean.index, (mean - half).to_numpy(), (mean + half).to_numpy(),
                             color=line[0].get_color(), alpha=0.15, linewidth=0)  # fmt: skip
             sets = max(sets, wide.shape[1])
@@ -116,12 +123,18 @@ def figures(dyn: pd.DataFrame, df: pd.DataFrame, results: Path, out: Path, profi
 
     for p in profiles:
         rows = df[(df["dynamics"] == p)].sort_values(["map", "run_id"])
-        if rows.empty:
+        rows = rows[rows["map"] == rows["map"].iloc[0]] if not rows.empty else rows
+        # the first map's runs of a profile share its instance (where the seed does): any run held
+        first_instance = rows.iloc[0].get("profile_digest") if not rows.empty else None
+        found = [
+            (row, f)
+            for _, row in rows.iterrows()
+            if row.get("profile_digest") == first_instance
+            and (f := results / "runs" / f"{row['scenario']}/{row['run_id']}/profile.parquet").exists()
+        ][:1]
+        if not found:
             continue
-        row = rows.iloc[0]
-        f = results / "runs" / str(row["scenario"]) / str(row["run_id"]) / "profile.parquet"
-        if not f.exists():
-            continue
+        row, f = found[0]
         prof = SpeedProfile.load(f)
         edges = [prof.edges[i] for i in np.linspace(0, len(prof.edges) - 1, 3).round().astype(int)]
         name = f"profile_{p}.png"
