@@ -21,6 +21,11 @@ T = TypeVar("T")
 log = logging.getLogger("patrol_sumo.registry")
 
 
+def _qualified(cls: type) -> str:
+    """``module.Class``: what makes a class the same one when it is defined again."""
+    return f"{cls.__module__}.{cls.__qualname__}"
+
+
 class Registry(Generic[T]):
     """A registry of classes by name, loading entry-point plug-ins on first lookup.
 
@@ -38,11 +43,24 @@ class Registry(Generic[T]):
         self._loaded = False
 
     def register(self, name: str) -> Callable[[type[T]], type[T]]:
-        """Class decorator registering ``cls`` under ``name``."""
+        """Class decorator registering ``cls`` under ``name``.
+
+        The same class defined again (the same module and qualified name: a notebook cell run
+        twice, a plug-in file imported again) takes the name over; another class may not.
+
+        Raises:
+            ValueError: If another class holds ``name``.
+        """
 
         def decorate(cls: type[T]) -> type[T]:
-            if name in self._entries and self._entries[name] is not cls:
-                raise ValueError(f"{self.kind} {name!r} is registered twice")
+            held = self._entries.get(name)
+            if held is not None and held is not cls:
+                if _qualified(held) != _qualified(cls):
+                    raise ValueError(
+                        f"{self.kind} {name!r} is registered already, by {_qualified(held)}: "
+                        f"{_qualified(cls)} needs another name"
+                    )
+                log.debug("%s %r defined again: the new definition replaces the old", self.kind, name)
             self._entries[name] = cls
             return cls
 

@@ -12,7 +12,7 @@ from patrol_sumo.beliefs.decay import DecayParams, DecayToPriorBelief
 from patrol_sumo.beliefs.kalman import AdaptiveKalmanBelief, AdaptiveKalmanParams, KalmanBelief, KalmanParams
 from patrol_sumo.dynamics import SpeedProfile
 from patrol_sumo.errors import InputError
-from patrol_sumo.run import catalog, run_scenario
+from patrol_sumo.run import run_scenario
 from patrol_sumo.run.setup import build_layout
 from patrol_sumo.run.truth import TripOracle, TrueWeights, edge_matrix
 from patrol_sumo.scenario import load_scenario
@@ -73,7 +73,7 @@ def grid_profile(layout, factors: np.ndarray, times: np.ndarray) -> SpeedProfile
 
 
 def test_oracle_equals_the_truth_under_a_constant_factor_and_looks_ahead() -> None:
-    sc = load_scenario(GRID, catalog(), {})
+    sc = load_scenario(GRID, {})
     layout = build_layout(sc)
     step, duration = sc.sumo.step_length, 1000.0
     flat = grid_profile(layout, np.array([0.5]), np.array([0.0]))
@@ -95,17 +95,17 @@ def test_oracle_equals_the_truth_under_a_constant_factor_and_looks_ahead() -> No
 
 def test_oracle_is_refused_with_traffic_and_runs_with_a_profile() -> None:
     with pytest.raises(InputError, match="belief.name: 'oracle' needs the future of the dynamics"):
-        load_scenario(GRID, catalog(), {"belief.name": "oracle", "dynamics.source": "traffic"})
+        load_scenario(GRID, {"belief.name": "oracle", "dynamics.source": "traffic"})
     base = {"strategy.name": "sebs", "team.size": 4, "scenario.duration": 600.0}
     walk = {"dynamics.source": "fast-walk", "dynamics.seed": 1}
     runs = {
-        b: run_scenario(load_scenario(GRID, catalog(), base | walk | {"belief.name": b}))
+        b: run_scenario(load_scenario(GRID, base | walk | {"belief.name": b}))
         for b in ("omniscient", "oracle")
     }
     # the oracle's believed trip times are far closer to what SUMO then measures than omniscient's
     assert runs["oracle"].summary["belief_trip_error"] < 0.1 < runs["omniscient"].summary["belief_trip_error"]
-    quiet = run_scenario(load_scenario(GRID, catalog(), base | {"belief.name": "oracle"}))
-    lazy = run_scenario(load_scenario(GRID, catalog(), base | {"belief.name": "lazy"}))
+    quiet = run_scenario(load_scenario(GRID, base | {"belief.name": "oracle"}))
+    lazy = run_scenario(load_scenario(GRID, base | {"belief.name": "lazy"}))
     assert quiet.summary["mean_idleness"] == lazy.summary["mean_idleness"]  # no dynamics: the prior
 
 
@@ -176,13 +176,13 @@ def test_in_sumo_kalman_adaptive_inflates_only_when_edges_change() -> None:
     base = {"strategy.name": "sebs", "team.size": 4, "scenario.duration": 900.0}
     walk = {"dynamics.source": "fast-walk", "dynamics.seed": 1}
 
-    with Simulation(load_scenario(GRID, catalog(), base)) as lazy:
+    with Simulation(load_scenario(GRID, base)) as lazy:
         prior = lazy.agents[0].weights.copy()  # lazy believes the prior
     edges = prior > 0
 
     def largest_ratio(over: dict[str, object]) -> float:
         """The largest believed trip time / prior over every agent's edges after 900 s."""
-        with Simulation(load_scenario(GRID, catalog(), base | over)) as sim:
+        with Simulation(load_scenario(GRID, base | over)) as sim:
             sim.run_until(900.0)
             return max(float((v.weights[edges] / prior[edges]).max()) for v in sim.agents)
 

@@ -12,7 +12,7 @@ from conftest import REPO
 from patrol_sumo.dynamics import BuildContext
 from patrol_sumo.dynamics.tables import SyntheticCitySource, TravelTimesSource
 from patrol_sumo.errors import InputError
-from patrol_sumo.run import catalog, run_scenario
+from patrol_sumo.run import run_scenario
 from patrol_sumo.scenario import load_scenario
 from patrol_sumo.travel.synthetic import CityProfileParams, city_multiplier
 from patrol_sumo.travel.table import TravelTimeTable, mean_pairwise_correlation
@@ -22,7 +22,7 @@ COUNCIL = BRISTOL / "data"  # Bristol City Council journey times (OGL v3.0; see 
 
 
 def bristol_graph():  # type: ignore[no-untyped-def]
-    sc = load_scenario(BRISTOL, catalog())
+    sc = load_scenario(BRISTOL)
     return sc, sc.patrol_graph().graph
 
 
@@ -88,7 +88,7 @@ def test_city_multiplier_shape() -> None:
 
 def test_replay_on_the_abstract_network_reproduces_the_profile() -> None:
     # one car, 10 h from midnight (the AM peak included); every trip that starts and ends in one slot
-    sc = load_scenario(BRISTOL, catalog(), {"team.size": 1, "team.starts": [0], "scenario.duration": 36000.0})
+    sc = load_scenario(BRISTOL, {"team.size": 1, "team.starts": [0], "scenario.duration": 36000.0})
     r = run_scenario(sc)
     _, g = bristol_graph()
     d = SyntheticCitySource(seed=1).table(g).frame.set_index(["origin", "destination", "slot"])["duration_s"]

@@ -12,7 +12,6 @@ import pytest
 from conftest import write_scenario
 from patrol_sumo.agents import CommsBus
 from patrol_sumo.errors import InputError
-from patrol_sumo.run import catalog
 from patrol_sumo.run.runner import build_layout
 from patrol_sumo.scenario import load_scenario
 from patrol_sumo.world.sumo_world import SumoOptions, SumoWorld
@@ -80,7 +79,7 @@ def test_bus_rejects_bad_settings() -> None:
 
 
 def test_sumo_world_reports_vehicle_positions() -> None:
-    sc = load_scenario(GRID, catalog(), {"team.size": 2})
+    sc = load_scenario(GRID, {"team.size": 2})
     layout = build_layout(sc)
     g = layout.graph
     with SumoWorld(layout, sc.vehicle, SumoOptions()) as world:
@@ -104,12 +103,12 @@ def test_scenario_comms_settings_are_validated(tmp_path: Path) -> None:
     )
     folder = write_scenario(tmp_path / "bad", body)
     with pytest.raises(InputError) as err:
-        load_scenario(folder, catalog())
+        load_scenario(folder)
     text = str(err.value)
     assert "comms.range" in text and "a number >= 0" in text
     assert "comms.loss" in text and "probability" in text
     ok = write_scenario(tmp_path / "ok", body.replace("range = -3", "range = inf").replace("1.5", "0.25"))
-    sc = load_scenario(ok, catalog())
+    sc = load_scenario(ok)
     assert sc.comms.range is None and sc.comms.loss == 0.25
 
 

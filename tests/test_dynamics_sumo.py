@@ -12,14 +12,14 @@ import pytest
 
 from conftest import REPO, write_scenario
 from patrol_sumo.errors import InputError
-from patrol_sumo.run import catalog, run_scenario, write_run
+from patrol_sumo.run import run_scenario, write_run
 from patrol_sumo.run.runner import RunResult
 from patrol_sumo.scenario import load_scenario
 from test_sumo_runs import GRID, ring_scenario
 
 
 def run(folder: Path, **overrides: Any) -> RunResult:
-    return run_scenario(load_scenario(folder, catalog(), overrides))
+    return run_scenario(load_scenario(folder, overrides))
 
 
 def ring_edges(k: int) -> list[list[int]]:
@@ -202,13 +202,13 @@ def test_noisy_prior_is_shared_by_the_team_and_recorded() -> None:
 def test_dynamics_settings_are_validated(tmp_path: Path) -> None:
     body = (GRID / "scenario.toml").read_text() + '\n[dynamics]\nsource = "blockages"\nopen_man = 3\n'
     with pytest.raises(InputError) as err:
-        load_scenario(write_scenario(tmp_path / "a", body), catalog())
+        load_scenario(write_scenario(tmp_path / "a", body))
     assert "dynamics.open_man: unknown parameter" in str(err.value)
     body = (GRID / "scenario.toml").read_text() + '\n[dynamics]\nsource = "replay"\nfile = "nope.csv"\n'
     with pytest.raises(InputError, match="dynamics.file: file not found: nope.csv"):
-        load_scenario(write_scenario(tmp_path / "b", body), catalog())
+        load_scenario(write_scenario(tmp_path / "b", body))
     with pytest.raises(InputError, match="dynamics.source: expected one of blockages, closures, fast-walk"):
-        load_scenario(GRID, catalog(), {"dynamics.source": "rain"})
+        load_scenario(GRID, {"dynamics.source": "rain"})
 
 
 @pytest.mark.parametrize(
@@ -228,7 +228,7 @@ def test_plot_profile_shows_the_profile_the_run_applies(
     assert main(["plot-profile", str(scenario_dir), "-o", str(tmp_path / "p.png"), *sets]) == 0
     printed = capsys.readouterr().out
     overrides = dict(parse_setting(s) for s in settings) | {"scenario.duration": 600.0}
-    run = run_scenario(load_scenario(scenario_dir, catalog(), overrides))
+    run = run_scenario(load_scenario(scenario_dir, overrides))
     assert f"digest {run.summary['profile_digest']}" in printed
 
 
@@ -242,7 +242,7 @@ def test_speeds_written_only_for_used_roads_give_the_same_run(folder: Path) -> N
         over |= {"strategy.name": "sebs", "dynamics.source": "smooth-walk", "dynamics.seed": 2}
     runs = []
     for extra in ((), ("--max-depart-delay", "-1")):  # any extra SUMO argument: every road's speed written
-        with Simulation(load_scenario(folder, catalog(), over | {"sumo.extra_args": list(extra)})) as sim:
+        with Simulation(load_scenario(folder, over | {"sumo.extra_args": list(extra)})) as sim:
             sim.run()
             stats = sim._world._stats  # type: ignore[union-attr]
             runs.append((sim.result(), stats.speed_edits, stats.speed_calls))

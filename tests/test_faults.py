@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from conftest import REPO, write_scenario
-from patrol_sumo.run import catalog, run_scenario
+from patrol_sumo.run import run_scenario
 from patrol_sumo.scenario import load_scenario
 from patrol_sumo.strategies.messages import TargetBook
 
@@ -18,7 +18,7 @@ BREAKDOWN = {"kind": "breakdown", "agent": 1, "at": 600.0, "until": 1200.0}
 
 
 def test_one_of_four_agents_breaks_down_and_returns() -> None:
-    sc = load_scenario(GRID, catalog(), {"strategy.name": "sebs", "faults": [BREAKDOWN]})
+    sc = load_scenario(GRID, {"strategy.name": "sebs", "faults": [BREAKDOWN]})
     result = run_scenario(sc)
     s, v = result.summary, result.visits
     mine = v[v["agent"] == 1]
@@ -35,7 +35,7 @@ def test_one_of_four_agents_breaks_down_and_returns() -> None:
 
 def test_a_breakdown_for_good_counts_as_lost_and_the_team_goes_on() -> None:
     fault = {"kind": "breakdown", "agent": 2, "at": 600.0}
-    s = run_scenario(load_scenario(GRID, catalog(), {"strategy.name": "er", "faults": [fault]})).summary
+    s = run_scenario(load_scenario(GRID, {"strategy.name": "er", "faults": [fault]})).summary
     assert s["agents_lost"] == 1 and s["lost_agents"] == [2] and s["agent_downtime"][2] == 1900.0
     assert s["agents"] == 4  # the team it started with; agents_lost says how many it ended without
 
@@ -48,7 +48,7 @@ def test_a_vaporized_patrol_vehicle_is_reported_lost(
     (folder / "vap.add.xml").write_text(
         '<additional>\n  <vaporizer id="v6_v7" begin="0" end="3000"/>\n</additional>\n'
     )
-    sc = load_scenario(folder, catalog(), {"sumo.additional": ["vap.add.xml"], "scenario.duration": 500.0})
+    sc = load_scenario(folder, {"sumo.additional": ["vap.add.xml"], "scenario.duration": 500.0})
     with caplog.at_level(logging.WARNING, logger="patrol_sumo"):
         result = run_scenario(sc)
     s = result.summary
@@ -62,11 +62,11 @@ def test_a_vaporized_patrol_vehicle_is_reported_lost(
 
 def test_a_blackout_stops_messages_to_and_from_that_agent() -> None:
     base = {"strategy.name": "sebs", "scenario.duration": 1000.0}
-    full = run_scenario(load_scenario(GRID, catalog(), base)).summary
+    full = run_scenario(load_scenario(GRID, base)).summary
     dark = {"kind": "blackout", "agent": 0, "at": 200.0, "until": 800.0}
-    one = run_scenario(load_scenario(GRID, catalog(), base | {"faults": [dark]})).summary
+    one = run_scenario(load_scenario(GRID, base | {"faults": [dark]})).summary
     everyone = {"kind": "blackout", "at": 0.0}
-    none = run_scenario(load_scenario(GRID, catalog(), base | {"faults": [everyone]})).summary
+    none = run_scenario(load_scenario(GRID, base | {"faults": [everyone]})).summary
     assert full["messages_delivered"] > one["messages_delivered"] > 0 and one["messages_blacked_out"] > 0
     assert none["messages_delivered"] == 0 and none["messages_blacked_out"] == 3 * none["messages_sent"]
 
@@ -101,8 +101,8 @@ def test_count_at_is_count_at_those_vertices(team: int) -> None:
 def test_sebs_stops_avoiding_a_broken_down_teammates_target_with_a_timeout() -> None:
     fault = {"kind": "breakdown", "agent": 1, "at": 300.0}
     base = {"strategy.name": "sebs", "faults": [fault], "scenario.duration": 2500.0}
-    stale = run_scenario(load_scenario(GRID, catalog(), base)).summary["mean_idleness"]
-    fresh = run_scenario(load_scenario(GRID, catalog(), base | {"comms.intention_timeout": 60.0})).summary
+    stale = run_scenario(load_scenario(GRID, base)).summary["mean_idleness"]
+    fresh = run_scenario(load_scenario(GRID, base | {"comms.intention_timeout": 60.0})).summary
     # the broken agent's last intention keeps one vertex discounted forever without a timeout
     assert fresh["mean_idleness"] <= stale * 1.02, (fresh["mean_idleness"], stale)
 
@@ -124,14 +124,14 @@ def test_bad_faults_are_named(fault: dict[str, object], expect: str) -> None:
         InputError,
         match=expect.replace("(", r"\(").replace(")", r"\)").replace("[", r"\[").replace("]", r"\]"),
     ):
-        load_scenario(GRID, catalog(), {"faults": [fault]})
+        load_scenario(GRID, {"faults": [fault]})
 
 
 def test_sumo_dying_mid_run_names_the_time() -> None:
     from patrol_sumo import Simulation
     from patrol_sumo.errors import SimulationError
 
-    sc = load_scenario(GRID, catalog(), {"scenario.duration": 500.0})
+    sc = load_scenario(GRID, {"scenario.duration": 500.0})
     with Simulation(sc, backend="traci") as sim:
         sim.run_until(100.0)
         sim._world._conn._proc.kill()  # type: ignore[union-attr]  # SUMO goes away under the run

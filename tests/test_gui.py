@@ -13,7 +13,7 @@ import pytest
 
 from conftest import REPO
 from patrol_sumo.cli.main import main
-from patrol_sumo.run import Simulation, catalog, run_scenario, write_run
+from patrol_sumo.run import Simulation, run_scenario, write_run
 from patrol_sumo.scenario import load_scenario
 from patrol_sumo.world.gui import GuiOptions, idleness_colour
 from patrol_sumo.world.sumo_world import SumoWorld
@@ -52,7 +52,7 @@ def test_colour_scale_goes_green_yellow_red() -> None:
 
 
 def test_live_view_colours_vertices_by_idleness_and_keeps_results(display: str, tmp_path: Path) -> None:
-    sc = load_scenario(GRID, catalog(), {"scenario.duration": 300.0, "strategy.name": "sebs"})
+    sc = load_scenario(GRID, {"scenario.duration": 300.0, "strategy.name": "sebs"})
     view = GuiOptions(start=True, delay_ms=0, screenshot_at=(120.0,), screenshot_dir=tmp_path)
     with Simulation(sc, gui=view) as sim:
         sim.run_until(150.0)
@@ -74,7 +74,7 @@ def test_live_view_colours_vertices_by_idleness_and_keeps_results(display: str, 
 def test_watch_reproduces_a_stored_run(
     display: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    sc = load_scenario(GRID, catalog(), {"scenario.duration": 200.0})
+    sc = load_scenario(GRID, {"scenario.duration": 200.0})
     folder = write_run(run_scenario(sc), tmp_path)
     assert main(["watch", str(folder), "--start", "--delay", "0"]) == 0
     assert "reproduced" in capsys.readouterr().out
@@ -97,5 +97,5 @@ def test_run_gui_screenshot_from_the_command_line(display: str, tmp_path: Path) 
     assert (shots / "screenshot_120.png").read_bytes() != (shots / "screenshot_60.png").read_bytes()
     (folder,) = (out / "grid").iterdir()
     stored = json.loads((folder / "summary.json").read_text())
-    sc = load_scenario(GRID, catalog(), {"scenario.duration": 150.0})
+    sc = load_scenario(GRID, {"scenario.duration": 150.0})
     assert stored == json.loads(json.dumps(run_scenario(sc).summary))  # as libsumo gives

@@ -11,7 +11,7 @@ import pytest
 from conftest import REPO
 from patrol_sumo.cli.main import main
 from patrol_sumo.report.maps import agent_positions, idleness_at, idleness_over_run, load_run_map
-from patrol_sumo.run import catalog, run_scenario, write_run
+from patrol_sumo.run import run_scenario, write_run
 from patrol_sumo.scenario import load_scenario
 
 VISITS = pd.DataFrame(
@@ -41,7 +41,7 @@ def test_agents_are_placed_along_their_trip() -> None:
 
 
 def test_plot_map_of_a_run_headless(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    sc = load_scenario(REPO / "scenarios" / "synthetic" / "grid", catalog(), {"scenario.duration": 300.0})
+    sc = load_scenario(REPO / "scenarios" / "synthetic" / "grid", {"scenario.duration": 300.0})
     folder = write_run(run_scenario(sc), tmp_path)
     m = load_run_map(folder)
     assert len(m.roads) > 0 and len(m.positions) == 25

@@ -15,7 +15,7 @@ from conftest import REPO, write_scenario
 from patrol_sumo.cli.main import main
 from patrol_sumo.graph.road_model import read_road_model
 from patrol_sumo.graph.sumo_net import edge_id
-from patrol_sumo.run import Simulation, build_plan, catalog, run_scenario
+from patrol_sumo.run import Simulation, build_plan, run_scenario
 from patrol_sumo.scenario import load_scenario
 from real_world import BEGIN, END, FORBIDDEN_TURN, FRINGE, departures, feature_city
 
@@ -53,7 +53,7 @@ def test_pois_beside_one_way_fringe_roads_snap_into_the_drivable_part(
     feature_cfg: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     folder = on_city(tmp_path / "sc", feature_cfg)
-    sc = load_scenario(folder, catalog())
+    sc = load_scenario(folder)
     road = sc.patrol_graph().road
     assert road is not None
     model = read_road_model(road.net_file)
@@ -74,7 +74,7 @@ def test_pois_beside_one_way_fringe_roads_snap_into_the_drivable_part(
 
 
 def test_routes_keep_to_the_class_and_the_turns_the_network_allows(feature_cfg: Path, tmp_path: Path) -> None:
-    sc = load_scenario(on_city(tmp_path / "sc", feature_cfg), catalog())
+    sc = load_scenario(on_city(tmp_path / "sc", feature_cfg))
     road = sc.patrol_graph().road
     assert road is not None
     model = read_road_model(road.net_file)
@@ -84,7 +84,7 @@ def test_routes_keep_to_the_class_and_the_turns_the_network_allows(feature_cfg: 
         assert FORBIDDEN_TURN not in pairs
         assert all(graph[model.index[a], model.index[b]] > 0 for a, b in pairs)
     # as a bus, the patrol may stop on the bus lane
-    bus = load_scenario(tmp_path / "sc", catalog(), {"vehicle.vclass": "bus"})
+    bus = load_scenario(tmp_path / "sc", {"vehicle.vclass": "bus"})
     assert bus.patrol_graph().road.stops[2].lane == 1  # type: ignore[union-attr]
 
 
@@ -92,7 +92,7 @@ def test_a_patrol_on_the_users_sumocfg_runs_at_its_time_of_day(feature_cfg: Path
     folder = on_city(
         tmp_path / "sc", feature_cfg, '[[faults]]\nkind = "breakdown"\nagent = 0\nat = 300.0\nuntil = 600.0\n'
     )
-    sc = load_scenario(folder, catalog())
+    sc = load_scenario(folder)
     assert (sc.begin, sc.duration) == (BEGIN, END - BEGIN)
     with Simulation(sc) as sim:
         assert sim.time == 0.0
@@ -158,7 +158,7 @@ def test_import_sumo_writes_a_scenario_that_runs_as_it_is(
 
 def test_pois_spread_over_the_network_are_written_with_the_run(feature_cfg: Path, tmp_path: Path) -> None:
     folder = on_city(tmp_path / "sc", feature_cfg, "")
-    sc = load_scenario(folder, catalog(), {"graph.pois": 6, "team.starts": None, "scenario.duration": 120.0})
+    sc = load_scenario(folder, {"graph.pois": 6, "team.starts": None, "scenario.duration": 120.0})
     road = sc.patrol_graph().road
     assert road is not None and road.generated and road.graph.n == 6
     result = run_scenario(sc)
@@ -167,7 +167,7 @@ def test_pois_spread_over_the_network_are_written_with_the_run(feature_cfg: Path
 
     folder = write_run(result, tmp_path / "results")
     written = folder / "pois.csv"
-    reread = load_scenario(tmp_path / "sc", catalog(), {"graph.pois": str(written), "team.starts": None})
+    reread = load_scenario(tmp_path / "sc", {"graph.pois": str(written), "team.starts": None})
     assert [s.edge for s in reread.patrol_graph().road.stops] == [s.edge for s in road.stops]  # type: ignore[union-attr]
 
 
@@ -177,7 +177,7 @@ def test_fastest_routing_drives_round_a_slowed_road(city: Path) -> None:
     over = {"strategy.name": "sebs", "scenario.duration": 900.0}
     times = {}
     for routing in ("fixed", "fastest"):
-        sc = load_scenario(city, catalog(), over | {"vehicle.routing": routing})
+        sc = load_scenario(city, over | {"vehicle.routing": routing})
         road = sc.patrol_graph().road
         assert road is not None
         slow = road.routes[(2, 0)][1]  # a road in the middle of the route from POI 2 to POI 0
@@ -208,7 +208,7 @@ def test_fastest_routing_drives_round_a_slowed_road(city: Path) -> None:
 def test_a_patrol_car_kept_off_a_blocked_road_waits_and_the_wait_is_counted(
     city: Path, tmp_path: Path
 ) -> None:
-    sc = load_scenario(city, catalog())
+    sc = load_scenario(city)
     road = sc.patrol_graph().road
     assert road is not None
     start = road.stops[0]
@@ -219,7 +219,7 @@ def test_a_patrol_car_kept_off_a_blocked_road_waits_and_the_wait_is_counted(
         f'<stop lane="{start.edge}_0" endPos="{start.pos + 1:.1f}" duration="40"/></vehicle></routes>\n'
     )
     result = run_scenario(
-        load_scenario(city, catalog(), {"sumo.route_files": [str(blocker)], "scenario.duration": 300.0})
+        load_scenario(city, {"sumo.route_files": [str(blocker)], "scenario.duration": 300.0})
     )
     s = result.summary
     assert (
@@ -233,7 +233,7 @@ def test_a_patrol_car_kept_off_a_blocked_road_waits_and_the_wait_is_counted(
 
 
 def test_bristol_from_seven_applies_the_days_speeds_of_that_window() -> None:
-    day = load_scenario(REPO / "scenarios" / "bristol", catalog())
+    day = load_scenario(REPO / "scenarios" / "bristol")
     full = build_plan(day).profile
     assert full is not None
     # the extra argument makes SUMO's speeds every road's, not just the ones a patrol car will drive
@@ -242,7 +242,7 @@ def test_bristol_from_seven_applies_the_days_speeds_of_that_window() -> None:
         "scenario.duration": 7200.0,
         "sumo.extra_args": ["--max-depart-delay", "60"],
     }
-    peak = load_scenario(REPO / "scenarios" / "bristol", catalog(), over)
+    peak = load_scenario(REPO / "scenarios" / "bristol", over)
     assert peak.begin == 25200.0
     import libsumo
 
@@ -283,7 +283,7 @@ def test_an_osm_extract_through_import_osm(tmp_path: Path, capsys: pytest.Captur
     )
     assert main(["validate", str(folder)]) == 0
     assert "moved" in capsys.readouterr().out  # the spur's POIs moved into the drivable part
-    result = run_scenario(load_scenario(folder, catalog()))
+    result = run_scenario(load_scenario(folder))
     assert set(result.visits["vertex"]) == set(range(len(OSM_POIS))) and result.summary["teleports"] == 0
 
 
@@ -323,11 +323,9 @@ def small_osm() -> str:
 
 def test_fleet_figures_are_on_for_cars_and_asked_for_robots() -> None:
     grid = REPO / "scenarios" / "synthetic" / "grid"
-    robots = run_scenario(load_scenario(grid, catalog(), {"scenario.duration": 200.0}))
+    robots = run_scenario(load_scenario(grid, {"scenario.duration": 200.0}))
     assert robots.summary["patrol_distance"] is None and robots.agents["distance_m"].isna().all()
-    asked = run_scenario(
-        load_scenario(grid, catalog(), {"scenario.duration": 200.0, "output.fleet_figures": True})
-    )
+    asked = run_scenario(load_scenario(grid, {"scenario.duration": 200.0, "output.fleet_figures": True}))
     s = asked.summary
     trips = asked.visits[asked.visits["trip_time"] > 0]
     graph = asked.scenario.patrol_graph().graph
@@ -345,14 +343,14 @@ def test_the_bristol_morning_peak_example_follows_the_council_volumes() -> None:
     from patrol_sumo.dynamics import BuildContext
 
     folder = REPO / "scenarios" / "bristol" / "roads-peak"
-    sc = load_scenario(folder, catalog())
+    sc = load_scenario(folder)
     assert (sc.begin, sc.duration) == (25200.0, 10800.0) and sc.dynamics.volume is not None
     council = pd.read_csv(REPO / "scenarios" / "bristol" / "data" / "council_weekday_multiplier.csv")
     hourly = [council[council["hhmm"].str.startswith(h)]["ratio_median"].mean() for h in ("07", "08", "09")]
     periods = sc.dynamics.periods(BuildContext(sc.patrol_graph().graph, sc.duration, sc.seed, begin=sc.begin))
     assert np.allclose(periods, [sc.dynamics.period / m for m in hourly])  # volume ∝ the multiplier
     # ten minutes of it on SUMO: the demand drives, the patrol patrols
-    short = load_scenario(folder, catalog(), {"scenario.duration": 600.0})
+    short = load_scenario(folder, {"scenario.duration": 600.0})
     s = run_scenario(short).summary
     assert s["traffic_departed"] > 200 and s["trips"] > 0 and s["begin"] == 25200.0
 

@@ -64,3 +64,47 @@ def test_the_catalogues_list_a_plugin(tmp_path: Path, capsys: pytest.CaptureFixt
     assert main(["strategies", "--plugin", str(plugin)]) == 0
     listed = capsys.readouterr().out
     assert "catalogued-one" in listed and "listed with --plugin" in listed
+
+
+def test_a_class_defined_again_takes_its_name_over_and_another_class_is_refused() -> None:
+    reg: Registry[Strategy] = Registry("strategy", "test.patrol.none", "patrol_sumo.strategies.builtin")
+    cell = "from patrol_sumo.strategies import Decision, Strategy\n" + "\n".join(
+        [
+            "@reg.register('mine')",
+            "class Mine(Strategy):",
+            "    def decide(self, view):",
+            "        return Decision(view.neighbours[{k}])",
+        ]
+    )
+    first: dict[str, object] = {"reg": reg, "__name__": "notebook"}
+    exec(cell.format(k=0), first)  # a notebook cell, run twice: the second definition wins
+    again: dict[str, object] = {"reg": reg, "__name__": "notebook"}
+    exec(cell.format(k=-1), again)
+    assert reg.get("mine") is again["Mine"] and reg.get("mine") is not first["Mine"]
+    other: dict[str, object] = {"reg": reg, "__name__": "elsewhere"}
+    with pytest.raises(ValueError) as caught:
+        exec(cell.format(k=0), other)
+    assert str(caught.value) == (
+        "strategy 'mine' is registered already, by notebook.Mine: elsewhere.Mine needs another name"
+    )
+    assert reg.get("mine") is again["Mine"]
+
+
+def test_a_plugin_file_taking_a_builtin_name_is_one_line(
+    tmp_path: Path, capfd: pytest.CaptureFixture[str]
+) -> None:
+    from patrol_sumo.cli.main import main
+
+    plugin = tmp_path / "takes_sebs.py"
+    plugin.write_text(
+        "from patrol_sumo.strategies import STRATEGIES, Decision, Strategy\n\n\n"
+        '@STRATEGIES.register("sebs")\nclass Mine(Strategy):\n'
+        "    def decide(self, view):\n        return Decision(view.neighbours[0])\n"
+    )
+    assert main(["strategies", "--plugin", str(plugin)]) == 2
+    err = capfd.readouterr().err.strip()
+    assert err == (
+        f"error: --plugin: {plugin}: cannot import: ValueError: strategy 'sebs' is registered already, by "
+        "patrol_sumo.strategies.sebs.SebsStrategy: takes_sebs.Mine needs another name"
+    )
+    sys.modules.pop("takes_sebs", None)

@@ -9,7 +9,6 @@ import pytest
 
 from conftest import REPO
 from patrol_sumo.dynamics.road_fit import fit_road_factors
-from patrol_sumo.run import catalog
 from patrol_sumo.scenario import load_scenario
 
 ROADS = REPO / "scenarios" / "bristol" / "roads"
@@ -36,7 +35,7 @@ def test_nnls_keeps_multipliers_above_the_floor() -> None:
 
 
 def test_bristol_arterial_network_routes_every_patrol_edge() -> None:
-    sc = load_scenario(ROADS, catalog())
+    sc = load_scenario(ROADS)
     loaded = sc.patrol_graph()
     assert loaded.road is not None and loaded.graph.n == 16
     assert len({s.edge for s in loaded.road.stops}) == 16  # each residence on its own road
@@ -57,7 +56,7 @@ def test_replay_on_the_road_network_matches_the_profile_within_tolerance() -> No
     from patrol_sumo.dynamics.tables import SyntheticCitySource
     from patrol_sumo.run import run_scenario
 
-    sc = load_scenario(ROADS, catalog(), {"team.size": 1, "team.starts": [0], "scenario.duration": 36000.0})
+    sc = load_scenario(ROADS, {"team.size": 1, "team.starts": [0], "scenario.duration": 36000.0})
     r = run_scenario(sc)
     s = r.summary
     assert s["road_fit_rms_residual"] is not None and s["road_fit_rms_residual"] < 0.15
@@ -145,7 +144,7 @@ def test_geojson_roads_source_builds_a_network_and_snaps_pois(tmp_path) -> None:
         size = 1
         """,
     )
-    sc = load_scenario(folder, catalog())
+    sc = load_scenario(folder)
     loaded = sc.patrol_graph()
     assert loaded.road is not None and loaded.graph.n == 3
     assert set(loaded.road.routes) == set(loaded.graph.edges) and len(loaded.graph.edges) == 6

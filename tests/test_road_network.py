@@ -8,13 +8,13 @@ import pytest
 
 from conftest import POIS, write_scenario
 from patrol_sumo.errors import InputError
-from patrol_sumo.run import catalog, run_scenario
+from patrol_sumo.run import run_scenario
 from patrol_sumo.scenario import load_scenario
 from patrol_sumo.strategies import STRATEGIES
 
 
 def test_pois_snap_to_roads_and_patrol_edges_are_routed(city: Path) -> None:
-    sc = load_scenario(city, catalog())
+    sc = load_scenario(city)
     assert sc.vehicle.kind == "car"  # road networks default to cars
     loaded = sc.patrol_graph()
     g, road = loaded.graph, loaded.road
@@ -29,7 +29,7 @@ def test_pois_snap_to_roads_and_patrol_edges_are_routed(city: Path) -> None:
 
 
 def test_cars_patrol_the_pois(city: Path) -> None:
-    sc = load_scenario(city, catalog())
+    sc = load_scenario(city)
     result = run_scenario(sc)
     visits = result.visits
     assert set(visits["vertex"]) == set(range(5))
@@ -50,11 +50,11 @@ def test_poi_far_from_any_road_is_an_input_error(city: Path, tmp_path: Path) -> 
     with pytest.raises(
         InputError, match=r"Faraway: \(5000, 5000\) is outside the network \(x 0..450, y 0..450\)"
     ):
-        load_scenario(folder, catalog())
+        load_scenario(folder)
     # inside the network but no road near enough: a block's centre is 75 m from its roads
     (folder / "pois.csv").write_text(POIS + "5,Middle,75,75\n")
     with pytest.raises(InputError, match="Middle: no road for passenger within 50 m"):
-        load_scenario(folder, catalog(), {"graph.snap_radius": 50.0})
+        load_scenario(folder, {"graph.snap_radius": 50.0})
 
 
 @pytest.mark.parametrize(
@@ -62,7 +62,7 @@ def test_poi_far_from_any_road_is_an_input_error(city: Path, tmp_path: Path) -> 
 )
 def test_every_strategy_drives_cars_on_the_directed_road_graph(city: Path, strategy: str) -> None:
     # routed free-flow times differ by direction here: (u, v) and (v, u) are separate belief entries
-    sc = load_scenario(city, catalog(), {"strategy.name": strategy, "scenario.duration": 900.0})
+    sc = load_scenario(city, {"strategy.name": strategy, "scenario.duration": 900.0})
     result = run_scenario(sc)
     trips = result.visits[result.visits["trip_time"] > 0]
     assert sorted(trips["agent"].unique()) == [0, 1]
@@ -133,4 +133,4 @@ def test_loading_and_running_on_a_road_network_warns_of_nothing(city: Path, tmp_
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         load_road_network(city / "city.net.xml", city / "pois.csv", "delaunay", cache_dir=tmp_path)
-        run_scenario(load_scenario(city, catalog(), {"scenario.duration": 60.0}))
+        run_scenario(load_scenario(city, {"scenario.duration": 60.0}))

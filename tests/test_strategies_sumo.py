@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from conftest import DIAG_MAP, write_scenario
-from patrol_sumo.run import catalog, run_scenario
+from patrol_sumo.run import run_scenario
 from patrol_sumo.run.runner import RunResult
 from patrol_sumo.scenario import load_scenario
 from patrol_sumo.strategies import STRATEGIES
@@ -20,7 +20,7 @@ TEAM_SIZES = (1, 2, 4, 8, 16)
 
 
 def run(folder: Path, **overrides: Any) -> RunResult:
-    return run_scenario(load_scenario(folder, catalog(), overrides))
+    return run_scenario(load_scenario(folder, overrides))
 
 
 @pytest.fixture(scope="module")

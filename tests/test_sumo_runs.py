@@ -12,7 +12,7 @@ import pandas as pd
 import pytest
 
 from conftest import REPO, write_scenario
-from patrol_sumo.run import catalog, run_scenario, write_run
+from patrol_sumo.run import run_scenario, write_run
 from patrol_sumo.scenario import load_scenario
 from patrol_sumo.world.layout import STOP_BEFORE_END
 from patrol_sumo.world.vehicles import VehicleSpec
@@ -60,7 +60,7 @@ def hand_mean_idleness(k: int, first: float, trip: float, horizon: float) -> flo
 
 def test_single_cr_agent_goes_round_a_ring_and_matches_hand_idleness(tmp_path: Path) -> None:
     k, length, T, step = 6, 20.0, 2000.0, 1.0
-    sc = load_scenario(ring_scenario(tmp_path, k, length, T, step), catalog())
+    sc = load_scenario(ring_scenario(tmp_path, k, length, T, step))
     result = run_scenario(sc)
     seq = result.visits["vertex"].tolist()
     direction = (seq[1] - seq[0]) % k
@@ -85,7 +85,7 @@ def test_single_cr_agent_goes_round_a_ring_and_matches_hand_idleness(tmp_path: P
 
 
 def test_grid_visit_intervals_are_sums_of_measured_trips() -> None:
-    sc = load_scenario(GRID, catalog(), {"team.size": 2, "scenario.duration": 600.0, "team.starts": [6, 18]})
+    sc = load_scenario(GRID, {"team.size": 2, "scenario.duration": 600.0, "team.starts": [6, 18]})
     result = run_scenario(sc)
     visits = result.visits
     robot = sc.vehicle
@@ -113,7 +113,7 @@ def test_grid_visit_intervals_are_sums_of_measured_trips() -> None:
 def test_same_seed_same_summary_and_random_seeds_differ(tmp_path: Path) -> None:
     def summary(seed: int) -> str:
         sc = load_scenario(
-            GRID, catalog(), {"strategy.name": "random", "scenario.seed": seed, "scenario.duration": 500.0}
+            GRID, {"strategy.name": "random", "scenario.seed": seed, "scenario.duration": 500.0}
         )
         folder = write_run(run_scenario(sc), tmp_path / f"out{seed}-{len(list(tmp_path.iterdir()))}")
         return (folder / "summary.json").read_text()
@@ -125,7 +125,7 @@ def test_same_seed_same_summary_and_random_seeds_differ(tmp_path: Path) -> None:
 
 
 def test_traci_backend_gives_the_libsumo_results() -> None:
-    sc = load_scenario(GRID, catalog(), {"scenario.duration": 300.0})
+    sc = load_scenario(GRID, {"scenario.duration": 300.0})
     lib = run_scenario(sc, backend="libsumo")
     tra = run_scenario(sc, backend="traci")
     assert lib.summary == tra.summary

@@ -8,7 +8,6 @@ import pytest
 
 from conftest import REPO, write_scenario
 from patrol_sumo.errors import InputError
-from patrol_sumo.run import catalog
 from patrol_sumo.scenario import load_scenario
 
 TWO_ISLANDS = (
@@ -67,7 +66,7 @@ def test_unknown_strategy_and_bad_params_are_reported(tmp_path: Path) -> None:
         """,
     )
     with pytest.raises(InputError) as err:
-        load_scenario(folder, catalog())
+        load_scenario(folder)
     text = str(err.value)
     assert "strategy.params.start_offset: expected a number >= 0, got 'soon'" in text
     assert "strategy.params.speed: unknown parameter (known: start_offset)" in text
@@ -76,12 +75,12 @@ def test_unknown_strategy_and_bad_params_are_reported(tmp_path: Path) -> None:
 
 def test_overrides_are_validated_like_the_file() -> None:
     grid = REPO / "scenarios" / "synthetic" / "grid"
-    sc = load_scenario(grid, catalog(), {"team.size": 8, "strategy.name": "random", "scenario.seed": 7})
+    sc = load_scenario(grid, {"team.size": 8, "strategy.name": "random", "scenario.seed": 7})
     assert (sc.team.size, sc.strategy.name, sc.seed) == (8, "random", 7)
     with pytest.raises(InputError, match="team.size: expected an integer >= 1"):
-        load_scenario(grid, catalog(), {"team.size": 0})
+        load_scenario(grid, {"team.size": 0})
     with pytest.raises(InputError, match="team.starts: has 1 entries but team.size is 2"):
-        load_scenario(grid, catalog(), {"team.size": 2, "team.starts": [3]})
+        load_scenario(grid, {"team.size": 2, "team.starts": [3]})
     cli = subprocess.run(
         [sys.executable, "-m", "patrol_sumo.cli.main", "run", str(grid), "--duration", "-5"],
         capture_output=True,
@@ -110,9 +109,9 @@ def test_run_id_does_not_depend_on_where_the_folder_is(tmp_path: Path) -> None:
     grid = REPO / "scenarios" / "synthetic" / "grid"
     copy = tmp_path / "elsewhere" / "grid"
     shutil.copytree(grid, copy)
-    a, b = load_scenario(grid, catalog()), load_scenario(copy, catalog())
+    a, b = load_scenario(grid), load_scenario(copy)
     assert run_id(a) == run_id(b)
-    assert run_id(a) != run_id(load_scenario(grid, catalog(), {"scenario.seed": 2}))
+    assert run_id(a) != run_id(load_scenario(grid, {"scenario.seed": 2}))
     assert run_id(a).startswith("cr-lazy-n4-seed1-")
 
 
@@ -127,9 +126,7 @@ def test_set_options_are_toml_values_applied_after_a_new_strategy_name() -> None
         parse_setting("junk")
     grid = REPO / "scenarios" / "synthetic" / "grid"
     # params given with a new name survive, whatever the order on the command line
-    sc = load_scenario(
-        grid, catalog(), {"strategy.params.variant": "patrolling_sim", "strategy.name": "sebs"}
-    )
+    sc = load_scenario(grid, {"strategy.params.variant": "patrolling_sim", "strategy.name": "sebs"})
     assert sc.strategy.name == "sebs" and sc.strategy.params.variant == "patrolling_sim"
 
 
@@ -154,7 +151,7 @@ def test_a_demand_naming_roads_with_spaces_round_them_is_for_this_network(tmp_pa
     (folder / "demand.rou.xml").write_text(
         '<routes><flow id="f" from=" v0_v1" to="v1_v2 " begin="0" end="100" number="3"/></routes>\n'
     )
-    sc = load_scenario(folder, catalog(), {"sumo.route_files": ["demand.rou.xml"]})
+    sc = load_scenario(folder, {"sumo.route_files": ["demand.rou.xml"]})
     assert sc.sumo.route_files == ((folder / "demand.rou.xml").resolve(),)
 
 
@@ -164,13 +161,13 @@ def test_keys_added_later_keep_the_ids_of_runs_made_before_them() -> None:
     from patrol_sumo.run.setup import run_id
 
     grid = REPO / "scenarios" / "synthetic" / "grid"
-    assert run_id(load_scenario(grid, catalog())) == "cr-lazy-n4-seed1-a97fe5a7"
+    assert run_id(load_scenario(grid)) == "cr-lazy-n4-seed1-a97fe5a7"
     for key, value in (
         ("scenario.begin", "07:00"),
         ("vehicle.routing", "fastest"),
         ("output.fleet_figures", True),
     ):
-        assert run_id(load_scenario(grid, catalog(), {key: value})) != "cr-lazy-n4-seed1-a97fe5a7", key
+        assert run_id(load_scenario(grid, {key: value})) != "cr-lazy-n4-seed1-a97fe5a7", key
 
 
 def test_a_dict_given_in_code_is_named_as_such() -> None:

@@ -8,7 +8,7 @@ import pytest
 
 from conftest import REPO
 from patrol_sumo.errors import PluginError
-from patrol_sumo.run import catalog, run_scenario
+from patrol_sumo.run import run_scenario
 from patrol_sumo.run.setup import run_id
 from patrol_sumo.scenario import load_scenario
 from patrol_sumo.strategies import STRATEGIES, Decision, DecisionView, Strategy
@@ -20,7 +20,6 @@ def test_patrol_teleports_are_counted_logged_and_survived(caplog: pytest.LogCapt
     # 16 robots that dwell 20 s at every vertex block the lanes; a 3 s teleport time makes SUMO teleport them
     sc = load_scenario(
         GRID,
-        catalog(),
         {"team.size": 16, "scenario.duration": 400.0, "vehicle.dwell": 20.0, "sumo.time_to_teleport": 3.0},
     )
     with caplog.at_level(logging.WARNING, logger="patrol_sumo.world.sumo"):
@@ -48,7 +47,7 @@ class CrashingStrategy(Strategy):
 
 
 def test_sumo_is_closed_when_a_run_fails() -> None:
-    sc = load_scenario(GRID, catalog(), {"strategy.name": "test-crash-after-5", "team.size": 1})
+    sc = load_scenario(GRID, {"strategy.name": "test-crash-after-5", "team.size": 1})
     with pytest.raises(PluginError) as caught:
         run_scenario(sc)
     # one line: the run, the strategy with its file, when, who, where, what it raised and at which line
@@ -59,7 +58,7 @@ def test_sumo_is_closed_when_a_run_fails() -> None:
     )
     assert isinstance(caught.value.__cause__, PluginError) and "\n" not in line
     # libsumo holds one simulation per process: this works only if the failed run closed its SUMO
-    again = load_scenario(GRID, catalog(), {"scenario.duration": 100.0})
+    again = load_scenario(GRID, {"scenario.duration": 100.0})
     assert run_scenario(again).summary["visits"] > 4
 
 

@@ -30,15 +30,14 @@ VARIANTS: dict[str, dict[str, Any]] = {
 
 def one_run(overrides: dict[str, Any]) -> dict[str, Any]:
     """The summary of one Bristol run."""
-    from patrol_sumo.run import catalog, run_scenario
+    from patrol_sumo.run import run_scenario
     from patrol_sumo.scenario import load_scenario
 
-    return dict(run_scenario(load_scenario(BRISTOL, catalog(), overrides)).summary)
+    return dict(run_scenario(load_scenario(BRISTOL, overrides)).summary)
 
 
 def main() -> int:
     """Print idleness relative to lazy and the belief's trip-time error per variant and strategy."""
-    from patrol_sumo.run import catalog
     from patrol_sumo.run.start_sets import magesim_start_set
     from patrol_sumo.scenario import load_scenario
 
@@ -46,7 +45,7 @@ def main() -> int:
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--agents", type=int, default=4)
     args = ap.parse_args()
-    sc = load_scenario(BRISTOL, catalog(), {})
+    sc = load_scenario(BRISTOL, {})
     graph = sc.patrol_graph().graph
     strategies = ("sebs", "er", "mns")
     jobs = []

@@ -12,10 +12,9 @@ from typing import Any
 def _load(
     folder: Path, overrides: dict[str, Any] | None = None, origins: dict[str, tuple[str, str]] | None = None
 ) -> Any:
-    from patrol_sumo.run import catalog
     from patrol_sumo.scenario import load_scenario
 
-    return load_scenario(folder, catalog(), overrides, origins)
+    return load_scenario(folder, overrides, origins=origins)
 
 
 def cmd_validate(args: argparse.Namespace) -> int:

@@ -131,7 +131,6 @@ def cmd_import_sumo(args: argparse.Namespace) -> int:
     from patrol_sumo.atomic import atomic_directory
     from patrol_sumo.clock import format_clock
     from patrol_sumo.graph.road_net import load_road_network
-    from patrol_sumo.run import catalog
     from patrol_sumo.scenario import Scenario
     from patrol_sumo.scenario.demand import scan_demand
     from patrol_sumo.scenario.sumocfg import read_sumo_config
@@ -184,7 +183,7 @@ def cmd_import_sumo(args: argparse.Namespace) -> int:
         # the folder must run as written: read it from here (beside OUTDIR, so relative paths are the
         # same), its problems named as in OUTDIR
         doc = tomllib.loads((tmp / "scenario.toml").read_text(encoding="utf-8"))
-        sc = Scenario.from_dict(doc, tmp, catalog=catalog(), file=str(out / "scenario.toml"))
+        sc = Scenario.from_dict(doc, tmp, file=str(out / "scenario.toml"))
     spread = f"spread over {config.net.name} (seed {args.seed})" if road.generated else f"from {pois}"
     print(f"imported {src} into {out}: {road.graph.n} POIs {spread}, {len(road.routes)} patrol edges")
     if times:

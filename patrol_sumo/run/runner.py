@@ -6,12 +6,12 @@ from collections.abc import Callable
 from pathlib import Path
 
 from patrol_sumo.run.results import RunResult
-from patrol_sumo.run.setup import LANE_WIDTH, build_layout, build_plan, catalog, run_id
+from patrol_sumo.run.setup import LANE_WIDTH, build_layout, build_plan, run_id
 from patrol_sumo.run.simulation import Simulation
 from patrol_sumo.scenario import Scenario
 from patrol_sumo.world.gui import GuiOptions
 
-__all__ = ["LANE_WIDTH", "RunResult", "build_layout", "build_plan", "catalog", "run_id", "run_scenario"]
+__all__ = ["LANE_WIDTH", "RunResult", "build_layout", "build_plan", "run_id", "run_scenario"]
 
 
 def run_scenario(

@@ -21,14 +21,13 @@ from numpy.typing import NDArray
 from patrol_sumo.agents import Agent
 from patrol_sumo.beliefs import BELIEFS, BeliefContext
 from patrol_sumo.beliefs.prior import noisy_prior
-from patrol_sumo.catalog import default_catalog
 from patrol_sumo.comms import CommsBus
 from patrol_sumo.dynamics import BuildContext, DynamicsPlan
 from patrol_sumo.errors import InputError, PatrolSumoError, Problem, SimulationError
 from patrol_sumo.graph.patrol_graph import PatrolGraph
 from patrol_sumo.graph.sumo_net import RoadStyle, build_sumo_net
 from patrol_sumo.run.seeds import RunSeeds
-from patrol_sumo.scenario import Catalog, Scenario
+from patrol_sumo.scenario import Scenario
 from patrol_sumo.strategies import STRATEGIES, AgentContext
 from patrol_sumo.world.connection import SumoStartError
 from patrol_sumo.world.gui import GuiOptions
@@ -39,11 +38,6 @@ log = logging.getLogger("patrol_sumo.run")
 
 #: Lane width of networks built from a patrol graph, by vehicle kind (m).
 LANE_WIDTH = {"robot": 0.8, "car": 3.2}
-
-
-def catalog() -> Catalog:
-    """Parameter classes of every registered strategy and belief, for scenario validation."""
-    return default_catalog()
 
 
 #: Keys that joined the configuration after run ids were first given out, with the value meaning

@@ -33,21 +33,22 @@ def _set_dotted(doc: dict[str, Any], dotted: str, value: Any) -> None:
 
 def load_scenario(
     folder: Path,
-    catalog: Catalog | None = None,
     overrides: Mapping[str, Any] | None = None,
+    *,
     origins: Mapping[str, tuple[str, str]] | None = None,
+    catalog: Catalog | None = None,
 ) -> Scenario:
     """Load and validate the scenario in ``folder``.
 
     Args:
         folder: The scenario folder (holding ``scenario.toml``).
-        catalog: Parameter classes of the strategies and beliefs (default: the registered ones).
         overrides: Dotted keys replacing file values (``{"team.size": 4}``), validated like the file;
             a ``None`` value removes the key. Overriding ``strategy.name`` or ``belief.name`` with a
             different name drops the file's parameters for the old one.
         origins: Where each override came from, ``(file, key)`` (``("--set", "team.size")``, a
             sweep's ``("sweep.toml", "factors.team.size")``): a problem with an override's key is
             reported there, not in ``scenario.toml``. Default: ``--set`` and the key.
+        catalog: Parameter classes of the strategies and beliefs (default: the registered ones).
 
     Returns:
         The scenario.

@@ -7,8 +7,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from patrol_sumo.catalog import default_catalog
 from patrol_sumo.errors import InputError, Problem
-from patrol_sumo.run import catalog, run_scenario
+from patrol_sumo.run import run_scenario
 from patrol_sumo.run.runner import RunResult, run_id
 from patrol_sumo.scenario import load_scenario
 from patrol_sumo.sweep.spec import SweepSpec, Task, expand, resolve_start_set
@@ -52,13 +53,13 @@ def prepare(spec: SweepSpec) -> list[PreparedRun]:
         InputError: Every problem of every run, each prefixed with its factor values.
     """
     import_plugins(spec.plugins)
-    cat = catalog()
+    cat = default_catalog()  # once for every run
     runs: dict[str, PreparedRun] = {}
     problems: list[Problem] = []
     for task in expand(spec):
         try:
             task = _with_starts(task, cat)
-            sc = load_scenario(task.folder, cat, task.overrides, task.origins)
+            sc = load_scenario(task.folder, task.overrides, origins=task.origins, catalog=cat)
         except InputError as exc:
             where = ", ".join(f"{k}={v}" for k, v in task.factors.items())
             problems += [Problem(p.file, p.key, f"{p.message} (in the run {where})") for p in exc.problems]
@@ -107,7 +108,7 @@ def grouped_problems(problems: list[Problem], limit: int = SHOWN_PROBLEMS) -> li
 def _with_starts(task: Task, cat: Any) -> Task:
     if "start_set" not in task.factors:
         return task
-    sc = load_scenario(task.folder, cat, task.overrides | {"team.starts": None}, task.origins)
+    sc = load_scenario(task.folder, task.overrides | {"team.starts": None}, origins=task.origins, catalog=cat)
     graph = sc.patrol_graph().graph
     return resolve_start_set(task, graph.name, graph.n, sc.team.size)
 
@@ -132,7 +133,7 @@ def execute(
     run, and the pipe their tables; the folder is written atomically, as the driver would.
     """
     import_plugins(plugins)
-    sc = load_scenario(run.task.folder, catalog(), run.overrides, run.task.origins)
+    sc = load_scenario(run.task.folder, run.overrides, origins=run.task.origins)
     result = run_scenario(sc)
     if write_to is None:
         return result

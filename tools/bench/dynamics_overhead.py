@@ -13,14 +13,14 @@ import statistics
 import time
 from pathlib import Path
 
-from patrol_sumo.run import catalog, run_scenario
+from patrol_sumo.run import run_scenario
 from patrol_sumo.scenario import load_scenario
 
 GRID = Path(__file__).resolve().parents[2] / "scenarios" / "synthetic" / "grid"
 
 
 def timed(overrides: dict[str, object], repeats: int) -> tuple[float, dict[str, object]]:
-    sc = load_scenario(GRID, catalog(), overrides)
+    sc = load_scenario(GRID, overrides)
     run_scenario(sc)  # warm-up: builds and caches the network
     times, summary = [], {}
     for _ in range(repeats):

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import libsumo
 
-from patrol_sumo.run import catalog, run_scenario
+from patrol_sumo.run import run_scenario
 from patrol_sumo.run.runner import build_layout
 from patrol_sumo.scenario import load_scenario
 from patrol_sumo.world.layout import JunctionLayout
@@ -102,7 +102,6 @@ def main() -> None:
     for n in args.agents:
         sc = load_scenario(
             GRID,
-            catalog(),
             {"team.size": n, "scenario.duration": args.duration, "strategy.name": args.strategy},
         )
         layout = build_layout(sc)

@@ -29,7 +29,7 @@ def main() -> int:
     import matplotlib.pyplot as plt
 
     from patrol_sumo.atomic import atomic_path
-    from patrol_sumo.run import catalog, run_scenario
+    from patrol_sumo.run import run_scenario
     from patrol_sumo.run.setup import build_layout
     from patrol_sumo.run.start_sets import magesim_start_set
     from patrol_sumo.run.truth import TripOracle
@@ -57,7 +57,7 @@ def main() -> int:
     if args.edge is None:  # the edge with the lowest mean speed factor in this instance
         from patrol_sumo.run.setup import build_plan
 
-        probe = load_scenario(GRID, catalog(), base)
+        probe = load_scenario(GRID, base)
         profile = build_plan(probe, build_layout(probe)).profile
         assert profile is not None
         args.edge = list(profile.edges[int(profile.factors.mean(axis=1).argmin())])
@@ -65,7 +65,7 @@ def main() -> int:
     base["output.record_edges"] = [[u, v]]
     fig, axes = plt.subplots(len(LAYERS), 1, figsize=(10, 1.6 * len(LAYERS) + 0.8), dpi=110, sharex=True)
     for ax, layer in zip(axes, LAYERS, strict=True):
-        sc = load_scenario(GRID, catalog(), base | {"belief.name": layer})
+        sc = load_scenario(GRID, base | {"belief.name": layer})
         result = run_scenario(sc)
         w = result.weights
         mine = w[(w["agent"] == 0) & (w["from_vertex"] == u) & (w["to_vertex"] == v)]

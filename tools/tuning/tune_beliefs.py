@@ -97,11 +97,11 @@ def make_lattice(folder: Path, k: int) -> Path:
 
 def one_run(job: tuple[str, dict[str, Any]]) -> float:
     """Mean idleness of one run."""
-    from patrol_sumo.run import catalog, run_scenario
+    from patrol_sumo.run import run_scenario
     from patrol_sumo.scenario import load_scenario
 
     folder, overrides = job
-    result = run_scenario(load_scenario(Path(folder), catalog(), overrides))
+    result = run_scenario(load_scenario(Path(folder), overrides))
     return float(result.summary["mean_idleness"])
 
 
