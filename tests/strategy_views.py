@@ -6,6 +6,7 @@ from typing import Any
 
 import numpy as np
 
+from patrol_sumo.comms import Inbox
 from patrol_sumo.strategies import AgentContext, DecisionView, IdlenessEstimate, Strategy
 
 
@@ -55,7 +56,7 @@ class Team:
 
 def arrive_in_both(fast: Team, slow: Team, a: int, t: float, v: int, payloads: Any, kind: type) -> bool:
     """Agent ``a`` arrives at ``v`` at ``t`` in both teams, as an agent does: it reads its inbox,
-    ``fast`` with the strategy's ``receive_inbox`` and ``slow`` with ``receive`` per message, then
+    ``fast`` the whole inbox at once and ``slow`` each message as an inbox of its own, then
     visits ``v`` and broadcasts ``payloads(estimate, t)``. Returns whether ``fast`` was offered a
     digest of ``kind``."""
     offered = False
@@ -63,9 +64,10 @@ def arrive_in_both(fast: Team, slow: Team, a: int, t: float, v: int, payloads: A
         inbox, strategy, est = team.bus.collect(a, t), team.strategies[a], team.estimates[a]
         if team is fast:
             offered = inbox.digest(kind) is not None
-            strategy.receive_inbox(inbox, est)
+            strategy.receive(inbox, est)
         else:
-            Strategy.receive_inbox(strategy, inbox, est)  # receive() per message
+            for m in inbox.messages:
+                strategy.receive(Inbox.holding([m]), est)
         est.visit(v, t)
         for payload in payloads(est, t):
             team.bus.broadcast(a, t, payload)

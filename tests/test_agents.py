@@ -24,12 +24,12 @@ def test_bus_delivers_after_latency_to_others_only() -> None:
     bus = CommsBus(3, latency=2.0)
     bus.broadcast(0, 1.0, "a")
     bus.broadcast(1, 1.5, "b")
-    assert bus.receive(0, 2.9) == []
-    got = bus.receive(2, 3.0)
+    assert bus.collect(0, 2.9).messages == []
+    got = bus.collect(2, 3.0).messages
     assert [m.payload for m in got] == ["a"] and got[0].delivered_at == 3.0
-    assert [m.payload for m in bus.receive(2, 10.0)] == ["b"]
-    assert [m.payload for m in bus.receive(0, 10.0)] == ["b"]  # its own message never comes back
-    assert [m.payload for m in bus.receive(1, 10.0)] == ["a"]
+    assert [m.payload for m in bus.collect(2, 10.0).messages] == ["b"]
+    assert [m.payload for m in bus.collect(0, 10.0).messages] == ["b"]  # its own message never comes back
+    assert [m.payload for m in bus.collect(1, 10.0).messages] == ["a"]
 
 
 def test_cr_goes_to_most_idle_neighbour_and_not_back() -> None:

@@ -11,9 +11,11 @@ import pytest
 
 from conftest import write_scenario
 from patrol_sumo.agents import CommsBus
+from patrol_sumo.comms import Inbox
 from patrol_sumo.errors import InputError
 from patrol_sumo.run.runner import build_layout
 from patrol_sumo.scenario import load_scenario
+from patrol_sumo.strategies import IdleTable
 from patrol_sumo.world.sumo_world import SumoOptions, SumoWorld
 from test_sumo_runs import GRID
 
@@ -21,7 +23,7 @@ LINE = np.array([[0.0, 0.0], [3.0, 4.0], [30.0, 0.0]])  # 5 m and 30 m from agen
 
 
 def inbox_sizes(bus: CommsBus, t: float = 0.0) -> list[int]:
-    return [len(bus.receive(i, t)) for i in range(3)]
+    return [len(bus.collect(i, t).messages) for i in range(3)]
 
 
 def test_range_uses_distance_at_send_time() -> None:
@@ -47,8 +49,8 @@ def test_range_zero_reaches_nobody_and_unlimited_everybody() -> None:
 def test_latency_delays_delivery() -> None:
     bus = CommsBus(2, latency=2.0)
     bus.broadcast(0, 10.0, "x")
-    assert bus.receive(1, 11.0) == []
-    (msg,) = bus.receive(1, 12.0)
+    assert bus.collect(1, 11.0).messages == []
+    (msg,) = bus.collect(1, 12.0).messages
     assert msg.sent_at == 10.0 and msg.delivered_at == 12.0
 
 
@@ -185,8 +187,8 @@ def test_array_receipt_equals_one_by_one() -> None:
         inbox = bus.collect(0, 60.0)
         assert len(inbox) > 32  # the array path
         for m in inbox.messages:
-            one.receive(m, est_one)
-        merged.receive_inbox(inbox, est_merged)
+            one.receive(Inbox.holding([m]), est_one)
+        merged.receive(inbox, est_merged)
         assert np.array_equal(est_one.last_visit, est_merged.last_visit)
         assert np.array_equal(one.intent.targets, merged.intent.targets)
         assert np.array_equal(one.intent.times, merged.intent.times)
@@ -267,16 +269,23 @@ def test_er_inbox_receipt_equals_one_by_one() -> None:
         est_one, est_merged = IdlenessEstimate(n), IdlenessEstimate(n)
         inbox = bus.collect(0, 1e9)
         for m in inbox.messages:
-            one.receive(m, est_one)
-        merged.receive_inbox(inbox, est_merged)
+            one.receive(Inbox.holding([m]), est_one)
+        merged.receive(inbox, est_merged)
         assert np.array_equal(est_one.last_visit, est_merged.last_visit)
         assert one.queue == merged.queue and any(one.queue)
         assert np.array_equal(one.intent.targets, merged.intent.targets)
         assert np.array_equal(one.intent.times, merged.intent.times) and np.isfinite(one.intent.times).any()
 
 
-def test_a_subclass_that_redefines_receive_still_gets_every_message() -> None:
-    """SEBS, ER and the pooled strategies inline receive(); a plug-in subclass's own receive must win."""
+@dataclass(frozen=True)
+class _Note:
+    """A plug-in subclass's own payload."""
+
+    text: str
+
+
+def test_a_subclass_adds_its_own_messages_and_keeps_the_base_receipt() -> None:
+    """A subclass that extends receive() sees its own kind; the base's books see theirs, on one path."""
     from patrol_sumo.strategies import AgentContext, IdlenessEstimate
     from patrol_sumo.strategies.er import ErParams, ExpectedReactiveStrategy, Visited
     from patrol_sumo.strategies.neural import MinimalNetworkStrategy
@@ -288,21 +297,23 @@ def test_a_subclass_that_redefines_receive_still_gets_every_message() -> None:
     for base, params, payload in (
         (SebsStrategy, SebsParams(), Arrive(1, 2)),
         (ExpectedReactiveStrategy, ErParams(), Visited(1)),
-        (MinimalNetworkStrategy, None, Visited(1)),
+        (MinimalNetworkStrategy, None, IdleTable.snapshot(np.array([0.0, 5.0, 0.0, 0.0]))),
     ):
 
-        class Counting(base):  # type: ignore[valid-type, misc]
-            seen: list[object] = []
+        class Noting(base):  # type: ignore[valid-type, misc]
+            seen: list[str] = []
 
-            def receive(self, message, idleness):  # type: ignore[no-untyped-def]
-                self.seen.append(message.payload)
+            def receive(self, inbox, idleness):  # type: ignore[no-untyped-def]
+                super().receive(inbox, idleness)
+                self.seen.extend(m.payload.text for m in inbox.of(_Note).messages)
 
         bus = CommsBus(3)
-        bus.broadcast(1, 0.0, payload)
-        bus.broadcast(2, 0.0, payload)
-        strategy = Counting(params if params is not None else base.Params(), ctx)
-        strategy.receive_inbox(bus.collect(0, 0.0), IdlenessEstimate(n))
-        assert Counting.seen == [payload, payload], base.__name__
+        bus.broadcast(1, 10.0, payload)
+        bus.broadcast(2, 10.0, _Note("hello"))
+        strategy, est = Noting(params if params is not None else base.Params(), ctx), IdlenessEstimate(n)
+        strategy.receive(bus.collect(0, 10.0), est)
+        assert Noting.seen == ["hello"], base.__name__
+        assert est.last_visit[1] > 0, base.__name__  # vertex 1's visit heard by the base's books
 
 
 def test_a_digest_is_offered_only_when_everybody_hears_everything_at_once() -> None:

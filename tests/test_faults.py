@@ -9,9 +9,10 @@ import numpy as np
 import pytest
 
 from conftest import REPO, write_scenario
+from patrol_sumo.comms import Inbox, Message
 from patrol_sumo.run import run_scenario
 from patrol_sumo.scenario import load_scenario
-from patrol_sumo.strategies.messages import TargetBook
+from patrol_sumo.strategies import GoingTo, TargetBook
 
 GRID = REPO / "scenarios" / "synthetic" / "grid"
 BREAKDOWN = {"kind": "breakdown", "agent": 1, "at": 600.0, "until": 1200.0}
@@ -71,31 +72,34 @@ def test_a_blackout_stops_messages_to_and_from_that_agent() -> None:
     assert none["messages_delivered"] == 0 and none["messages_blacked_out"] == 3 * none["messages_sent"]
 
 
+def _announce(book: TargetBook, sender: int, target: int, t: float) -> None:
+    book.hear(Inbox.holding([Message(sender, t, GoingTo(target))]), GoingTo, "target")
+
+
 def test_intentions_of_a_silent_teammate_expire_after_the_timeout() -> None:
     book = TargetBook(3, me=0, timeout=60.0)
-    book.announce(1, 5, t=100.0)
-    book.announce(2, 5, t=150.0)
+    _announce(book, 1, 5, t=100.0)
+    _announce(book, 2, 5, t=150.0)
     assert book.count(8, now=155.0)[5] == 2
     assert book.count(8, now=170.0)[5] == 1  # agent 1 said it 70 s ago: no longer counts
     assert book.count(8, now=220.0)[5] == 0
     forever = TargetBook(3, me=0)
-    forever.announce(1, 5, t=0.0)
+    _announce(forever, 1, 5, t=0.0)
     assert forever.count(8, now=1e9)[5] == 1
 
 
 @pytest.mark.parametrize("team", [9, 300])  # the list count and the bincount
-def test_count_at_is_count_at_those_vertices(team: int) -> None:
+def test_counts_at_are_the_counts_at_those_vertices(team: int) -> None:
     import numpy as np
 
     rng = np.random.default_rng(team)
     book = TargetBook(team, me=0, timeout=60.0)
     for k in range(4 * team):
-        book.announce(int(rng.integers(team)), int(rng.integers(12)), t=k / team * 100.0)
+        _announce(book, int(rng.integers(team)), int(rng.integers(12)), t=k / team * 100.0)
     for now in (50.0, 120.0, 400.0):
         for vertices in ((3,), (0, 11), (5, 2, 7, 9), tuple(range(12))):
-            assert np.array_equal(book.count_at(vertices, now), book.count(12, now)[list(vertices)])
             assert book.counts_at(vertices, now) == book.count(12, now)[list(vertices)].tolist()
-    assert book.count_at(tuple(range(12)), 120.0).sum() > 0
+    assert sum(book.counts_at(tuple(range(12)), 120.0)) > 0
 
 
 def test_sebs_stops_avoiding_a_broken_down_teammates_target_with_a_timeout() -> None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from patrol_sumo.comms import Inbox
 from patrol_sumo.strategies import AgentContext, DecisionView, IdlenessEstimate, Message
 from patrol_sumo.strategies.sebs import Arrive, SebsParams, SebsStrategy, intention_factor, sebs_posterior
 
@@ -45,8 +46,8 @@ def test_decision_uses_gain_per_believed_edge_time_and_intentions() -> None:
     assert d.target == 3 and d.messages == [Arrive(0, 3)]
     # two other agents announced vertex 3: F(2) = 0.2667 against F(0) = 1.0667 -> vertex 2 wins
     est = IdlenessEstimate(4)
-    s.receive(Message(1, 90.0, Arrive(3, 3), delivered_at=91.0), est)
-    s.receive(Message(2, 90.0, Arrive(3, 3), delivered_at=91.0), est)
+    s.receive(Inbox.holding([Message(1, 90.0, Arrive(3, 3), delivered_at=91.0)]), est)
+    s.receive(Inbox.holding([Message(2, 90.0, Arrive(3, 3), delivered_at=91.0)]), est)
     assert s.decide(star_view([30, 60, 60], [6, 6, 3])).target == 2
 
 
@@ -61,20 +62,20 @@ def test_decide_takes_numpys_first_maximum_even_for_zero_and_nan_scores() -> Non
     for idle, weights in cases:
         view = star_view(idle, weights)
         with np.errstate(divide="ignore", invalid="ignore"):
-            expected = view.neighbours[int(s.scores(view).argmax())]
+            expected = view.neighbours[int(np.argmax(s.scores(view)))]
             assert s.decide(view).target == expected
     with np.errstate(invalid="ignore"):
-        nan_first = s.scores(star_view([0.0, 30.0, 5.0], [0.0, 1.0, 1.0])).tolist()
+        nan_first = s.scores(star_view([0.0, 30.0, 5.0], [0.0, 1.0, 1.0]))
     assert np.isnan(nan_first[0])
     assert nan_first[1:] == pytest.approx([sebs_posterior(30.0) * 16 / 15, sebs_posterior(5.0) * 16 / 15])
 
 
 def test_receipt_resets_idleness_latency_corrected() -> None:
     est = IdlenessEstimate(4)
-    make("magesim").receive(Message(1, 10.0, Arrive(2, 0), delivered_at=11.0), est)
+    make("magesim").receive(Inbox.holding([Message(1, 10.0, Arrive(2, 0), delivered_at=11.0)]), est)
     assert est.at(11.0)[2] == pytest.approx(1.0)  # MAGESim writes 1 after its one-tick latency
     est2 = IdlenessEstimate(4)
-    make("patrolling_sim").receive(Message(1, 10.0, Arrive(2, 0), delivered_at=11.0), est2)
+    make("patrolling_sim").receive(Inbox.holding([Message(1, 10.0, Arrive(2, 0), delivered_at=11.0)]), est2)
     assert est2.at(11.0)[2] == pytest.approx(0.0)
 
 
@@ -101,7 +102,7 @@ def test_inbox_digest_equals_receiving_every_message(variant: str, timeout: floa
     nbrs = tuple(tuple(j for j in range(n) if j != i) for i in range(n))
     params = SebsParams(variant=variant)  # type: ignore[arg-type]
     fast, slow = (Team(lambda c: SebsStrategy(params, c), team, n, nbrs, timeout) for _ in range(2))
-    t, used, counted_team_wide = 0.0, 0, 0
+    t, used = 0.0, 0
     for _ in range(3000):
         t += float(rng.choice([0.0, 0.3, 1.0]))
         a, v, after = (int(x) for x in rng.integers((team, n, n)))
@@ -114,6 +115,4 @@ def test_inbox_digest_equals_receiving_every_message(variant: str, timeout: floa
         assert np.array_equal(one.intent.times, other.intent.times)
         everywhere = tuple(range(n))
         assert one.intent.counts_at(everywhere, t) == other.intent.counts_at(everywhere, t)
-        counted_team_wide += one.intent.heading is not None
     assert used > 2500 and fast.bus.delivered == slow.bus.delivered > 0
-    assert counted_team_wide > 2500 if timeout == float("inf") else counted_team_wide == 0

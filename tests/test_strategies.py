@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 import torch
 
+from patrol_sumo.comms import Inbox
 from patrol_sumo.strategies import STRATEGIES, IdlenessEstimate, Message
 from patrol_sumo.strategies.cbls import CblsStrategy, normalised_entropy
 from patrol_sumo.strategies.dta import DtaGreedyParams, DtaGreedyStrategy, dta_utility
@@ -15,7 +16,7 @@ from patrol_sumo.strategies.heuristic import HeuristicPathfinderStrategy, hcr_sc
 from patrol_sumo.strategies.messages import GoingTo, IdleTable
 from patrol_sumo.strategies.networks import DTYPE, MinimalNetwork, SunsNetwork
 from patrol_sumo.strategies.neural import MinimalNetworkStrategy
-from patrol_sumo.strategies.pooled import normalised_features
+from patrol_sumo.strategies.pooled import normalised_distances, with_idleness
 from patrol_sumo.strategies.sebs import Arrive, GbsParams, GbsStrategy, gbs_table_g2
 from strategy_views import build, view, weights_of
 
@@ -35,7 +36,7 @@ def test_er_uses_the_earliest_current_announcement_and_prunes_old_ones() -> None
     er = build(ExpectedReactiveStrategy, STAR)
     est = IdlenessEstimate(4)
     for tau, j in ((103.0, 2), (110.0, 2), (110.0, 3), (95.0, 1)):
-        er.receive(Message(1, 90.0, Eta(j, tau)), est)
+        er.receive(Inbox.holding([Message(1, 90.0, Eta(j, tau))]), est)
     v = view(STAR, 0, {1: 30, 2: 30, 3: 30})
     # 1: the ETA at 95 is in the past -> believed last visit 70 -> 6.0; 2: 103 -> 0.5; 3: 110 -> 0.667
     assert er.utilities(v) == pytest.approx([6.0, 0.5, 4 / 6])
@@ -47,7 +48,7 @@ def test_er_uses_the_earliest_current_announcement_and_prunes_old_ones() -> None
 def test_er_visited_resets_on_receipt_and_flags_switch_semantics() -> None:
     er = build(ExpectedReactiveStrategy, STAR)
     est = IdlenessEstimate(4)
-    er.receive(Message(2, 50.0, Visited(3), delivered_at=51.0), est)
+    er.receive(Inbox.holding([Message(2, 50.0, Visited(3), delivered_at=51.0)]), est)
     assert est.at(60.0)[3] == pytest.approx(9.0)  # no +1 correction: reset at receipt
     on_arrival = build(ExpectedReactiveStrategy, STAR, ErParams(er_reset_on_commit=False))
     d = on_arrival.decide(view(STAR, 0, {1: 30, 2: 10, 3: 10}))
@@ -95,7 +96,7 @@ def test_mns_decision_on_a_path_graph() -> None:
     assert d.target == 2 and isinstance(d.messages[0], IdleTable) and d.messages[1] == GoingTo(2)
     assert d.messages[0].idleness == pytest.approx([10, 0, 20, 40])
     # another agent heading for 2 costs it 9999: the agent goes to 0 instead
-    mns.receive(Message(3, 99.0, GoingTo(2)), v.idleness)
+    mns.receive(Inbox.holding([Message(3, 99.0, GoingTo(2))]), v.idleness)
     assert mns.decide(v).target == 0
 
 
@@ -105,12 +106,12 @@ def test_pooled_tables_take_the_minimum_aged_by_the_delay() -> None:
     est = IdlenessEstimate(3)
     est.last_visit[:] = [90.0, 80.0, 95.0]  # Î(100) = 10, 20, 5
     table = np.array([30.0, 4.0, 1.0])  # the sender's Î at its send time 98
-    mns.receive(Message(1, 98.0, IdleTable(table), delivered_at=99.0), est)
+    mns.receive(Inbox.holding([Message(1, 98.0, IdleTable(table), delivered_at=99.0)]), est)
     assert est.at(100.0) == pytest.approx([10.0, 6.0, 3.0])
 
 
 def test_normalised_features_handle_zero_maxima() -> None:
-    f = normalised_features(np.zeros(3), np.array([0.0, 1.0, 2.0]))
+    f = with_idleness(np.zeros(3), normalised_distances(np.array([0.0, 1.0, 2.0])))
     assert f[:, 0] == pytest.approx([0, 0, 0]) and f[:, 1] == pytest.approx([0, 0.5, 1])
 
 
@@ -193,7 +194,7 @@ def test_cbls_counts_visits_into_the_running_mean() -> None:
     assert cbls.count[0] == 1
     cbls.arrived(est, 1, 20.0)  # Î1 = 20 at the visit; the agent then resets it
     est.visit(1, 20.0)
-    cbls.receive(Message(1, 29.0, Arrive(1, 0), delivered_at=30.0), est)  # Î1 = 10 then
+    cbls.receive(Inbox.holding([Message(1, 29.0, Arrive(1, 0), delivered_at=30.0)]), est)  # Î1 = 10 then
     assert cbls.count[1] == 2 and cbls.mean_idleness[1] == pytest.approx(15.0)
     assert cbls.current_mean(np.array([0.0, 6.0, 0.0]))[1] == pytest.approx((15 * 2 + 6) / 3)
 
@@ -214,13 +215,13 @@ def test_dta_greedy_utility_start_table_and_goal_cancel() -> None:
     assert d.target == 1 and d.messages[1] == GoingTo(1)
     # goal 2 taken by another agent: the agent avoids it
     dta2 = build(DtaGreedyStrategy, w, p)
-    dta2.receive(Message(1, 0.0, GoingTo(2)), est)
+    dta2.receive(Inbox.holding([Message(1, 0.0, GoingTo(2))]), est)
     assert dta2.decide(view(w, 1, {0: 50, 2: 200}, t=10.0)).target == 0
     # the agent drops its goal when another one announces it
     dta3 = build(DtaGreedyStrategy, w, p)
     dta3.decide(view(w, 0, {1: 0, 2: 100}))
     assert dta3.route == [2]
-    dta3.receive(Message(2, 100.0, GoingTo(2)), est)
+    dta3.receive(Inbox.holding([Message(2, 100.0, GoingTo(2))]), est)
     assert dta3.route == []
 
 
@@ -237,10 +238,10 @@ def test_g_ratio_skips_targeted_neighbours_unless_all_are() -> None:
     g = build(GreedyRatioStrategy, STAR)
     est = IdlenessEstimate(4)
     assert g.decide(view(STAR, 0, {1: 10, 2: 60, 3: 30})).target == 2
-    g.receive(Message(1, 99.0, Arrive(2, 2)), est)
+    g.receive(Inbox.holding([Message(1, 99.0, Arrive(2, 2))]), est)
     assert g.decide(view(STAR, 0, {1: 10, 2: 60, 3: 30})).target == 3
-    g.receive(Message(2, 99.0, Arrive(1, 1)), est)
-    g.receive(Message(3, 99.0, Arrive(3, 3)), est)
+    g.receive(Inbox.holding([Message(2, 99.0, Arrive(1, 1))]), est)
+    g.receive(Inbox.holding([Message(3, 99.0, Arrive(3, 3))]), est)
     assert g.decide(view(STAR, 0, {1: 10, 2: 60, 3: 30})).target == 2
 
 
@@ -332,6 +333,7 @@ def random_views(rng: np.random.Generator, graphs: int, per_graph: int):  # type
 @pytest.mark.parametrize("name", ["mns", "suns"])
 def test_certain_choice_is_the_full_networks_choice(name: str) -> None:
     """The neighbours-only shortcut returns the torch network's choice, or None on a near tie."""
+    from patrol_sumo.strategies import TargetBook
     from patrol_sumo.strategies.neural import SunsStrategy
     from patrol_sumo.strategies.pooled import choose_neighbour
 
@@ -344,7 +346,9 @@ def test_certain_choice_is_the_full_networks_choice(name: str) -> None:
         if s is None:
             built.clear()
             s = built[id(w)] = build(cls, w, team=team)
-        s.targets.targets[:] = targets  # type: ignore[attr-defined]
+        s.targets = TargetBook(team, 0)  # type: ignore[attr-defined]
+        said = [Message(a, 0.0, GoingTo(int(x))) for a, x in enumerate(targets.tolist()) if x >= 0]
+        s.targets.hear(Inbox.holding(said), GoingTo, "target")  # type: ignore[attr-defined]
         counts = s.targets.counts_at(v.neighbours, v.time)  # type: ignore[attr-defined]
         choice = s.certain_choice(v, v.idleness.at(v.time), counts)  # type: ignore[attr-defined]
         full = choose_neighbour(s.priorities(v), v.neighbours, np.array(counts))  # type: ignore[attr-defined]
@@ -385,8 +389,8 @@ def test_pooled_inbox_equals_one_by_one() -> None:
     est_one, est_merged = IdlenessEstimate(6), IdlenessEstimate(6)
     inbox = bus.collect(0, 1e9)
     for m in inbox.messages:
-        one.receive(m, est_one)
-    merged.receive_inbox(inbox, est_merged)
+        one.receive(Inbox.holding([m]), est_one)
+    merged.receive(inbox, est_merged)
     assert np.array_equal(est_one.last_visit, est_merged.last_visit) and est_one.last_visit.max() > 0
     assert np.array_equal(one.targets.targets, merged.targets.targets)
 
@@ -435,13 +439,13 @@ def test_table_digest_leaves_out_the_readers_own_tables() -> None:
 
 
 def test_coordination_stays_among_neighbours_when_every_one_is_crowded() -> None:
-    from patrol_sumo.strategies.pooled import coordinate
+    from patrol_sumo.strategies.pooled import choose_neighbour
 
     y = np.array([5.0, 0.1, 0.9, 0.3])  # vertex 0, not a neighbour of 2, scores highest
-    assert coordinate(y, (1, 3), np.array([0, 0, 0, 0])) == 3
-    assert coordinate(y, (1, 3), np.array([0, 1, 0, 0])) == 3  # a teammate heads for 1
+    assert choose_neighbour(y, (1, 3), np.array([0, 0])) == 3
+    assert choose_neighbour(y, (1, 3), np.array([1, 0])) == 3  # a teammate heads for 1
     # twelve teammates on each neighbour: 12 x 9999 below MAGESim's -99999 non-neighbour mark
-    assert coordinate(y, (1, 3), np.array([0, 12, 0, 13])) == 1
+    assert choose_neighbour(y, (1, 3), np.array([12, 13])) == 1
 
 
 def test_shortest_paths_equal_networkx_and_follow_a_changed_edge_set() -> None:
@@ -497,25 +501,27 @@ def test_random_ties_draw_what_generator_choice_draws(size: int, as_list: bool) 
     assert ties > 1000
 
 
-def test_a_target_book_follows_an_adopted_record_until_it_is_written() -> None:
-    from patrol_sumo.strategies.messages import IntentionDigest, TargetBook
+def test_a_target_book_follows_a_digest_until_it_is_written() -> None:
+    from patrol_sumo.comms import CommsBus
+    from patrol_sumo.strategies.books import TargetBook
 
-    record = IntentionDigest(4)
-    record.announce(1, 5, 1.0)
-    record.announce(0, 2, 1.5)  # the book's own announcement: never counted
+    bus = CommsBus(4)  # perfect: the inbox offers GOING_TO's digest
+    bus.broadcast(1, 1.0, GoingTo(5))
+    bus.broadcast(0, 1.5, GoingTo(2))  # the book's own announcement: never counted
     book = TargetBook(4, me=0)
-    book.adopt(record)
+    book.hear(bus.collect(0, 1.5), GoingTo, "target")
     assert book.counts_at((2, 5)) == [0, 1]
-    record.announce(2, 5, 2.0)  # a later broadcast: the book reads the record as it is
+    bus.broadcast(2, 2.0, GoingTo(5))  # a later broadcast: the book reads the record as it is
     assert book.counts_at((2, 5)) == [0, 2]
-    assert book.heading is not None and book.heading[:6].tolist() == [0, 0, 0, 0, 0, 2]
-    book.announce(3, 2, 2.5)  # written by a message: the record's announcements first, then it
+    assert book.targets.tolist() == [-1, 5, 5, -1] and not book.targets.flags.writeable
+    # written by a message outside the bus: the record's announcements first, then it
+    book.hear(Inbox.holding([Message(3, 2.5, GoingTo(2))]), GoingTo, "target")
     assert book.targets.tolist() == [-1, 5, 5, 2]
     assert book.times.tolist() == [-np.inf, 1.0, 2.0, 2.5]
-    assert book.heading is None and book.counts_at((2, 5)) == [1, 2]
-    record.announce(1, 2, 3.0)  # no longer followed
+    assert book.counts_at((2, 5)) == [1, 2]
+    bus.broadcast(1, 3.0, GoingTo(2))  # no longer followed
     assert book.targets.tolist() == [-1, 5, 5, 2] and book.counts_at((2, 5)) == [1, 2]
     timed = TargetBook(4, me=0, timeout=60.0)  # with a timeout the book copies the record at once
-    timed.adopt(record)
-    record.announce(3, 5, 4.0)
+    timed.hear(bus.collect(1, 3.0), GoingTo, "target")
+    bus.broadcast(3, 4.0, GoingTo(5))
     assert timed.targets.tolist() == [-1, 2, 5, -1] and timed.counts_at((2, 5), 4.0) == [1, 1]

@@ -105,7 +105,7 @@ class Agent:
             observed, rest = inbox.split(Observation)
             if len(observed):
                 self.belief.observe_received([(m.payload, m.delivered_at) for m in observed.messages])
-        self.strategy.receive_inbox(rest, self.idleness)
+        self.strategy.receive(rest, self.idleness)
 
     def _decide(self, t: float, vertex: int, previous: int) -> int:
         weights = self.belief.weights(t)

@@ -13,33 +13,23 @@ from __future__ import annotations
 
 import bisect
 import math
+from abc import ABC, abstractmethod
 from collections import deque
 from collections.abc import Callable, Sequence
-from typing import Any, Protocol
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from patrol_sumo.comms.message import Message
+from patrol_sumo.comms.message import Digest, Message, columns_of, digest_of
 
 #: Where every agent is now, ``(n_agents, 2)`` in metres.
 PositionsFn = Callable[[], NDArray[np.float64]]
 
 
-#: Inboxes up to this size are filtered in Python; larger ones with arrays.
-_SMALL = 48
-
-
-class Digest(Protocol):
-    """A running summary of every message of one payload kind (named by the kind's ``digest``).
-
-    The kind's ``digest`` attribute is called with the team size when the kind's first message is
-    logged; :meth:`add` then sees every message of the kind in send order, including those that
-    are later dropped from the log.
-    """
-
-    def add(self, message: Message) -> None:
-        """Fold one message into the summary."""
+#: An inbox of up to this many messages is a list of them, filtered in Python; a larger one names
+#: its rows of the log and filters them with arrays (about where the two cost the same).
+FILTER_IN_PYTHON_UP_TO = 48
 
 
 class _Log:
@@ -48,15 +38,18 @@ class _Log:
     Only the messages and their delivery times are kept on every append; the other columns are
     Python lists filled in from the messages when a large read first needs them (most inboxes
     are small and read the messages themselves), and mirrored into arrays.
+
+    Args:
+        n_agents: Team size (digests are made with it).
+        perfect: Every message reaches every other agent at its send time; digests are kept
+            only then, as only then are they offered.
     """
 
     HEADER = ("kind", "sender", "sent_at", "delivered_at")
 
-    def __init__(self, n_agents: int = 0) -> None:
+    def __init__(self, n_agents: int, perfect: bool) -> None:
         self.n_agents = n_agents
-        # every message reaches every other agent at its send time (set by the bus before any message;
-        # digests are kept only then, as only then are they offered)
-        self.perfect = False
+        self.perfect = perfect
         self.digests: dict[type, Digest] = {}  # per payload type that names one: every message's summary
         self.messages: list[Message] = []
         self.delivered_at: list[float] = []  # kept on every append: reads bisect it
@@ -71,18 +64,22 @@ class _Log:
         # starts a new list instead of cutting the old one)
         self.trims = 0
 
+    def add_kind(self, payload_type: type) -> None:
+        """Give ``payload_type`` its kind number, columns and (on a perfect bus) digest."""
+        self.kinds[payload_type] = len(self.kinds)
+        for name in columns_of(payload_type):  # a payload field: NaN in other kinds' rows
+            self._lists[f"{self.kinds[payload_type]}.{name}"] = [math.nan] * self._filled
+        digest = digest_of(payload_type) if self.perfect else None
+        if digest is not None:  # from the kind's first message on, so it sees every one
+            self.digests[payload_type] = digest(self.n_agents)
+
     def append(self, msg: Message) -> int:
         payload_type = type(msg.payload)
         if payload_type not in self.kinds:
-            self.kinds[payload_type] = len(self.kinds)
-            for name in getattr(payload_type, "columns", ()):  # a payload field: NaN in other kinds' rows
-                self._lists[f"{self.kinds[payload_type]}.{name}"] = [math.nan] * self._filled
-            digest = getattr(payload_type, "digest", None) if self.perfect else None
-            if digest is not None:  # from the kind's first message on, so it sees every one
-                self.digests[payload_type] = digest(self.n_agents)
-        digest_of = self.digests.get(payload_type)
-        if digest_of is not None:
-            digest_of.add(msg)
+            self.add_kind(payload_type)
+        digest = self.digests.get(payload_type)
+        if digest is not None:
+            digest.add(msg)
         self.messages.append(msg)
         self.delivered_at.append(msg.delivered_at)
         return self.base + len(self.messages) - 1
@@ -103,7 +100,7 @@ class _Log:
         self._lists["sender"] += [m.sender for m in new]
         self._lists["sent_at"] += [m.sent_at for m in new]
         for payload_type, kind in kinds.items():
-            for name in getattr(payload_type, "columns", ()):
+            for name in columns_of(payload_type):
                 self._lists[f"{kind}.{name}"] += [
                     getattr(m.payload, name) if type(m.payload) is payload_type else math.nan for m in new
                 ]
@@ -141,129 +138,64 @@ class _Log:
         self.base = upto
 
 
-class Inbox:
+class Inbox(ABC):
     """The messages one receiver reads at once, oldest first.
 
-    A small inbox is a list of messages; a large one is a set of rows of the log, whose columns
-    (:meth:`column`) it reads as arrays. Rows are positions in the log as it is when the inbox is
-    made; one still read after the log has been trimmed reads its messages from the list the log
-    held then.
+    Two forms stand behind this interface: a few messages are a list of them; many are rows of the
+    bus's log, whose columns (:meth:`column`) they read as arrays. Either gives the same answers;
+    nothing here changes what an inbox holds.
 
-    Args:
-        log: The bus's log.
-        messages: The messages (a small inbox), or ``None``.
-        rows: Positions of the messages in the log's current columns (a large inbox), or ``None``;
-            or a function that works them out from the log's columns as they are now (called only
-            if the rows are needed, and only while the log has not been trimmed since).
-        count: How many messages ``rows`` names, if known without working them out.
-        select: With a function for ``rows``: which of the log's messages then (its list, by
-            position) it names, for a read after a trim.
+    Make one of given messages with :meth:`holding` (for a test, or messages kept from elsewhere).
     """
 
-    def __init__(
-        self,
-        log: _Log,
-        messages: list[Message] | None = None,
-        rows: NDArray[np.int64] | Callable[[], NDArray[np.int64]] | None = None,
-        count: int | None = None,
-        select: Callable[[list[Message]], list[Message]] | None = None,
-    ) -> None:
+    __slots__ = ("_log",)
+
+    def __init__(self, log: _Log) -> None:
         self._log = log
-        self._messages = messages
-        self._rows_or_source = rows
-        self._count = count
-        if rows is not None:
-            self._held, self._trims, self._select_held = log.messages, log.trims, select
 
-    def _current(self) -> bool:
-        """Whether this inbox's rows still name the log's columns (no trim since it was made).
+    @staticmethod
+    def holding(messages: Sequence[Message]) -> Inbox:
+        """An inbox of ``messages`` outside any bus (it offers no digest)."""
+        log = _Log(0, perfect=False)
+        for m in messages:
+            if type(m.payload) not in log.kinds:
+                log.add_kind(type(m.payload))
+        return _Listed(log, list(messages))
 
-        After a trim it turns into a list of its messages, taken from the list the log held.
-        """
-        if self._messages is not None:
-            return False
-        if self._trims == self._log.trims:
-            return True
-        rows = self._rows_or_source
-        if callable(rows):
-            assert self._select_held is not None
-            self._messages = self._select_held(self._held)
-        else:
-            assert rows is not None
-            held = self._held
-            self._messages = [held[i] for i in rows.tolist()]
-        self._rows_or_source = None
-        return False
+    @abstractmethod
+    def __len__(self) -> int: ...
 
     @property
-    def _rows(self) -> NDArray[np.int64] | None:
-        """The rows (worked out on first use: a receiver reading a digest never needs them)."""
-        rows = self._rows_or_source
-        if callable(rows):
-            rows = self._rows_or_source = rows()
-        return rows
+    @abstractmethod
+    def messages(self) -> list[Message]:
+        """The messages themselves, oldest first."""
 
-    def __len__(self) -> int:
-        if self._messages is not None:
-            return len(self._messages)
-        if self._count is not None:
-            return self._count
-        return len(self._rows)  # type: ignore[arg-type]
+    @abstractmethod
+    def _select(self, kind: type, keep: bool) -> Inbox:
+        """The messages whose payload is (``keep``) or is not a ``kind``."""
+
+    @abstractmethod
+    def column(self, name: str, kind: type | None = None) -> NDArray[Any]:
+        """One value per message: ``sender``, ``sent_at``, ``delivered_at``, or a payload field.
+
+        A payload field needs its payload type as ``kind``; the inbox should hold only that kind
+        (see :meth:`of`). Payload fields come as floats (read from the log's columns where the kind
+        lists the field in ``columns``).
+        """
 
     def may_hold(self, kind: type) -> bool:
         """Whether this inbox can hold a ``kind`` message at all (the bus has carried one)."""
         return kind in self._log.kinds
-
-    def holds_only(self, *kinds: type) -> bool:
-        """Whether every message this inbox can hold is of ``kinds`` (the bus has carried no other)."""
-        return self._log.kinds.keys() <= set(kinds)
 
     def digest(self, kind: type) -> Any | None:
         """The log's summary of every ``kind`` message so far, when it stands for this inbox.
 
         Offered only when every broadcast reaches every other agent at its send time (no latency,
         range, loss or blackout), so that every receiver has heard every message of the kind but
-        its own; the summary includes the receiver's own messages and those before this inbox, so
-        a receiver may use it only where those change nothing it keeps. ``None`` otherwise, or if
-        ``kind`` names no ``digest``.
+        its own; what a reader may then assume is the payload contract in
+        :mod:`patrol_sumo.comms.message`. ``None`` otherwise, or if ``kind`` names no ``digest``.
         """
-        return self._log.digests.get(kind) if self._log.perfect else None
-
-    @property
-    def messages(self) -> list[Message]:
-        """The messages themselves."""
-        if not self._current():
-            assert self._messages is not None
-            return self._messages
-        assert self._rows is not None
-        msgs = self._held
-        return [msgs[i] for i in self._rows.tolist()]
-
-    def _select(self, kind: type, keep: bool) -> Inbox:
-        log = self._log
-        k = log.kinds.get(kind)
-        if k is None:
-            return self if not keep else Inbox(log, [])
-        if len(log.kinds) == 1:  # every message is of this kind
-            return self if keep else Inbox(log, [])
-        if not self._current():
-            assert self._messages is not None
-            return Inbox(log, [m for m in self._messages if (type(m.payload) is kind) == keep])
-        assert self._rows is not None
-        rows = self._rows
-        return Inbox(log, rows=rows[(log.array("kind")[rows] == k) == keep])
-
-    def split(self, kind: type) -> tuple[Inbox, Inbox]:
-        """``(of(kind), excluding(kind))`` in one pass over the messages."""
-        log = self._log
-        if self._current() or len(log.kinds) == 1 or kind not in log.kinds:
-            return self._select(kind, True), self._select(kind, False)
-        assert self._messages is not None
-        mine: list[Message] = []
-        others: list[Message] = []
-        for m in self._messages:
-            (mine if type(m.payload) is kind else others).append(m)
-        return Inbox(log, mine), Inbox(log, others)
+        return self._log.digests.get(kind)
 
     def of(self, kind: type) -> Inbox:
         """Only the messages whose payload is a ``kind``."""
@@ -273,20 +205,122 @@ class Inbox:
         """The messages whose payload is not a ``kind``."""
         return self._select(kind, False)
 
-    def column(self, name: str, kind: type | None = None) -> NDArray[Any]:
-        """One value per message: ``sender``, ``sent_at``, ``delivered_at``, or a payload field.
+    def split(self, kind: type) -> tuple[Inbox, Inbox]:
+        """``(of(kind), excluding(kind))``."""
+        return self._select(kind, True), self._select(kind, False)
 
-        A payload field needs its payload type as ``kind`` (which must list it in ``columns``); the
-        inbox should hold only that kind (see :meth:`of`). Payload fields come as floats.
-        """
+    def _trivial(self, kind: type, keep: bool) -> Inbox | None:
+        """:meth:`_select` where the log's kinds settle it without looking at a message."""
+        kinds = self._log.kinds
+        if kind not in kinds:
+            return _Listed(self._log, []) if keep else self
+        if len(kinds) == 1:  # every message is of this kind
+            return self if keep else _Listed(self._log, [])
+        return None
+
+
+class _Listed(Inbox):
+    """An inbox that is a list of its messages."""
+
+    __slots__ = ("_messages",)
+
+    def __init__(self, log: _Log, messages: list[Message]) -> None:
+        super().__init__(log)
+        self._messages = messages
+
+    def __len__(self) -> int:
+        return len(self._messages)
+
+    @property
+    def messages(self) -> list[Message]:  # noqa: D102
+        return self._messages  # this inbox's own list (nothing else holds it)
+
+    def _select(self, kind: type, keep: bool) -> Inbox:
+        settled = self._trivial(kind, keep)
+        if settled is not None:
+            return settled
+        return _Listed(self._log, [m for m in self._messages if (type(m.payload) is kind) == keep])
+
+    def split(self, kind: type) -> tuple[Inbox, Inbox]:  # noqa: D102 (one pass over the list)
+        if kind not in self._log.kinds or len(self._log.kinds) == 1:
+            return super().split(kind)
+        mine: list[Message] = []
+        others: list[Message] = []
+        for m in self._messages:
+            (mine if type(m.payload) is kind else others).append(m)
+        return _Listed(self._log, mine), _Listed(self._log, others)
+
+    def column(self, name: str, kind: type | None = None) -> NDArray[Any]:  # noqa: D102
+        if kind is None:
+            return np.array([getattr(m, name) for m in self._messages])
+        return np.array([getattr(m.payload, name) for m in self._messages], dtype=float)
+
+
+class _Rows(Inbox):
+    """An inbox that is rows ``lo:hi`` of the log as it was when the inbox was made.
+
+    Either every row but the receiver's own (``rows`` is ``None``: found when first needed, as a
+    receiver reading a digest never needs them), or the given ``rows``. The inbox keeps the
+    log's list of messages of that time, so it reads on after the log is trimmed (from that list,
+    not from the log's columns, whose positions have moved).
+    """
+
+    __slots__ = ("_held", "_trims", "_lo", "_hi", "_receiver", "_count", "_rows")
+
+    def __init__(
+        self,
+        log: _Log,
+        lo: int,
+        hi: int,
+        count: int,
+        receiver: int,
+        rows: NDArray[np.int64] | None = None,
+        held: tuple[list[Message], int] | None = None,
+    ) -> None:
+        super().__init__(log)
+        self._held, self._trims = held if held is not None else (log.messages, log.trims)
+        self._lo, self._hi, self._receiver, self._count, self._rows = lo, hi, receiver, count, rows
+
+    def _current(self) -> bool:
+        """Whether the log's columns still have this inbox's rows where it names them."""
+        return self._trims == self._log.trims
+
+    def rows(self) -> NDArray[np.int64]:
+        """The positions of the messages in the log as it was when the inbox was made."""
+        if self._rows is None:  # a cache: the same rows whenever worked out
+            lo, hi, me = self._lo, self._hi, self._receiver
+            if self._current():
+                self._rows = lo + np.flatnonzero(self._log.array("sender")[lo:hi] != me)
+            else:
+                held = self._held
+                self._rows = np.array([i for i in range(lo, hi) if held[i].sender != me], dtype=np.int64)
+        return self._rows
+
+    def __len__(self) -> int:
+        return self._count
+
+    @property
+    def messages(self) -> list[Message]:  # noqa: D102
+        held = self._held
+        return [held[i] for i in self.rows().tolist()]
+
+    def _select(self, kind: type, keep: bool) -> Inbox:
+        settled = self._trivial(kind, keep)
+        if settled is not None:
+            return settled
         if not self._current():
-            assert self._messages is not None
-            if kind is None:
-                return np.array([getattr(m, name) for m in self._messages])
-            return np.array([getattr(m.payload, name) for m in self._messages], dtype=float)
+            return _Listed(self._log, [m for m in self.messages if (type(m.payload) is kind) == keep])
+        log, rows = self._log, self.rows()
+        chosen = rows[(log.array("kind")[rows] == log.kinds[kind]) == keep]
+        held = (self._held, self._trims)
+        return _Rows(log, self._lo, self._hi, len(chosen), self._receiver, chosen, held)
+
+    def column(self, name: str, kind: type | None = None) -> NDArray[Any]:  # noqa: D102
+        if not self._current() or (kind is not None and name not in columns_of(kind)):
+            return _Listed(self._log, self.messages).column(name, kind)
         log = self._log
         key = name if kind is None else f"{log.kinds[kind]}.{name}"
-        return log.array(key)[self._rows]
+        return log.array(key)[self.rows()]
 
 
 class CommsBus:
@@ -336,7 +370,10 @@ class CommsBus:
         self.loss = loss
         self._rng = rng
         self._positions = positions
-        self._log = _Log(n_agents)
+        # every broadcast reaches every other agent, and (perfect) at its send time
+        self._blackouts = tuple(blackouts)
+        self._open = loss == 0 and self.range_m is None and not self._blackouts
+        self._log = _Log(n_agents, perfect=self._open and latency == 0)
         self._cursor = [0] * n_agents  # per receiver: log index of its next message
         # per agent: log indices of its own messages at or after its cursor (skipped when it reads)
         self._own: list[deque[int]] = [deque() for _ in range(n_agents)]
@@ -347,10 +384,6 @@ class CommsBus:
         self.out_of_range = 0  #: receiver copies not delivered because of the range
         self.delivered = 0  #: receiver copies read
         self.blacked_out = 0  #: receiver copies not delivered because of a blackout
-        self._blackouts = tuple(blackouts)
-        # every broadcast reaches every other agent, and (perfect) at its send time
-        self._open = loss == 0 and self.range_m is None and not self._blackouts
-        self._log.perfect = self._open and latency == 0
 
     def broadcast(self, sender: int, t: float, payload: Any) -> None:
         """Send ``payload`` from ``sender`` at time ``t`` to the other agents that can hear it."""
@@ -420,45 +453,41 @@ class CommsBus:
         own = self._own[receiver]
         while own and own[0] < log.base + lo:  # read (or dropped) before: not in this inbox
             own.popleft()
+        inbox = self._inbox(receiver, lo, hi, own)
+        self.delivered += len(inbox)
+        return inbox
+
+    def _inbox(self, receiver: int, lo: int, hi: int, own: deque[int]) -> Inbox:
+        """The log's messages ``lo:hi`` that ``receiver`` hears (not its own, not hidden from it)."""
+        log = self._log
         if hi <= lo:
-            return Inbox(log, [])
-        if hi - lo <= _SMALL:
+            return _Listed(log, [])
+        if hi - lo <= FILTER_IN_PYTHON_UP_TO:
             if not log.hidden:  # everybody hears everything: the range less the receiver's own
-                msgs = self._without_own(lo, hi, own)
-            else:
-                base, hidden = log.base, log.hidden
-                msgs = [
+                return _Listed(log, self._without_own(lo, hi, own))
+            base, hidden = log.base, log.hidden
+            return _Listed(
+                log,
+                [
                     m
                     for i, m in zip(range(lo, hi), log.messages[lo:hi], strict=True)
                     if m.sender != receiver and ((h := hidden.get(base + i)) is None or not h[receiver])
-                ]
-            self.delivered += len(msgs)
-            return Inbox(log, msgs)
+                ],
+            )
         if not log.hidden:  # the range less the receiver's own: counted now, the rows found if read
             mine = 0
             for index in own:
                 if index >= log.base + hi:
                     break
                 mine += 1
-            self.delivered += hi - lo - mine
-
-            def rows_of(lo: int = lo, hi: int = hi) -> NDArray[np.int64]:
-                return lo + np.flatnonzero(log.array("sender")[lo:hi] != receiver)
-
-            def select(held: list[Message], lo: int = lo, hi: int = hi) -> list[Message]:
-                return [m for m in held[lo:hi] if m.sender != receiver]
-
-            return Inbox(log, rows=rows_of, count=hi - lo - mine, select=select)
-        rows = np.arange(lo, hi)
+            return _Rows(log, lo, hi, hi - lo - mine, receiver)
         keep = log.array("sender")[lo:hi] != receiver
-        if log.hidden:
-            base, hidden = log.base, log.hidden
-            for index, deaf in hidden.items():
-                if lo <= index - base < hi and deaf[receiver]:
-                    keep[index - base - lo] = False
-        rows = rows[keep]
-        self.delivered += len(rows)
-        return Inbox(log, rows=rows)
+        base = log.base
+        for index, deaf in log.hidden.items():
+            if lo <= index - base < hi and deaf[receiver]:
+                keep[index - base - lo] = False
+        rows = lo + np.flatnonzero(keep)
+        return _Rows(log, lo, hi, len(rows), receiver, rows)
 
     def _without_own(self, lo: int, hi: int, own: deque[int]) -> list[Message]:
         """The log's messages ``lo:hi`` except those at the (absolute) indices in ``own``, taken off it.
@@ -483,7 +512,3 @@ class CommsBus:
         """Drop the log's messages every receiver has read (those nobody reads are kept)."""
         self._log.trim(min(self._cursor))
         self._trim_at = max(4096, 2 * len(self._log.messages))
-
-    def receive(self, receiver: int, t: float) -> list[Message]:
-        """Messages for ``receiver`` delivered by time ``t``, oldest first, marked read."""
-        return self.collect(receiver, t).messages

@@ -9,36 +9,14 @@ from typing import Any, ClassVar
 import numpy as np
 from numpy.typing import NDArray
 
-from patrol_sumo.comms import Inbox, Message
+from patrol_sumo.comms import Inbox
 from patrol_sumo.params import NoParams
 from patrol_sumo.registry import Registry
+from patrol_sumo.strategies.books import IdlenessEstimate
 
-
-class IdlenessEstimate:
-    """An agent's idleness estimates, stored as believed last-visit times.
-
-    ``Î_v(t) = t - last_visit[v]``. All vertices start as last visited at time 0, so every
-    estimate starts at 0 (spec §0.1: vertices are not "never visited = ∞").
-
-    Args:
-        n: Number of vertices.
-        t0: Time of the start.
-    """
-
-    def __init__(self, n: int, t0: float = 0.0) -> None:
-        self.last_visit: NDArray[np.float64] = np.full(n, t0, dtype=float)
-
-    def at(self, t: float) -> NDArray[np.float64]:
-        """The estimates ``Î(t)`` for all vertices (a new array)."""
-        return t - self.last_visit
-
-    def visit(self, v: int, t: float) -> None:
-        """Record a visit of ``v`` at ``t`` (``Î_v(t) = 0``)."""
-        self.last_visit[v] = t
-
-    def set(self, v: int, idleness: float, t: float) -> None:
-        """Set ``Î_v(t) = idleness``."""
-        self.last_visit[v] = t - idleness
+#: Up to this many neighbours, scores are compared as Python floats (the same comparisons as
+#: numpy's, without the cost of its calls).
+SCORES_AS_FLOATS_UP_TO = 16
 
 
 @dataclass(frozen=True)
@@ -133,34 +111,22 @@ class Strategy(ABC):
     def decide(self, view: DecisionView) -> Decision:
         """Choose the next vertex."""
 
-    def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: B027 (optional hook)
-        """Handle a message from another agent (default: ignore it)."""
+    def receive(self, inbox: Inbox, idleness: IdlenessEstimate) -> None:  # noqa: B027 (optional hook)
+        """Take in what the agent read from its teammates, oldest first (default: ignore it).
 
-    def receive_inbox(self, inbox: Inbox, idleness: IdlenessEstimate) -> None:
-        """Handle everything read at once, oldest first (default: :meth:`receive` for each message).
-
-        Override it to merge an inbox with array operations (see :class:`~patrol_sumo.comms.Inbox`);
-        the result must be the same as receiving the messages one by one.
+        Called before each decision with every message delivered since the last one. Keep what the
+        messages say in the books (:class:`IdlenessEstimate`'s ``hear_visits`` and
+        ``pool_tables``, :class:`~patrol_sumo.strategies.books.TargetBook`'s ``hear``), which
+        merge a whole inbox at once; or read ``inbox.messages`` (or ``inbox.of(MyPayload)``) in a
+        loop.
         """
-        if type(self).receive is Strategy.receive:
-            return
-        for message in inbox.messages:
-            self.receive(message, idleness)
-
-    def receive_is_overridden_below(self, owner: type[Any]) -> bool:
-        """Whether a subclass of ``owner`` redefines :meth:`receive`.
-
-        A ``receive_inbox`` that inlines ``owner.receive`` must then hand the messages to
-        :meth:`receive` one by one (``Strategy.receive_inbox``), or the subclass would never see them.
-        """
-        return type(self).receive is not owner.receive
 
     def argmax_random_ties(
         self, candidates: tuple[int, ...], scores: NDArray[np.float64] | list[float]
     ) -> int:
         """The candidate with the highest score, ties broken uniformly with the agent's generator."""
         best: list[int] | NDArray[np.intp]
-        if len(scores) <= 16:  # a few neighbours: plain floats (the same comparisons) beat numpy calls
+        if len(scores) <= SCORES_AS_FLOATS_UP_TO:
             values = scores if isinstance(scores, list) else scores.tolist()
             floor = max(values) - 1e-12
             best = [i for i, s in enumerate(values) if s >= floor]

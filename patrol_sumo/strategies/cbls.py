@@ -9,7 +9,7 @@ from typing import Annotated
 import numpy as np
 from numpy.typing import NDArray
 
-from patrol_sumo.comms import Message
+from patrol_sumo.comms import Inbox
 from patrol_sumo.params import NON_NEGATIVE
 from patrol_sumo.strategies.base import (
     STRATEGIES,
@@ -19,7 +19,8 @@ from patrol_sumo.strategies.base import (
     IdlenessEstimate,
     Strategy,
 )
-from patrol_sumo.strategies.messages import Arrive, TargetBook
+from patrol_sumo.strategies.books import TargetBook
+from patrol_sumo.strategies.messages import Arrive
 
 #: Arc histogram bounds.
 ARC_MIN, ARC_MAX = 0.5, 2.0
@@ -93,13 +94,12 @@ class CblsStrategy(Strategy):
     def arrived(self, idleness: IdlenessEstimate, vertex: int, t: float) -> None:  # noqa: D102
         self._record_visit(vertex, float(t - idleness.last_visit[vertex]))
 
-    def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: D102
-        p = message.payload
-        if isinstance(p, Arrive):
-            t = message.delivered_at
-            self._record_visit(p.vertex, float(t - idleness.last_visit[p.vertex]))
-            idleness.visit(p.vertex, t)
-            self.targets.announce(message.sender, p.next, message.sent_at)
+    def receive(self, inbox: Inbox, idleness: IdlenessEstimate) -> None:  # noqa: D102
+        for m in inbox.of(Arrive).messages:  # each one a visit at its receipt, in order
+            v, t = m.payload.vertex, m.delivered_at
+            self._record_visit(v, float(t - idleness.last_visit[v]))
+            idleness.visit(v, t)
+        self.targets.hear(inbox, Arrive, "next")
 
     def current_mean(self, idle: NDArray[np.float64]) -> NDArray[np.float64]:
         """``curavg_v = (avgI_v · cnt_v + Î_v) / (cnt_v + 1)``."""

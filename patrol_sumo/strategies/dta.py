@@ -8,7 +8,7 @@ from typing import Annotated
 import numpy as np
 from numpy.typing import NDArray
 
-from patrol_sumo.comms import Message
+from patrol_sumo.comms import Inbox
 from patrol_sumo.params import FINITE, NON_NEGATIVE
 from patrol_sumo.strategies.base import (
     STRATEGIES,
@@ -18,7 +18,8 @@ from patrol_sumo.strategies.base import (
     IdlenessEstimate,
     Strategy,
 )
-from patrol_sumo.strategies.messages import GoingTo, IdleTable, TargetBook, pool_idleness
+from patrol_sumo.strategies.books import TargetBook
+from patrol_sumo.strategies.messages import GoingTo, IdleTable
 from patrol_sumo.strategies.paths import ShortestPaths
 
 
@@ -78,14 +79,11 @@ class DtaGreedyStrategy(Strategy):
         idleness.visit(vertex, start)
         self.from_origin = np.linalg.norm(self.context.positions - self.context.positions[vertex], axis=1)
 
-    def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: D102
-        p = message.payload
-        if isinstance(p, IdleTable):
-            pool_idleness(idleness, message)
-        elif isinstance(p, GoingTo):
-            self.targets.announce(message.sender, p.target, message.sent_at)
-            if self.route and self.route[-1] == p.target:
-                self.route = []  # someone else took my goal
+    def receive(self, inbox: Inbox, idleness: IdlenessEstimate) -> None:  # noqa: D102
+        idleness.pool_tables(inbox, self.context.agent)
+        self.targets.hear(inbox, GoingTo, "target")
+        if self.route and any(m.payload.target == self.route[-1] for m in inbox.of(GoingTo).messages):
+            self.route = []  # someone else took my goal
 
     def decide(self, view: DecisionView) -> Decision:  # noqa: D102
         if self.route and self.route[0] in view.neighbours:

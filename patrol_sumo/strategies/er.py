@@ -7,9 +7,7 @@ import math
 from dataclasses import dataclass
 from typing import ClassVar
 
-import numpy as np
-
-from patrol_sumo.comms import Inbox, Message
+from patrol_sumo.comms import Inbox
 from patrol_sumo.strategies.base import (
     STRATEGIES,
     AgentContext,
@@ -19,7 +17,7 @@ from patrol_sumo.strategies.base import (
     Strategy,
     first_maximum,
 )
-from patrol_sumo.strategies.messages import TargetBook
+from patrol_sumo.strategies.books import TargetBook
 
 
 @dataclass(frozen=True)
@@ -87,56 +85,20 @@ class ExpectedReactiveStrategy(Strategy):
         # recorded, unused by decisions
         self.intent = TargetBook(context.team_size, context.agent, context.intention_timeout)
 
-    def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: D102
-        p = message.payload
-        if isinstance(p, Visited):
-            # written without SEBS's latency correction: the vertex counts as visited on receipt
-            if message.delivered_at > idleness.last_visit[p.vertex]:
-                idleness.visit(p.vertex, message.delivered_at)
-        elif isinstance(p, Eta):
-            q = self.queue[p.vertex]
+    def receive(self, inbox: Inbox, idleness: IdlenessEstimate) -> None:  # noqa: D102
+        # written without SEBS's latency correction: a VISITED vertex counts as visited on receipt
+        idleness.hear_visits(inbox, Visited, "vertex", "delivered_at")
+        queue = self.queue
+        for m in inbox.of(Eta).messages:
+            p = m.payload
+            q = queue[p.vertex]
             i = bisect.bisect_left(q, p.time)
             if i == len(q) or q[i] != p.time:
                 q.insert(i, p.time)
-            self.intent.announce(message.sender, p.vertex, message.sent_at)
+        self.intent.hear(inbox, Eta, "vertex")
 
-    def receive_inbox(self, inbox: Inbox, idleness: IdlenessEstimate) -> None:  # noqa: D102
-        # as receive() per message, inlined; a large inbox merges its VISITEDs as one maximum
-        # (VISITED and ETA change separate state, so each kind may go on its own)
-        if self.receive_is_overridden_below(ExpectedReactiveStrategy):
-            super().receive_inbox(inbox, idleness)
-            return
-        last, queue, targets, times = idleness.last_visit, self.queue, self.intent.targets, self.intent.times
-        if len(inbox) > 64:
-            visited = inbox.of(Visited)
-            np.maximum.at(
-                last, visited.column("vertex", Visited).astype(np.int64), visited.column("delivered_at")
-            )
-            messages = inbox.of(Eta).messages
-        else:
-            messages = inbox.messages
-        for m in messages:  # never this agent's own: the bus does not deliver those
-            p = m.payload
-            kind = type(p)
-            if kind is Visited:
-                if m.delivered_at > last[p.vertex]:
-                    last[p.vertex] = m.delivered_at
-            elif kind is Eta:
-                q = queue[p.vertex]
-                i = bisect.bisect_left(q, p.time)
-                if i == len(q) or q[i] != p.time:
-                    q.insert(i, p.time)
-                targets[m.sender] = p.vertex
-                times[m.sender] = m.sent_at
-            else:
-                self.receive(m, idleness)
-
-    def utilities(self, view: DecisionView) -> np.ndarray:
+    def utilities(self, view: DecisionView) -> list[float]:
         """``U_j`` for each neighbour (after pruning announcements older than now)."""
-        return np.array(self._utilities(view))
-
-    def _utilities(self, view: DecisionView) -> list[float]:
-        """:meth:`utilities` as floats (a decision reads a handful of them: a list is quicker)."""
         t = view.time
         weights = view.weights[view.vertex]
         last = view.idleness.last_visit
@@ -154,7 +116,7 @@ class ExpectedReactiveStrategy(Strategy):
 
     def decide(self, view: DecisionView) -> Decision:  # noqa: D102
         nbrs = view.neighbours
-        target = nbrs[0] if len(nbrs) == 1 else nbrs[first_maximum(self._utilities(view))]
+        target = nbrs[0] if len(nbrs) == 1 else nbrs[first_maximum(self.utilities(view))]
         reset = target if self.params.er_reset_on_commit else view.vertex
         eta = view.time + math.ceil(view.weights[view.vertex, target] - 1e-9)
         return Decision(target, [Visited(reset), Eta(target, eta)])

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from patrol_sumo.comms import Message
+from patrol_sumo.comms import Inbox
 from patrol_sumo.strategies.base import (
     STRATEGIES,
     AgentContext,
@@ -14,7 +14,8 @@ from patrol_sumo.strategies.base import (
     IdlenessEstimate,
     Strategy,
 )
-from patrol_sumo.strategies.messages import Arrive, TargetBook
+from patrol_sumo.strategies.books import TargetBook
+from patrol_sumo.strategies.messages import Arrive
 from patrol_sumo.strategies.pooled import PooledTableStrategy
 
 
@@ -42,12 +43,9 @@ class GreedyRatioStrategy(Strategy):
         super().__init__(params, context)
         self.targets = TargetBook(context.team_size, context.agent, context.intention_timeout)
 
-    def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: D102
-        p = message.payload
-        if isinstance(p, Arrive):
-            if message.sent_at > idleness.last_visit[p.vertex]:
-                idleness.visit(p.vertex, message.sent_at)
-            self.targets.announce(message.sender, p.next, message.sent_at)
+    def receive(self, inbox: Inbox, idleness: IdlenessEstimate) -> None:  # noqa: D102
+        idleness.hear_visits(inbox, Arrive, "vertex", "sent_at")
+        self.targets.hear(inbox, Arrive, "next")
 
     def decide(self, view: DecisionView) -> Decision:  # noqa: D102
         idle = view.idleness.at(view.time)

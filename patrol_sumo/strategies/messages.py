@@ -1,15 +1,22 @@
-"""Message payloads that several strategies share."""
+"""Message payloads that several strategies share, and the bus's digests of them.
+
+A digest says which payload field it follows (``intended``: the announced target; ``visited``: the
+vertex whose latest visit it keeps), so that a book (:mod:`patrol_sumo.strategies.books`) uses it
+only for that field.
+"""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 from numpy.typing import NDArray
 
 from patrol_sumo.comms import Message
-from patrol_sumo.strategies.base import IdlenessEstimate
+
+if TYPE_CHECKING:
+    from patrol_sumo.strategies.books import IdlenessEstimate
 
 
 def _covering(values: NDArray[Any], index: int, fill: float) -> NDArray[Any]:
@@ -23,11 +30,14 @@ def _covering(values: NDArray[Any], index: int, fill: float) -> NDArray[Any]:
 class IntentionDigest:
     """Every sender's last announced target and its time, with a tally of the targets per vertex.
 
-    The team-wide record that :meth:`TargetBook.adopt` takes.
+    The team-wide record that a :class:`~patrol_sumo.strategies.books.TargetBook` follows.
 
     Args:
         n_agents: Team size.
     """
+
+    #: The payload field that names the announced target.
+    intended: ClassVar[str]
 
     def __init__(self, n_agents: int) -> None:
         self.next = np.full(n_agents, -1, dtype=int)  #: each sender's last announced target
@@ -54,6 +64,10 @@ class ArriveDigest(IntentionDigest):
         n_agents: Team size.
     """
 
+    intended = "next"
+    #: The payload field whose latest send time per vertex :attr:`visits` keeps.
+    visited: ClassVar[str] = "vertex"
+
     def __init__(self, n_agents: int) -> None:
         super().__init__(n_agents)
         self.visits = np.full(16, -np.inf)  #: latest send time of an ARRIVE at each vertex (grows)
@@ -69,6 +83,8 @@ class ArriveDigest(IntentionDigest):
 
 class GoingToDigest(IntentionDigest):
     """Every ``GOING_TO`` sent so far: the senders' intentions (see ``Inbox.digest``)."""
+
+    intended = "target"
 
     def add(self, message: Message) -> None:
         """Fold one ``GOING_TO`` in."""
@@ -157,161 +173,6 @@ class GoingTo:
     target: int
 
     digest: ClassVar[type[GoingToDigest]] = GoingToDigest
-
-
-def pool_idleness(estimate: IdlenessEstimate, message: Message) -> None:
-    """Pool a received table into ``estimate`` by elementwise minimum.
-
-    The sender's values are aged by the delivery delay, i.e. the minimum is taken on last-visit
-    times (``max``), so latency never makes a vertex look fresher than it is.
-    """
-    table: IdleTable = message.payload
-    np.maximum(estimate.last_visit, table.last_visits(message.sent_at), out=estimate.last_visit)
-
-
-class TargetBook:
-    """The last announced target of every other agent (-1 = none yet), forgotten after a timeout.
-
-    Args:
-        team_size: Number of agents.
-        me: This agent's index (never recorded).
-        timeout: How long an announcement counts (s); ``inf``: until the sender announces again.
-    """
-
-    def __init__(self, team_size: int, me: int, timeout: float = float("inf")) -> None:
-        self.me = me
-        self.timeout = timeout
-        self._targets = np.full(team_size, -1, dtype=int)
-        self._times = np.full(team_size, -np.inf)
-        self._heading: NDArray[np.int64] | None = None
-        # a team-wide record this book follows since :meth:`adopt` (its arrays are read, not copied)
-        self._record: IntentionDigest | None = None
-
-    @property
-    def targets(self) -> NDArray[np.int64]:
-        """Each agent's last announced target (-1: none, and always for this agent); writable."""
-        if self._record is not None:
-            self._take_record()
-        return self._targets
-
-    @property
-    def times(self) -> NDArray[np.float64]:
-        """When each agent announced it (``-inf``: never); writable."""
-        if self._record is not None:
-            self._take_record()
-        return self._times
-
-    @property
-    def heading(self) -> NDArray[np.int64] | None:
-        """How many other agents head for each vertex, when known along with ``targets``.
-
-        Known after :meth:`adopt`; ``None`` otherwise. Code that writes ``targets`` itself must
-        clear it.
-        """
-        return self._heading if self._record is None else self._heading_of(self._record)
-
-    @heading.setter
-    def heading(self, value: NDArray[np.int64] | None) -> None:
-        if self._record is not None:
-            self._take_record()
-        self._heading = value
-
-    def _take_record(self) -> None:
-        """Copy the followed record's announcements into this book's own arrays, and stop following."""
-        record, self._record = self._record, None
-        assert record is not None
-        self._copy(record)
-        self._heading = self._heading_of(record)
-
-    def _copy(self, record: IntentionDigest) -> None:
-        """Write the record's announcements, less this agent's own, into this book's arrays."""
-        self._targets[:] = record.next
-        self._times[:] = record.sent_at
-        self._targets[self.me], self._times[self.me] = -1, -np.inf
-
-    def _heading_of(self, record: IntentionDigest) -> NDArray[np.int64]:
-        """The record's tally of each vertex less this agent's own announcement (a new array)."""
-        counts = record.heading.copy()
-        own = int(record.next[self.me])
-        if own >= 0:
-            counts[own] -= 1
-        return counts
-
-    def announce(self, sender: int, target: int, t: float = 0.0) -> None:
-        """Record that ``sender`` heads for ``target`` (said at time ``t``)."""
-        if sender != self.me:
-            self.targets[sender] = target
-            self.times[sender] = t
-            self._heading = None
-
-    def adopt(self, record: IntentionDigest) -> None:
-        """Take every agent's last announcement from a team-wide record that includes this agent's own.
-
-        While announcements never expire, the book then follows the record instead of copying it:
-        it reads the record's announcements, and its tally of each vertex less this agent's own, as
-        they are when read, until something writes the book's targets. That is what a copy would
-        say wherever a strategy reads it: the record changes only with the next broadcast, after
-        the decision that reads it, and a book written later by messages gets every announcement
-        since its last read, which the record already holds. With a timeout the book copies it.
-        """
-        if self.timeout == float("inf"):
-            self._record = record
-            return
-        self._record = None
-        self._copy(record)
-        self._heading = None
-
-    def announce_all(
-        self, senders: NDArray[np.int64], targets: NDArray[np.int64], times: NDArray[np.float64]
-    ) -> None:
-        """:meth:`announce` each ``(sender, target, time)`` in order: the last one per sender counts."""
-        if len(senders) == 0:
-            return
-        self.heading = None
-        # the last row of each sender: a maximum of row numbers (ufunc.at applies every one)
-        last_row = np.full(len(self.targets), -1, dtype=np.int64)
-        np.maximum.at(last_row, senders, np.arange(len(senders)))
-        last_row[self.me] = -1
-        who = np.flatnonzero(last_row >= 0)
-        rows = last_row[who]
-        self.targets[who] = targets[rows]
-        self.times[who] = times[rows]
-
-    def current(self, now: float) -> NDArray[np.int64]:
-        """Every agent's target still in force at ``now`` (-1 for none, or too old)."""
-        if self.timeout == float("inf"):
-            return self.targets
-        return np.where(now - self.times <= self.timeout, self.targets, -1)
-
-    def count_at(self, vertices: tuple[int, ...], now: float = 0.0) -> NDArray[np.int64]:
-        """How many other agents target each of ``vertices``: :meth:`count` at those vertices."""
-        return np.array(self.counts_at(vertices, now), dtype=np.int64)
-
-    def counts_at(self, vertices: tuple[int, ...], now: float = 0.0) -> list[int]:
-        """:meth:`count_at` as a list (for a loop over the vertices, which reads ints faster)."""
-        record = self._record
-        if record is not None:  # counted team-wide as the announcements came in (see adopt)
-            # item() reads an entry as a Python int, at a fraction of int(array[v])'s cost
-            tally, own, known = record.heading.item, record.next.item(self.me), len(record.heading)
-            return [(tally(v) - (v == own)) if v < known else 0 for v in vertices]
-        heading = self._heading
-        if heading is not None:
-            known, at = len(heading), heading.item
-            return [at(v) if v < known else 0 for v in vertices]
-        targets = self.current(now)
-        if len(targets) <= 64:  # a small team: counting a list beats a bincount of every vertex
-            listed = targets.tolist()
-            return [listed.count(v) for v in vertices]
-        counts: list[int] = np.bincount(targets[targets >= 0], minlength=max(vertices) + 1)[
-            list(vertices)
-        ].tolist()
-        return counts
-
-    def count(self, n: int, now: float = 0.0) -> NDArray[np.int64]:
-        """How many other agents target each of the ``n`` vertices (announcements in force at ``now``)."""
-        targets = self.current(now)
-        known = targets[targets >= 0]
-        return np.bincount(known, minlength=n)
 
 
 @dataclass(frozen=True)

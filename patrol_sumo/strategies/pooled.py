@@ -8,27 +8,23 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import NDArray
 
-from patrol_sumo.comms import Inbox, Message
+from patrol_sumo.comms import Inbox
 from patrol_sumo.strategies.base import AgentContext, Decision, DecisionView, IdlenessEstimate, Strategy
-from patrol_sumo.strategies.messages import GoingTo, IdleTable, TargetBook, pool_idleness
+from patrol_sumo.strategies.books import TargetBook
+from patrol_sumo.strategies.messages import GoingTo, IdleTable
 from patrol_sumo.strategies.paths import ShortestPaths
 
 #: Subtracted from a vertex's priority once per other agent heading there.
 TARGET_PENALTY = 9999.0
-#: Priority MAGESim gives every vertex that is not a neighbour (see :func:`coordinate`).
+#: Priority MAGESim gives every vertex that is not a neighbour (see :func:`choose_neighbour`).
 NOT_A_NEIGHBOUR = -99999.0
 
 
-def normalised_features(idleness: NDArray[np.float64], distances: NDArray[np.float64]) -> NDArray[np.float64]:
-    """``(ι, δ)`` per vertex: idleness and shortest-path distance, each divided by its maximum.
-
-    A zero maximum gives all-zero features; unreachable vertices count as the farthest reachable one.
-    """
-    return with_idleness(idleness, normalised_distances(distances))
-
-
 def with_idleness(idleness: NDArray[np.float64], delta: NDArray[np.float64]) -> NDArray[np.float64]:
-    """``(ι, δ)`` from the idleness and the already normalised distances ``δ``."""
+    """``(ι, δ)`` per vertex: idleness over its maximum, and the normalised distances ``δ``.
+
+    A zero maximum idleness gives all-zero ``ι`` (see :func:`normalised_distances` for ``δ``).
+    """
     out = np.empty((len(delta), 2))
     out[:, 1] = delta
     imax = float(idleness.max())
@@ -40,7 +36,7 @@ def with_idleness(idleness: NDArray[np.float64], delta: NDArray[np.float64]) -> 
 
 
 def normalised_distances(distances: NDArray[np.float64]) -> NDArray[np.float64]:
-    """``δ`` of :func:`normalised_features`: distances over their maximum, unreachable as the farthest."""
+    """``δ``: distances over their maximum, unreachable vertices as the farthest reachable one."""
     d = np.asarray(distances, dtype=float)
     finite = np.isfinite(d)
     if not finite.all():
@@ -50,24 +46,18 @@ def normalised_distances(distances: NDArray[np.float64]) -> NDArray[np.float64]:
     return d / dmax if dmax > 0 else np.zeros(len(d))
 
 
-def coordinate(
+def choose_neighbour(
     priority: NDArray[np.float64], neighbours: tuple[int, ...], targeted: NDArray[np.int64]
 ) -> int:
     """Penalise others' targets, keep only neighbours, take the first maximum by vertex id.
 
-    MAGESim sets non-neighbours to :data:`NOT_A_NEIGHBOUR` and takes the argmax over all vertices.
-    That is the same choice as the argmax over the neighbours alone whenever a neighbour scores
-    above it, which holds unless ten or more teammates target every neighbour; then MAGESim would
-    pick a vertex that is not a neighbour (or the agent's own), so the choice stays among the
-    neighbours here (large teams, e.g. 5,000 agents on 200 vertices, reach that case).
+    ``targeted[k]`` counts the teammates heading for ``neighbours[k]``. MAGESim sets non-neighbours
+    to :data:`NOT_A_NEIGHBOUR` and takes the argmax over all vertices. That is the same choice as
+    the argmax over the neighbours alone whenever a neighbour scores above it, which holds unless
+    ten or more teammates target every neighbour; then MAGESim would pick a vertex that is not a
+    neighbour (or the agent's own), so the choice stays among the neighbours here (large teams,
+    e.g. 5,000 agents on 200 vertices, reach that case).
     """
-    return choose_neighbour(priority, neighbours, targeted[list(neighbours)])
-
-
-def choose_neighbour(
-    priority: NDArray[np.float64], neighbours: tuple[int, ...], targeted: NDArray[np.int64]
-) -> int:
-    """:func:`coordinate` with ``targeted`` counted at the neighbours only (``neighbours[k]``'s at k)."""
     y = priority[list(neighbours)] - TARGET_PENALTY * targeted
     return neighbours[int(y.argmax())]  # the method: np.argmax's dispatch costs more than the argmax
 
@@ -90,44 +80,9 @@ class PooledTableStrategy(Strategy):
             {},
         )
 
-    def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: D102
-        p = message.payload
-        if isinstance(p, IdleTable):
-            pool_idleness(idleness, message)
-        elif isinstance(p, GoingTo):
-            self.targets.announce(message.sender, p.target, message.sent_at)
-
-    def receive_inbox(self, inbox: Inbox, idleness: IdlenessEstimate) -> None:  # noqa: D102
-        if self.receive_is_overridden_below(PooledTableStrategy):
-            super().receive_inbox(inbox, idleness)
-            return
-        tables_sent, intentions = inbox.digest(IdleTable), inbox.digest(GoingTo)
-        if tables_sent is not None and intentions is not None and inbox.holds_only(IdleTable, GoingTo):
-            # everybody has heard every table and target at its send time: the other agents' tables
-            # merged by maximum say what this inbox's would (the earlier ones are merged already, and
-            # the last visits only grow), and their last targets are the ones in force
-            others = tables_sent.others(self.context.agent)
-            if others is not None:
-                np.maximum(idleness.last_visit, others, out=idleness.last_visit)
-            self.targets.adopt(intentions)
-            return
-        # as receive() per message: pooling by maximum of last visits is one maximum over all tables
-        tables = []
-        targets, times = self.targets.targets, self.targets.times
-        self.targets.heading = None  # the targets are written here, one by one
-        for m in inbox.messages:  # never this agent's own: the bus does not deliver those
-            p = m.payload
-            kind = type(p)
-            if kind is IdleTable:
-                tables.append(p.last_visits(m.sent_at))
-            elif kind is GoingTo:
-                targets[m.sender] = p.target
-                times[m.sender] = m.sent_at
-            else:
-                self.receive(m, idleness)
-        if tables:
-            pooled = tables[0] if len(tables) == 1 else np.maximum.reduce(tables)
-            np.maximum(idleness.last_visit, pooled, out=idleness.last_visit)
+    def receive(self, inbox: Inbox, idleness: IdlenessEstimate) -> None:  # noqa: D102
+        idleness.pool_tables(inbox, self.context.agent)
+        self.targets.hear(inbox, GoingTo, "target")
 
     @abstractmethod
     def priorities(self, view: DecisionView) -> NDArray[np.float64]:

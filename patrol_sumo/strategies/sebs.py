@@ -8,7 +8,7 @@ from typing import Annotated, Literal
 
 import numpy as np
 
-from patrol_sumo.comms import Inbox, Message
+from patrol_sumo.comms import Inbox
 from patrol_sumo.params import POSITIVE, Range
 from patrol_sumo.strategies.base import (
     STRATEGIES,
@@ -19,7 +19,8 @@ from patrol_sumo.strategies.base import (
     Strategy,
     first_maximum,
 )
-from patrol_sumo.strategies.messages import Arrive, TargetBook
+from patrol_sumo.strategies.books import TargetBook
+from patrol_sumo.strategies.messages import Arrive
 
 Variant = Literal["magesim", "patrolling_sim"]
 
@@ -75,55 +76,14 @@ class SebsStrategy(Strategy):
         self.intent = TargetBook(context.team_size, context.agent, context.intention_timeout)
         self._factors: dict[int, float] = {}  # F(c) by intention count, computed on first use
 
-    def receive(self, message: Message, idleness: IdlenessEstimate) -> None:  # noqa: D102
-        p = message.payload
-        if not isinstance(p, Arrive):
-            return
+    def receive(self, inbox: Inbox, idleness: IdlenessEstimate) -> None:  # noqa: D102
         # MAGESim writes 1 s on receipt to undo its one-tick latency: the visit happened at the send time
-        seen = message.sent_at if self.params.variant == "magesim" else message.delivered_at
-        if seen > idleness.last_visit[p.vertex]:
-            idleness.visit(p.vertex, seen)
-        self.intent.announce(message.sender, p.next, message.sent_at)
+        at = "sent_at" if self.params.variant == "magesim" else "delivered_at"
+        idleness.hear_visits(inbox, Arrive, "vertex", at)
+        self.intent.hear(inbox, Arrive, "next")
 
-    def receive_inbox(self, inbox: Inbox, idleness: IdlenessEstimate) -> None:  # noqa: D102
-        # the same as receive() per message: visits merge as a maximum, the last intention wins
-        if self.receive_is_overridden_below(SebsStrategy):
-            super().receive_inbox(inbox, idleness)
-            return
-        digest = inbox.digest(Arrive)
-        if digest is not None:
-            # everybody has heard every ARRIVE at its send time: the team's latest visit of each
-            # vertex and each teammate's last next vertex say what the messages would. The visits
-            # before this inbox are merged already and the own ones are this agent's own visits, so
-            # neither changes the maximum; this agent never counts its own intention.
-            k = min(len(digest.visits), len(idleness.last_visit))
-            np.maximum(idleness.last_visit[:k], digest.visits[:k], out=idleness.last_visit[:k])
-            self.intent.adopt(digest)
-            return
-        arrive = inbox.of(Arrive)
-        if len(arrive) <= 32:  # a few messages: a plain loop is faster than arrays
-            magesim = self.params.variant == "magesim"
-            last, targets, times = idleness.last_visit, self.intent.targets, self.intent.times
-            self.intent.heading = None  # the targets are written here, one by one
-            for m in arrive.messages:  # never this agent's own: the bus does not deliver those
-                p = m.payload
-                seen = m.sent_at if magesim else m.delivered_at
-                if seen > last[p.vertex]:
-                    last[p.vertex] = seen
-                targets[m.sender] = p.next
-                times[m.sender] = m.sent_at
-            return
-        times_seen = arrive.column("sent_at" if self.params.variant == "magesim" else "delivered_at")
-        np.maximum.at(idleness.last_visit, arrive.column("vertex", Arrive).astype(np.int64), times_seen)
-        self.intent.announce_all(
-            arrive.column("sender"), arrive.column("next", Arrive).astype(np.int64), arrive.column("sent_at")
-        )
-
-    def scores(self, view: DecisionView) -> np.ndarray:
+    def scores(self, view: DecisionView) -> list[float]:
         """``S_j = P(g_j) · F(c_j)`` for each neighbour j of the current vertex."""
-        return np.array(self._score_list(view), dtype=float)
-
-    def _score_list(self, view: DecisionView) -> list[float]:
         t, nbrs = view.time, view.neighbours
         # the neighbours' entries read one by one as Python floats (item()): the same IEEE operations
         # as on numpy's scalars at half the cost; a fancy index of a few entries costs more than it saves
@@ -148,9 +108,9 @@ class SebsStrategy(Strategy):
         if len(nbrs) == 1:
             target = nbrs[0]
         elif self.params.variant == "magesim":
-            target = nbrs[first_maximum(self._score_list(view))]  # first maximum in neighbour order
+            target = nbrs[first_maximum(self.scores(view))]  # first maximum in neighbour order
         else:
-            target = self.argmax_random_ties(nbrs, self._score_list(view))
+            target = self.argmax_random_ties(nbrs, self.scores(view))
         return Decision(target, [Arrive(view.vertex, target)])
 
 
