@@ -53,7 +53,9 @@ class IdlenessEstimate:
         """Each ``kind`` message says that its payload's ``vertex`` was visited at its ``at`` time.
 
         The estimate keeps the latest visit of each vertex (a heard visit older than the one it
-        has changes nothing).
+        has changes nothing). Where the bus offers the kind's digest it is read instead, which
+        assumes what ``ARRIVE`` guarantees: a message of the kind this agent sent reports its own
+        visit, recorded in the estimate already.
 
         Args:
             inbox: What the agent read (messages of other kinds are left alone).
