@@ -133,19 +133,21 @@ class _EdgeMap:
             np.bincount(p, weights=(length / base)[o], minlength=len(layout.graph.edges)), dtype=float
         )
         return cls(
-            roads,
-            np.array(roads, dtype=object),
-            o,
-            p,
-            np.bincount(o, minlength=len(roads)).astype(float),
-            base,
-            length,
-            base.copy(),
-            cruise,
-            index,
-            np.zeros(len(roads), dtype=np.int64),
-            np.zeros(len(roads), dtype=bool),
-            bool(len(roads) == len(o) and np.array_equal(o, np.arange(len(o))) and np.array_equal(p, o)),
+            roads=roads,
+            names=np.array(roads, dtype=object),
+            owner=o,
+            patrol=p,
+            count=np.bincount(o, minlength=len(roads)).astype(float),
+            base_speed=base,
+            length=length,
+            applied=base.copy(),
+            cruise=cruise,
+            index=index,
+            users=np.zeros(len(roads), dtype=np.int64),
+            stale=np.zeros(len(roads), dtype=bool),
+            one_to_one=bool(
+                len(roads) == len(o) and np.array_equal(o, np.arange(len(o))) and np.array_equal(p, o)
+            ),
         )
 
     def rows(self, edges: Sequence[str]) -> NDArray[np.int64]:
@@ -419,10 +421,9 @@ class SumoWorld(World):
                 trip = self.layout.trip(veh.edge, veh.at, vertex)
                 known = self._trips[key] = (trip, self._route_id(trip.edges))
             trip = known[0]
-            self._drive(veh, trip.edges)
-            v.setRouteID(veh.vid, known[1])
+            self._reroute(veh, trip.edges, known[1])
         self._stop_at(veh, trip)
-        if self._fastest:  # to the same stop by the roads that are fastest now
+        if self._fastest:  # to the same stop by the roads that are fastest now (speeds not deferred)
             v.rerouteTraveltime(veh.vid, True)
         veh.target = vertex
         veh.trip = trip
@@ -441,7 +442,7 @@ class SumoWorld(World):
         SUMO lets it onto the road at the next step, or later if the road is jammed (the wait is
         counted when it departs).
         """
-        self._drive(veh, tuple(edges))
+        self._account(veh, tuple(edges))
         self._api.route.add(route_id, list(edges))
         self._api.vehicle.add(
             veh.vid,
@@ -454,7 +455,20 @@ class SumoWorld(World):
         )
         veh.added_at = self._time
 
-    def _drive(self, veh: _Vehicle, route: tuple[str, ...]) -> None:
+    # A vehicle's route changes in SUMO only in _insert, _reroute and _leave, which keep the count of
+    # routes on each road (_account): a road's deferred speed is written before a route takes it.
+    def _reroute(self, veh: _Vehicle, route: tuple[str, ...], route_id: str) -> None:
+        """Give ``veh``, on the road, the route ``route`` (SUMO's route ``route_id``)."""
+        self._account(veh, route)
+        self._api.vehicle.setRouteID(veh.vid, route_id)
+
+    def _leave(self, veh: _Vehicle) -> None:
+        """Take ``veh`` off the network (it may be in SUMO's insertion queue, or gone already)."""
+        self._account(veh, ())
+        with contextlib.suppress(Exception):
+            self._api.vehicle.remove(veh.vid)
+
+    def _account(self, veh: _Vehicle, route: tuple[str, ...]) -> None:
         """``veh`` is given ``route`` (() when it leaves the network): keep the used roads' speeds current."""
         old, veh.route = veh.route, route
         m = self._edges
@@ -650,11 +664,9 @@ class SumoWorld(World):
         """Give up on ``agent``'s vehicle; it is off patrol from ``since`` (default: now)."""
         veh = self._vehicles[agent]
         veh.lost, veh.target, veh.trip, veh.back_at = True, None, None, None
-        self._drive(veh, ())
         self._stats.lost[agent] = self._time if since is None else since
         log.warning("patrol vehicle %s %s at t=%.1f: agent %d is lost", veh.vid, why, self._time, agent)
-        with contextlib.suppress(Exception):  # it may be in SUMO's insertion queue, or gone
-            self._api.vehicle.remove(veh.vid)
+        self._leave(veh)
 
     @_sumo_calls
     def remove(self, agent: int) -> None:  # noqa: D102
@@ -679,9 +691,7 @@ class SumoWorld(World):
             on_junction = road.startswith(":")  # resume at the start of the next road
             pos = 0.0 if on_junction else float(v.getLanePosition(veh.vid))
             veh.down = (tuple(edges[max(index + on_junction, 0) :]), pos)
-        with contextlib.suppress(Exception):
-            v.remove(veh.vid)
-        self._drive(veh, ())
+        self._leave(veh)
 
     @_sumo_calls
     def restore(self, agent: int) -> None:  # noqa: D102
