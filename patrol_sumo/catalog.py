@@ -1,7 +1,8 @@
-"""The parameter catalogue: which parameter classes exist, and how each parameter is described.
+"""The catalogue: which strategies and beliefs exist, and how each parameter is described.
 
-Scenario validation checks ``[strategy.params]`` and ``[belief.params]`` against
-:func:`default_catalog` (the registered strategies and beliefs, built-ins and plug-ins); it lives
+Scenario validation checks ``[strategy.params]`` and ``[belief.params]`` against the ``Params`` of
+the classes in :func:`default_catalog` (the registered strategies and beliefs, built-ins and
+plug-ins), and reads their declared capabilities (``Belief.needs_future``) there; it lives
 here, beside the registries rather than in ``scenario``, so that the scenario package never
 imports them. ``patrol-sumo strategies|beliefs|dynamics`` print :func:`describe_params`.
 """
@@ -17,13 +18,13 @@ from patrol_sumo.params import describe_type
 
 
 def default_catalog() -> Mapping[str, Mapping[str, type[Any]]]:
-    """``{"strategy": {name: Params}, "belief": {name: Params}}`` of everything registered."""
+    """``{"strategy": {name: class}, "belief": {name: class}}`` of everything registered."""
     from patrol_sumo.beliefs import BELIEFS
     from patrol_sumo.strategies import STRATEGIES
 
     return {
-        "strategy": {name: cls.Params for name, cls in STRATEGIES},
-        "belief": {name: cls.Params for name, cls in BELIEFS},
+        "strategy": dict(STRATEGIES),
+        "belief": dict(BELIEFS),
     }
 
 

@@ -8,7 +8,8 @@ from patrol_sumo.agents.contract import bad_decision, bad_weights, describe, rai
 from patrol_sumo.beliefs.base import Belief, Observation
 from patrol_sumo.comms import CommsBus
 from patrol_sumo.errors import PluginError
-from patrol_sumo.strategies.base import AgentContext, Decision, DecisionView, IdlenessEstimate, Strategy
+from patrol_sumo.strategies.base import AgentContext, Decision, DecisionView, Strategy
+from patrol_sumo.strategies.books import IdlenessEstimate
 
 #: Marks a belief of patrol-sumo's own, whose weights are not checked (its tests hold them).
 _TRUSTED = object()

@@ -66,8 +66,8 @@ class Belief(ABC):
     summary: ClassVar[str] = ""
     #: Whether agents should broadcast their measured trip times for this belief.
     shares_observations: ClassVar[bool] = True
-    # a belief that reads ``context.future`` says so with ``needs_future = True`` on its Params
-    # (validation reads the Params through the catalogue and refuses dynamics with no known future)
+    #: Whether it reads ``context.future`` (validation then refuses dynamics with no known future).
+    needs_future: ClassVar[bool] = False
 
     def __init__(self, params: Any, context: BeliefContext) -> None:
         self.params = params

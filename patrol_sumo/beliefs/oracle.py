@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import ClassVar
 
 import numpy as np
 from numpy.typing import NDArray
@@ -13,10 +12,7 @@ from patrol_sumo.beliefs.base import BELIEFS, Belief, BeliefContext
 
 @dataclass(frozen=True)
 class OracleParams:
-    """The oracle has no parameters; it needs the future of the dynamics, which validation checks."""
-
-    #: Read by scenario validation through the catalogue (a traffic run has no known future).
-    needs_future: ClassVar[bool] = True
+    """The oracle has no parameters."""
 
 
 @BELIEFS.register("oracle")
@@ -32,6 +28,7 @@ class OracleBelief(Belief):
     Params = OracleParams
     summary = "the trip time a vehicle departing now will need, from the profile's future; a bound"
     shares_observations = False
+    needs_future = True  # a traffic run has no known future: validation refuses it
 
     def __init__(self, params: OracleParams, context: BeliefContext) -> None:
         super().__init__(params, context)

@@ -9,13 +9,19 @@ group ``patrol_sumo.dynamics``.
 from __future__ import annotations
 
 import dataclasses
+from abc import ABC, abstractmethod
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, ClassVar
+from typing import TYPE_CHECKING, ClassVar
 
 from patrol_sumo.dynamics.profile import SpeedProfile
 from patrol_sumo.graph.patrol_graph import PatrolGraph
 from patrol_sumo.registry import Registry
+
+if TYPE_CHECKING:
+    from patrol_sumo.dynamics.road_fit import RoadFit
+    from patrol_sumo.graph.road_net import RoadNetwork
+    from patrol_sumo.travel.table import TravelTimeTable
 
 
 @dataclass(frozen=True)
@@ -41,7 +47,7 @@ class BuildContext:
     net_file: Path | None = None
     cache_dir: Path | None = None
     vehicle: tuple[float, float, float] | None = None
-    road: Any = None
+    road: RoadNetwork | None = None
     free_flow_trips: dict[tuple[int, int], float] | None = None
     begin: float = 0.0
 
@@ -65,8 +71,8 @@ class DynamicsPlan:
     route_files: tuple[Path, ...] = ()
     traffic: bool = False
     truth_window: float = 60.0
-    road_fit: Any = None
-    table: Any = None
+    road_fit: RoadFit | None = None
+    table: TravelTimeTable | None = None
 
     def from_clock(self, begin: float) -> DynamicsPlan:
         """This plan's profile and fit, built on SUMO's clock, as a run that begins at ``begin`` sees them."""
@@ -78,7 +84,7 @@ class DynamicsPlan:
 
 
 @dataclass(frozen=True)
-class DynamicsSource:
+class DynamicsSource(ABC):
     """Base of the sources; ``summary`` is the catalogue line."""
 
     summary: ClassVar[str] = ""
@@ -100,7 +106,7 @@ class DynamicsSource:
         if later is not None:
             later()
 
-    def check(self, ctx: BuildContext) -> None:
+    def check(self, ctx: BuildContext) -> None:  # noqa: B027 (optional: most sources read no file)
         """Open and check every file the source reads against the graph; raise :class:`InputError`.
 
         Called by validation (``validate``, ``run`` and ``sweep`` before any run) with the patrol
@@ -108,9 +114,9 @@ class DynamicsSource:
         need nothing here.
         """
 
+    @abstractmethod
     def build(self, ctx: BuildContext) -> DynamicsPlan:
         """The dynamics of one run."""
-        raise NotImplementedError
 
 
 #: Dynamics sources by the name a scenario's ``[dynamics] source`` uses.

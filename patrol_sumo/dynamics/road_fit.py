@@ -12,11 +12,14 @@ road is ``1 / x_r``.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import nnls
+
+if TYPE_CHECKING:
+    from patrol_sumo.graph.road_net import RoadNetwork
 
 
 @dataclass(frozen=True)
@@ -87,7 +90,9 @@ def fit_road_factors(
     return RoadFit(roads, times, factors, residuals, worst)
 
 
-def route_usage(road: Any, max_speed: float = float("inf")) -> tuple[tuple[str, ...], NDArray[np.float64]]:
+def route_usage(
+    road: RoadNetwork, max_speed: float = float("inf")
+) -> tuple[tuple[str, ...], NDArray[np.float64]]:
     """Roads used by the patrol routes and the free-flow seconds each route spends on each.
 
     Args:
@@ -95,6 +100,7 @@ def route_usage(road: Any, max_speed: float = float("inf")) -> tuple[tuple[str, 
         max_speed: The vehicle's top speed (it caps fast roads, as in the nominal times).
     """
     lengths = road.roads  # (length, speed) of every road a route uses
+    assert lengths is not None, "a road network with its routes built"
     edges = list(road.graph.edges)
     roads: dict[str, int] = {}
     cells: list[tuple[int, int, float]] = []

@@ -283,7 +283,7 @@ class Simulation:
 
     def _trip_oracle(self, layout: Layout, profile: SpeedProfile | None, traffic: bool) -> TripOracle | None:
         """The future trip times for the oracle belief (only it reads them), if the future is known."""
-        needs = getattr(BELIEFS.get(self.scenario.belief.name).Params, "needs_future", False)
+        needs = BELIEFS.get(self.scenario.belief.name).needs_future
         if profile is None or traffic or not needs:
             return None
         sc = self.scenario

@@ -47,8 +47,9 @@ from patrol_sumo.world.vehicles import VehicleSpec
 
 SCENARIO_FILE = "scenario.toml"
 
-#: Parameter classes by component kind and name, e.g. ``{"strategy": {"cr": CrParams}}``.
-#: The run layer builds it from the registries, so this package never imports strategies.
+#: Strategy and belief classes by kind and name, e.g. ``{"strategy": {"cr": CrStrategy}}``: their
+#: ``Params`` and declared capabilities. The run layer builds it from the registries, so this
+#: package never imports strategies.
 Catalog = Mapping[str, Mapping[str, type[Any]]]
 
 SECTIONS = (
@@ -133,7 +134,7 @@ class _Reader:
                 )
             )
             return None
-        params, problems = build_params(known[name], raw.get("params"), self.file, f"{kind}.params")
+        params, problems = build_params(known[name].Params, raw.get("params"), self.file, f"{kind}.params")
         self.problems += problems
         return None if params is None else Component(name, params)
 
@@ -201,9 +202,9 @@ def scenario_from_dict(
             if sumo is not None:
                 _check_demand_files(r, loaded, sumo, dynamics, float(run.begin), float(run.duration))
     if belief is not None and dynamics is not None:
-        # a belief's Params may say it needs the dynamics' future (the oracle does)
-        belief_params = catalog.get("belief", {}).get(belief.name)
-        if getattr(belief_params, "needs_future", False) and not type(dynamics).future_known:
+        # a belief may declare that it needs the dynamics' future (the oracle does)
+        belief_class = catalog.get("belief", {}).get(belief.name)
+        if belief_class is not None and belief_class.needs_future and not type(dynamics).future_known:
             source = next((k for k, v in DYNAMICS if v is type(dynamics)), type(dynamics).__name__)
             r.problems.append(
                 Problem(

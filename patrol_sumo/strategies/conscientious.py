@@ -6,7 +6,8 @@ from dataclasses import dataclass
 from typing import Annotated
 
 from patrol_sumo.params import NON_NEGATIVE
-from patrol_sumo.strategies.base import STRATEGIES, Decision, DecisionView, IdlenessEstimate, Strategy
+from patrol_sumo.strategies.base import STRATEGIES, Decision, DecisionView, Strategy
+from patrol_sumo.strategies.books import IdlenessEstimate
 
 
 @dataclass(frozen=True)

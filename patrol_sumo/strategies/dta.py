@@ -10,15 +10,8 @@ from numpy.typing import NDArray
 
 from patrol_sumo.comms import Inbox
 from patrol_sumo.params import FINITE, NON_NEGATIVE
-from patrol_sumo.strategies.base import (
-    STRATEGIES,
-    AgentContext,
-    Decision,
-    DecisionView,
-    IdlenessEstimate,
-    Strategy,
-)
-from patrol_sumo.strategies.books import TargetBook
+from patrol_sumo.strategies.base import STRATEGIES, AgentContext, Decision, DecisionView, Strategy
+from patrol_sumo.strategies.books import IdlenessEstimate, TargetBook
 from patrol_sumo.strategies.messages import GoingTo, IdleTable
 from patrol_sumo.strategies.paths import ShortestPaths
 

@@ -13,11 +13,10 @@ from patrol_sumo.strategies.base import (
     AgentContext,
     Decision,
     DecisionView,
-    IdlenessEstimate,
     Strategy,
     first_maximum,
 )
-from patrol_sumo.strategies.books import TargetBook
+from patrol_sumo.strategies.books import IdlenessEstimate, TargetBook
 
 
 @dataclass(frozen=True)

@@ -9,14 +9,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from patrol_sumo.strategies.base import (
-    STRATEGIES,
-    AgentContext,
-    Decision,
-    DecisionView,
-    IdlenessEstimate,
-    Strategy,
-)
+from patrol_sumo.strategies.base import STRATEGIES, AgentContext, Decision, DecisionView, Strategy
+from patrol_sumo.strategies.books import IdlenessEstimate
 from patrol_sumo.strategies.conscientious import ConscientiousReactiveParams
 from patrol_sumo.strategies.paths import ShortestPaths, dijkstra, out_edges, path_to
 

@@ -15,11 +15,10 @@ from patrol_sumo.strategies.base import (
     AgentContext,
     Decision,
     DecisionView,
-    IdlenessEstimate,
     Strategy,
     first_maximum,
 )
-from patrol_sumo.strategies.books import TargetBook
+from patrol_sumo.strategies.books import IdlenessEstimate, TargetBook
 from patrol_sumo.strategies.messages import Arrive
 
 Variant = Literal["magesim", "patrolling_sim"]
