@@ -27,12 +27,13 @@ _PUBLIC = {
     "Simulation": "patrol_sumo.run.simulation",
     "load_scenario": "patrol_sumo.scenario.loader",
     "run_scenario": "patrol_sumo.run.runner",
+    "write_run": "patrol_sumo.run.results",
 }
 
 if TYPE_CHECKING:
     __version__: str
     from patrol_sumo.errors import InputError
-    from patrol_sumo.run.results import RunResult
+    from patrol_sumo.run.results import RunResult, write_run
     from patrol_sumo.run.runner import run_scenario
     from patrol_sumo.run.simulation import AgentView, Simulation
     from patrol_sumo.scenario.loader import load_scenario
@@ -60,4 +61,5 @@ __all__ = [
     "__version__",
     "load_scenario",
     "run_scenario",
+    "write_run",
 ]

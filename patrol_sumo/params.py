@@ -349,6 +349,30 @@ def build_params(
         return None, problems or [Problem(file, where, rest if where != key else text)]
 
 
+def value_problems(instance: Any, file: str, key: str) -> list[Problem]:
+    """Each field of the dataclass ``instance`` whose value is outside its declared type or domain.
+
+    What :func:`build_params` checks in a table, for a dataclass built in code
+    (``TeamSettings(size=0)``, ``SebsParams(g1=5)``).
+
+    Args:
+        instance: A parameter or section dataclass.
+        file: File name for problems.
+        key: Dotted key of its table (``"team"``, ``"strategy.params"``).
+    """
+    if not dataclasses.is_dataclass(instance) or isinstance(instance, type):
+        return []
+    hints, fields = _schema(type(instance))
+    out = []
+    for name in fields:
+        value, hint = getattr(instance, name), hints[name]
+        if not _type_ok(value, hint) or not _domain_ok(value, hint):
+            out.append(
+                Problem(file, f"{key}.{name}", f"expected {describe_type(hint, False)}, got {value!r}")
+            )
+    return out
+
+
 @functools.cache
 def _wrong_defaults(cls: Any) -> dict[str, tuple[str, str]]:
     """Fields whose default is outside their own declared type or domain: ``name -> (file, what)``.

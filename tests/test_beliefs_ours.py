@@ -177,14 +177,14 @@ def test_in_sumo_kalman_adaptive_inflates_only_when_edges_change() -> None:
     walk = {"dynamics.source": "fast-walk", "dynamics.seed": 1}
 
     with Simulation(load_scenario(GRID, base)) as lazy:
-        prior = lazy.agents[0].weights.copy()  # lazy believes the prior
-    edges = prior > 0
+        prior = lazy.agents[0].believed_weights.copy()  # lazy believes the prior
+    edges = np.isfinite(prior)
 
     def largest_ratio(over: dict[str, object]) -> float:
         """The largest believed trip time / prior over every agent's edges after 900 s."""
         with Simulation(load_scenario(GRID, base | over)) as sim:
             sim.run_until(900.0)
-            return max(float((v.weights[edges] / prior[edges]).max()) for v in sim.agents)
+            return max(float((v.believed_weights[edges] / prior[edges]).max()) for v in sim.agents)
 
     calm = largest_ratio({"belief.name": "kalman-adaptive"})
     fixed = largest_ratio({"belief.name": "kalman"})

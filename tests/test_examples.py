@@ -72,9 +72,11 @@ def test_step_by_step_is_short_and_imports_from_the_package_root() -> None:
 )
 def test_plugin_examples_run_through_the_cli(example: str, option: str, name: str, tmp_path: Path) -> None:
     plugin = str(EXAMPLES / example)
-    ok = cli("validate", str(GRID), "--plugin", plugin, option, name) if option == "--none" else None
-    assert ok is None
     assert cli("validate", str(GRID), "--plugin", plugin).returncode == 0
+    key = {"--strategy": "strategy.name", "--belief": "belief.name", "--dynamics": "dynamics.source"}[option]
+    chosen = cli("validate", str(GRID), "--plugin", plugin, "--set", f"{key}={name}")  # with it chosen
+    assert chosen.returncode == 0, chosen.stderr
+    assert option == "--dynamics" or name in chosen.stdout  # "ok: ... (grid: cr/ewma, ...)"
     proc = cli("run", str(GRID), "--plugin", plugin, option, name, "--duration", "300", "--no-progress",
                "--output", str(tmp_path))  # fmt: skip
     assert proc.returncode == 0, proc.stderr

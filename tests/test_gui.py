@@ -58,7 +58,7 @@ def test_live_view_colours_vertices_by_idleness_and_keeps_results(display: str, 
         sim.run_until(150.0)
         world = sim.world
         assert isinstance(world, SumoWorld)
-        idle = sim.idleness()
+        idle = sim.true_idleness
         fresh, stale = int(idle.argmin()), int(idle.argmax())
         assert idle[stale] - idle[fresh] > 40  # a just-visited vertex and a long-idle one
         colours = world.vertex_colours()

@@ -81,3 +81,34 @@ def test_a_runs_config_gives_its_scenario_back(folder: Path) -> None:
     sc = load_scenario(folder)
     config = json.loads(json.dumps(sc.to_dict()))  # as written to config.json
     assert Scenario.from_dict(scenario_dict_from_config(config), Path(config["folder"])) == sc
+
+
+def test_a_scenario_changed_in_code_is_checked_as_a_file_is() -> None:
+    from patrol_sumo.scenario.model import Component, TeamSettings
+    from patrol_sumo.strategies.sebs import SebsParams
+
+    sc = Scenario.from_dict({"graph": {"source": "grid"}, "strategy": {"name": "sebs"}})
+    assert sc.replace(seed=3).seed == 3
+    for change, line in (
+        (
+            {"team": TeamSettings(size=0)},
+            "Scenario.replace(team=...): team.size: expected an integer >= 1, got 0",
+        ),
+        (
+            {"strategy": Component("sebs", SebsParams(g1=5))},
+            "Scenario.replace(strategy=...): strategy.params.g1: expected a number in (0, 1), got 5",
+        ),
+        ({"duration": -1.0}, "Scenario.replace(duration=...): scenario.duration: expected a positive number"),
+    ):
+        with pytest.raises(InputError) as info:
+            sc.replace(**change)
+        assert str(info.value).startswith(line), str(info.value)
+
+
+def test_grid_vertices_are_numbered_column_by_column_from_the_top_left() -> None:
+    from patrol_sumo.graph import grid_graph
+
+    g = grid_graph(rows=5, cols=5)
+    (x0, y0), (x4, y4), (x20, y20) = (g.position(v) for v in (0, 4, 20))
+    assert x0 == x4 < x20 and y0 == y20 > y4  # 0 top-left, 4 bottom-left, 20 top-right
+    assert g.position(2 * 5 + 3) == pytest.approx((x0 + 2 * 5.7, y0 - 3 * 5.7))  # column 2, row 3

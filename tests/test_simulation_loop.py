@@ -47,18 +47,21 @@ def test_step_returns_the_next_arrivals_and_run_until_stops_on_time(tmp_path: Pa
         assert sim.time == 100.0
         view = sim.agents[0]
         assert view.vertex == 4 or view.vertex == 2  # 84 s: four edges round, either way
-        assert view.target != view.vertex and not view.idleness.flags.writeable
-        truth = sim.idleness()
+        assert view.target != view.vertex and not view.estimated_idleness.flags.writeable
+        assert view.trip_elapsed == 16.0  # left at 84 s, now 100 s
+        truth = sim.true_idleness
         assert truth[view.vertex] == 16.0 and truth.max() <= 100.0  # reached at 84 s, now 100 s
+        assert np.isnan(view.believed_weights[0, 2]) and view.believed_weights[0, 1] == 21.0  # 0-2: no edge
+        assert np.isfinite(view.position).all()
 
 
 def test_set_edge_factor_slows_later_trips_and_the_truth_and_is_recorded(tmp_path: Path) -> None:
     with fake_sim(ring(tmp_path, duration=600.0)) as sim:
         sim.run_until(200.0)
-        before = sim.true_weights()
+        before = sim.true_weights
         sim.set_edge_factor(0, 1, 0.5)
         sim.set_edge_factor(1, 0, 0.5)
-        after = sim.true_weights()
+        after = sim.true_weights
         assert before[0, 1] == 21.0 and after[0, 1] == 41.0 and after[1, 2] == 21.0  # 40 s + 0.5 s ramp
         result = sim.run()
     slow = result.visits[(result.visits["time"] > 241.0) & (result.visits["trip_time"] > 0)]

@@ -42,6 +42,10 @@ class LoadedGraph:
 class GridSource:
     """A generated 4-connected grid (patrolling_sim numbering and geometry by default).
 
+    Vertices are numbered column by column from the top-left, as patrolling_sim's ``grid.graph``:
+    vertex ``c * rows + r`` is column ``c`` (left to right), row ``r`` (top to bottom). On the
+    default 5 × 5 grid, 0 is top-left, 4 bottom-left, 20 top-right and 24 bottom-right.
+
     Attributes:
         rows: Rows.
         cols: Columns.

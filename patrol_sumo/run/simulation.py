@@ -64,21 +64,28 @@ WorldFactory = Callable[[Layout, Any, SumoOptions], World]
 
 @dataclass(frozen=True)
 class AgentView:
-    """What one agent is doing and believes, read-only.
+    """What one agent is doing and believes now, read-only.
+
+    The agent's own knowledge is named as such (``estimated_idleness``, ``believed_weights``);
+    the truth is the simulation's (:attr:`Simulation.true_idleness`, :attr:`Simulation.true_weights`).
 
     Attributes:
         index: Agent index.
         vertex: The vertex it last reached (or started at).
-        target: Where it is heading.
-        idleness: Its own estimate of every vertex's idleness now (s).
-        weights: Its believed edge travel times, ``n × n`` (read-only; 0 where there is no edge).
+        target: Where it is heading (``vertex`` before its first decision).
+        position: Where its vehicle is, ``(x, y)`` in metres on the network.
+        trip_elapsed: Seconds since it left ``vertex`` for ``target`` (0 before it leaves).
+        estimated_idleness: Its own estimate of every vertex's idleness now (s).
+        believed_weights: Its believed edge travel times, ``n × n`` (s); NaN where there is no edge.
     """
 
     index: int
     vertex: int
     target: int
-    idleness: NDArray[np.float64]
-    weights: NDArray[np.float64]
+    position: tuple[float, float]
+    trip_elapsed: float
+    estimated_idleness: NDArray[np.float64]
+    believed_weights: NDArray[np.float64]
 
 
 class Simulation:
@@ -218,6 +225,7 @@ class Simulation:
             except SumoStartError as exc:
                 raise sumo_start_error(sc, exc) from None
             self._targets = list(self.starts)
+            self._departed: list[float | None] = [None] * len(self.starts)
             for agent, v in zip(self._agents, self.starts, strict=True):
                 self._monitor.visit(v, 0.0, agent.index)
                 self._dispatch(agent.index, agent.begin(v, 0.0))
@@ -332,7 +340,7 @@ class Simulation:
             self._dispatch(a.agent, target)
             self._recorder.record(agent, a.time)
         if world.time >= view_at - 1e-9:
-            world.show(self.idleness())
+            world.show(self.true_idleness)
         if self._progress is not None:
             self._progress(world.time)
         return arrivals
@@ -343,25 +351,51 @@ class Simulation:
 
     def _dispatch(self, agent: int, target: int) -> None:
         self._targets[agent] = target
+        self._departed[agent] = self.time
         self._open_world().dispatch(agent, target)
 
     # --- looking and intervening ---------------------------------------------------------
     @property
     def agents(self) -> tuple[AgentView, ...]:
-        """Every agent's vertex, target, idleness estimate and believed weights now."""
+        """Every agent's vertex, target, position, trip so far, idleness estimate and belief now."""
         t = self.time
+        positions = self._open_world().agent_positions()
+        off_edges = self._off_edges()
         views = []
         for a in self._agents:
             idle = a.idleness.at(t).copy()
             idle.setflags(write=False)
-            views.append(AgentView(a.index, a.vertex, self._targets[a.index], idle, a.belief.weights(t)))
+            believed = a.belief.weights(t).copy()
+            believed[off_edges] = np.nan
+            believed.setflags(write=False)
+            target, left = self._targets[a.index], self._departed[a.index]
+            views.append(
+                AgentView(
+                    index=a.index,
+                    vertex=a.vertex,
+                    target=target,
+                    position=(float(positions[a.index, 0]), float(positions[a.index, 1])),
+                    trip_elapsed=t - left if left is not None and target != a.vertex else 0.0,
+                    estimated_idleness=idle,
+                    believed_weights=believed,
+                )
+            )
         return tuple(views)
 
-    def idleness(self) -> NDArray[np.float64]:
+    def _off_edges(self) -> NDArray[np.bool_]:
+        """``n × n``: true where ``(u, v)`` is not a patrol edge."""
+        off = np.ones((self.graph.n, self.graph.n), dtype=bool)
+        for u, v in self.graph.edges:
+            off[u, v] = False
+        return off
+
+    @property
+    def true_idleness(self) -> NDArray[np.float64]:
         """Ground-truth idleness of every vertex now (s since its last visit, or since t = 0)."""
         t = self.time
         return np.array([t - self._monitor.last_visit(v) for v in range(self.graph.n)])
 
+    @property
     def true_weights(self) -> NDArray[np.float64]:
         """The true travel time of every patrol edge now, ``n × n`` (what ``omniscient`` knows)."""
         return self._truth.at(self.time)

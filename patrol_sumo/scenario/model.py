@@ -20,7 +20,7 @@ from patrol_sumo.dynamics.generated import NoDynamics
 from patrol_sumo.errors import InputError, Problem
 from patrol_sumo.graph.road_model import VEHICLE_CLASSES
 from patrol_sumo.graph.sources import SOURCES, GraphSource, LoadedGraph, load_graph
-from patrol_sumo.params import NON_NEGATIVE, OUTPUT, POSITIVE, Described, Range
+from patrol_sumo.params import NON_NEGATIVE, OUTPUT, POSITIVE, Described, Range, value_problems
 from patrol_sumo.world.vehicles import VehicleSpec
 
 #: SUMO options for the simulated time window, which a scenario sets with ``scenario.begin``/``duration``.
@@ -331,10 +331,26 @@ class Scenario:
     given: Mapping[str, tuple[str, str]] = dataclasses.field(default_factory=dict, compare=False, repr=False)
 
     def __post_init__(self) -> None:
-        # the parts are validated when they are read (from_dict); here only what ties them together,
-        # so that a Scenario built or changed in code cannot be inconsistent
+        # from_dict has checked the tables as it read them; a Scenario built or changed in code
+        # (replace, parts made by hand) gets the same checks of every part's declared types and
+        # domains here, and of what ties the parts together
         where = str(self.folder / "scenario.toml")
-        problems = []
+        problems = [
+            problem
+            for key, part in (
+                ("vehicle", self.vehicle),
+                ("sumo", self.sumo),
+                ("team", self.team),
+                ("comms", self.comms),
+                ("output", self.output),
+                ("prior", self.prior),
+                ("strategy.params", self.strategy.params),
+                ("belief.params", self.belief.params),
+                ("dynamics", self.dynamics),
+                ("graph", self.graph),
+            )
+            for problem in value_problems(part, where, key)
+        ]
         if not (isinstance(self.duration, int | float) and 0 < self.duration < math.inf):
             problems.append(
                 Problem(where, "scenario.duration", f"expected a positive number, got {self.duration!r}")
@@ -399,8 +415,24 @@ class Scenario:
         return named_where_given(Problem(label, key, message), label, self.given)
 
     def replace(self, **changes: Any) -> Scenario:
-        """A copy with some fields changed."""
-        return dataclasses.replace(self, **changes)
+        """A copy with some fields changed, checked as a new scenario is.
+
+        Raises:
+            InputError: If a changed part breaks its declared types or domains (named at
+                ``Scenario.replace(...)``, where the mistake is).
+        """
+        try:
+            return dataclasses.replace(self, **changes)
+        except InputError as exc:
+            label = f"Scenario.replace({', '.join(f'{k}=...' for k in changes)})"
+            sections = {"name", "description", "duration", "seed", "begin"} & set(changes)
+            changed = set(changes) | ({"scenario"} if sections else set())
+            raise InputError(
+                [
+                    Problem(label, p.key, p.message) if p.key.split(".")[0] in changed else p
+                    for p in exc.problems
+                ]
+            ) from None
 
     def to_dict(self) -> dict[str, Any]:
         """A JSON-ready dict of the resolved scenario (paths as strings)."""
