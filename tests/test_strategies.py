@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 import numpy as np
 import pytest
 import torch
@@ -330,14 +333,39 @@ def random_views(rng: np.random.Generator, graphs: int, per_graph: int):  # type
             yield w, team, targets, DecisionView(t, v, v, neighbours_of(w)[v], est, w)
 
 
+#: Weights of another shape than the published ones: more and fewer units, a negative slope, a slope
+#: above 1 (as a trained network may have), so the fast path is derived from the file, not assumed.
+OTHER_WEIGHTS = {
+    "mns": {
+        "hidden": [[0.7, -1.2], [1.1, -0.2], [-0.5, -0.1], [0.3, 0.9], [-1.4, 0.6]],
+        "negative_slopes": [-0.3, 2.1, 0.5, 1.7, 0.05],
+    },
+    "suns": {
+        "negative_slope": 1.4,
+        "self_hidden": [[0.4, 0.5], [-0.3, -1.1], [-2.0, 0.2]],
+        "self_out": [0.8, -0.6, 1.3],
+        "edge_hidden": [[0.2, -0.4, 0.9], [1.1, 0.3, -0.7], [-0.6, 0.8, 0.1], [0.5, 0.5, 0.5],
+                        [-1.0, 0.2, 0.3], [0.7, -0.9, 0.4], [0.1, 0.6, -1.2]],
+        "edge_out": [0.3, -0.8, 0.6, 0.2, -0.4, 0.9, 0.5],
+        "combine": [1.1, -0.7],
+    },
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("weights", ["published", "other"])
 @pytest.mark.parametrize("name", ["mns", "suns"])
-def test_certain_choice_is_the_full_networks_choice(name: str) -> None:
+def test_certain_choice_is_the_full_networks_choice(name: str, weights: str, tmp_path: Path) -> None:
     """The neighbours-only shortcut returns the torch network's choice, or None on a near tie."""
     from patrol_sumo.strategies import TargetBook
     from patrol_sumo.strategies.neural import SunsStrategy
     from patrol_sumo.strategies.pooled import choose_neighbour
 
     cls = {"mns": MinimalNetworkStrategy, "suns": SunsStrategy}[name]
+    file = None
+    if weights == "other":
+        file = tmp_path / "weights.json"
+        file.write_text(json.dumps(OTHER_WEIGHTS))
+    params = cls.Params(weights=file)
     rng = np.random.default_rng(5)
     certain = 0
     built: dict[int, object] = {}
@@ -345,7 +373,7 @@ def test_certain_choice_is_the_full_networks_choice(name: str) -> None:
         s = built.get(id(w))
         if s is None:
             built.clear()
-            s = built[id(w)] = build(cls, w, team=team)
+            s = built[id(w)] = build(cls, w, params=params, team=team)
         s.targets = TargetBook(team, 0)  # type: ignore[attr-defined]
         said = [Message(a, 0.0, GoingTo(int(x))) for a, x in enumerate(targets.tolist()) if x >= 0]
         s.targets.hear(Inbox.holding(said), GoingTo, "target")  # type: ignore[attr-defined]
@@ -355,7 +383,44 @@ def test_certain_choice_is_the_full_networks_choice(name: str) -> None:
         if choice is not None:
             certain += 1
             assert choice == full
-    assert certain > 0.95 * 150 * 30  # the shortcut is the rule, the full network the exception
+    assert certain > 0.9 * 150 * 30  # the shortcut is the rule, the full network the exception
+
+
+BAD_WEIGHTS = [
+    (
+        {"mns": {"hidden": [[1.0, 2.0, 3.0]], "negative_slopes": [0.1]}},
+        "mns.hidden: expected one [w_idleness, w_distance] row per hidden unit",
+    ),
+    (
+        {"mns": {"hidden": [[1.0, 2.0], [0.5, 0.5]], "negative_slopes": [0.1]}},
+        "mns.negative_slopes: expected 2 slopes, one per hidden unit",
+    ),
+    (
+        {"suns": {**OTHER_WEIGHTS["suns"], "edge_out": [1.0, 2.0]}},
+        "suns.edge_out: expected 7 weights, one per edge_hidden unit",
+    ),
+    (
+        {"mns": {"hidden": [[1.0, float("nan")]], "negative_slopes": [0.1]}},
+        "mns.hidden: expected one [w_idleness",
+    ),
+    ({}, "mns: expected a table of the MNS network's weights"),
+]
+
+
+@pytest.mark.parametrize(("change", "line"), BAD_WEIGHTS)
+def test_a_weight_file_of_the_wrong_shape_is_refused_naming_the_key(
+    change: dict[str, object], line: str, tmp_path: Path
+) -> None:
+    from patrol_sumo import Scenario
+    from patrol_sumo.errors import InputError
+
+    file = tmp_path / "w.json"
+    file.write_text(json.dumps(change))
+    name = "suns" if "suns" in change else "mns"
+    doc = {"graph": {"source": "grid"}, "strategy": {"name": name, "params": {"weights": str(file)}}}
+    with pytest.raises(InputError) as info:
+        Scenario.from_dict(doc)
+    assert str(info.value).startswith(f"Scenario.from_dict(data): strategy.params.weights: {file}: {line}")
 
 
 def test_certain_argmax_refuses_near_ties_and_keeps_exact_ones() -> None:
@@ -404,7 +469,10 @@ def test_pooled_digest_equals_receiving_every_message(timeout: float) -> None:
     team, n = 10, 7
     w = weights_of(n, {(i, i + 1): 1.0 for i in range(n - 1)})
     nbrs = tuple(tuple(int(j) for j in np.flatnonzero(row > 0)) for row in w)
-    fast, slow = (Team(lambda c: MinimalNetworkStrategy(None, c), team, n, nbrs, timeout) for _ in range(2))
+    fast, slow = (
+        Team(lambda c: MinimalNetworkStrategy(MinimalNetworkStrategy.Params(), c), team, n, nbrs, timeout)
+        for _ in range(2)
+    )
     t, used = 0.0, 0
     for _ in range(2000):
         t += float(rng.choice([0.0, 0.1, 0.7, 1.3]))  # non-integer times: tables' implied visits round

@@ -1,36 +1,26 @@
-"""The MNS and SUNS priority networks as torch modules, loaded with the published weights.
+"""The MNS and SUNS priority networks as torch modules, made from their weights.
 
 Kept apart from the strategies so that torch is imported only when a neural strategy is built.
 """
 
 from __future__ import annotations
 
-import json
-from functools import cache
-from importlib import resources
-from typing import Any
-
+import numpy as np
 import torch
+from numpy.typing import NDArray
 from torch import nn
+
+from patrol_sumo.strategies.network_weights import MnsWeights, SunsWeights, mns_weights, suns_weights
 
 DTYPE = torch.float64
 
 
-@cache
-def published_weights() -> dict[str, Any]:
-    """The shipped weights (``patrol_sumo/data/network_weights.json``)."""
-    text = resources.files("patrol_sumo").joinpath("data/network_weights.json").read_text(encoding="utf-8")
-    doc: dict[str, Any] = json.loads(text)
-    return doc
-
-
-def _linear(rows: list[list[float]] | list[float]) -> nn.Linear:
-    w = torch.tensor(rows, dtype=DTYPE)
-    if w.dim() == 1:
-        w = w.unsqueeze(0)
-    layer = nn.Linear(w.shape[1], w.shape[0], bias=False, dtype=DTYPE)
+def _linear(w: NDArray[np.float64]) -> nn.Linear:
+    """A bias-free layer with weights ``w`` (``(outputs, inputs)``, or one output's ``(inputs,)``)."""
+    weight = torch.tensor(np.atleast_2d(w), dtype=DTYPE)
+    layer = nn.Linear(weight.shape[1], weight.shape[0], bias=False, dtype=DTYPE)
     with torch.no_grad():
-        layer.weight.copy_(w)
+        layer.weight.copy_(weight)
     layer.requires_grad_(False)
     return layer
 
@@ -41,13 +31,17 @@ def leaky(z: torch.Tensor, negative_slope: torch.Tensor | float) -> torch.Tensor
 
 
 class MinimalNetwork(nn.Module):
-    """MNS: three bias-free hidden units on ``(ι, δ)`` with per-unit leaky slopes, summed."""
+    """MNS: bias-free hidden units on ``(ι, δ)`` with per-unit leaky slopes, summed.
 
-    def __init__(self) -> None:
+    Args:
+        weights: The network's weights (default: the published ones).
+    """
+
+    def __init__(self, weights: MnsWeights | None = None) -> None:
         super().__init__()
-        w = published_weights()["mns"]
-        self.hidden = _linear(w["hidden"])
-        self.register_buffer("slopes", torch.tensor(w["negative_slopes"], dtype=DTYPE))
+        w = weights or mns_weights()
+        self.hidden = _linear(w.hidden)
+        self.register_buffer("slopes", torch.tensor(w.slopes, dtype=DTYPE))
 
     def forward(self, features: torch.Tensor) -> torch.Tensor:
         """Priorities ``y`` (shape ``(n,)``) from features ``(n, 2)`` = ``(ι, δ)``."""
@@ -65,17 +59,21 @@ def message_edges(adjacency: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, 
 
 
 class SunsNetwork(nn.Module):
-    """SUNS: a self branch on ``(ι, δ)`` plus messages from in-neighbours over the edge weight."""
+    """SUNS: a self branch on ``(ι, δ)`` plus messages from in-neighbours over the edge weight.
 
-    def __init__(self) -> None:
+    Args:
+        weights: The network's weights (default: the published ones).
+    """
+
+    def __init__(self, weights: SunsWeights | None = None) -> None:
         super().__init__()
-        w = published_weights()["suns"]
-        self.slope = float(w["negative_slope"])
-        self.self_hidden = _linear(w["self_hidden"])
-        self.self_out = _linear(w["self_out"])
-        self.edge_hidden = _linear(w["edge_hidden"])
-        self.edge_out = _linear(w["edge_out"])
-        self.combine = _linear(w["combine"])
+        w = weights or suns_weights()
+        self.slope = w.slope
+        self.self_hidden = _linear(w.self_hidden)
+        self.self_out = _linear(w.self_out)
+        self.edge_hidden = _linear(w.edge_hidden)
+        self.edge_out = _linear(w.edge_out)
+        self.combine = _linear(w.combine)
 
     def branches(self, features: torch.Tensor, adjacency: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """The self term ``s`` and the aggregated incoming messages ``n`` of every vertex.

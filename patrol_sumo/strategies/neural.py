@@ -3,13 +3,58 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from pathlib import Path
+from typing import Annotated, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
+from patrol_sumo.errors import InputError
+from patrol_sumo.params import Described
 from patrol_sumo.strategies.base import STRATEGIES, AgentContext, DecisionView
-from patrol_sumo.strategies.pooled import PooledTableStrategy, certain_argmax
+from patrol_sumo.strategies.network_weights import mns_weights, suns_weights
+from patrol_sumo.strategies.pooled import PooledTableStrategy, certain_argmax, rounding_bound
+
+
+def _checked(file: Path | None, read: Any) -> None:
+    """Read the weight file now, so that a bad one is refused when the scenario is read."""
+    if file is None:
+        return
+    try:
+        read(file)
+    except InputError as exc:  # a parameter's check: "field: what is wrong"
+        raise ValueError(f"weights: {exc.problems[0]}") from None
+
+
+@dataclass(frozen=True)
+class MnsParams:
+    """Parameters of MNS.
+
+    Attributes:
+        weights: A weight file (JSON with an ``mns`` table: ``hidden``, one ``[w_idleness,
+            w_distance]`` row per hidden unit, and ``negative_slopes``, one per unit); unset: the
+            published weights.
+    """
+
+    weights: Annotated[Path | None, Described("a weight file (JSON)")] = None
+
+    def __post_init__(self) -> None:
+        _checked(self.weights, mns_weights)
+
+
+@dataclass(frozen=True)
+class SunsParams:
+    """Parameters of SUNS.
+
+    Attributes:
+        weights: A weight file (JSON with a ``suns`` table: ``negative_slope``, ``self_hidden``,
+            ``self_out``, ``edge_hidden``, ``edge_out``, ``combine``); unset: the published weights.
+    """
+
+    weights: Annotated[Path | None, Described("a weight file (JSON)")] = None
+
+    def __post_init__(self) -> None:
+        _checked(self.weights, suns_weights)
 
 
 @STRATEGIES.register("mns")
@@ -20,16 +65,17 @@ class MinimalNetworkStrategy(PooledTableStrategy):
     agents' targets are avoided.
     """
 
+    Params = MnsParams
     summary = "Minimal Network Strategy: 3-neuron net on (idleness, distance), pooled tables, avoids targets"
 
-    def __init__(self, params: Any, context: AgentContext) -> None:
+    def __init__(self, params: MnsParams, context: AgentContext) -> None:
         super().__init__(params, context)
         import torch  # only neural strategies pay for importing torch
 
         from patrol_sumo.strategies.networks import DTYPE, MinimalNetwork
 
         self._torch, self._dtype = torch, DTYPE
-        self.network = MinimalNetwork().eval()
+        self.network = MinimalNetwork(mns_weights(params.weights)).eval()
         # the layer's weight without autograd, transposed: x @ W^T is what the layer computes
         self._weight_t = self.network.hidden.weight.detach().t()
         self._slopes = self.network.get_buffer("slopes").numpy()
@@ -40,9 +86,10 @@ class MinimalNetworkStrategy(PooledTableStrategy):
             for (a, b), s in zip(self._weight_t.t().tolist(), self._slopes, strict=True)
         ]
         self._units = units
-        # |y| for features of magnitude <= 1, times 2^-40: over 10^3 times the worst difference that
-        # rounding (plain multiply-add here, fused in torch's kernel) can make between the two
-        self._error_per_unit_input = sum(max(1.0, abs(s)) * (abs(a) + abs(b)) for a, b, s in units) * 2.0**-40
+        # the terms of y for features of magnitude <= 1, and the operations on a score's way (per
+        # unit two products, their sum, the slope and the sum over the units)
+        self._magnitude = sum(max(1.0, abs(s)) * (abs(a) + abs(b)) for a, b, s in units)
+        self._operations = 5 * len(units)
 
     def _hidden(self, x: NDArray[np.float64]) -> NDArray[np.float64]:
         """The hidden layer's pre-activations ``x W^T`` by torch's kernel, in buffers kept per size.
@@ -74,14 +121,16 @@ class MinimalNetworkStrategy(PooledTableStrategy):
         else:
             imax = float(idleness.max())
             iota = (idleness[list(view.neighbours)] / imax).tolist() if imax > 0 else [0.0] * len(delta)
-        (a0, b0, s0), (a1, b1, s1), (a2, b2, s2) = self._units
+        units = self._units
         scores = []
         for i, d in zip(iota, delta, strict=True):
-            z0, z1, z2 = i * a0 + d * b0, i * a1 + d * b1, i * a2 + d * b2
-            scores.append(
-                (z0 if z0 > 0 else z0 * s0) + (z1 if z1 > 0 else z1 * s1) + (z2 if z2 > 0 else z2 * s2)
-            )
-        error = self._error_per_unit_input * max(1.0, -min(iota))  # ι <= 1: divided by the largest
+            y = 0.0  # the units summed in the network's order
+            for a, b, s in units:
+                z = i * a + d * b
+                y += z if z > 0 else z * s
+            scores.append(y)
+        # ι <= 1 (divided by the largest), δ in [0, 1]
+        error = rounding_bound(self._magnitude * max(1.0, -min(iota)), self._operations)
 
         def same_inputs(j: int, k: int) -> bool:
             return iota[j] == iota[k] and delta[j] == delta[k]
@@ -95,7 +144,10 @@ class MinimalNetworkStrategy(PooledTableStrategy):
         # (tests/test_strategies.py checks this against MinimalNetwork.forward bit for bit).
         z = self._hidden(self.features(view))
         z = np.where(z > 0, z, z * self._slopes)  # a new array: the buffer is free for the next call
-        return np.asarray((z[:, 0] + z[:, 1]) + z[:, 2])
+        y = z[:, 0].copy()
+        for unit in range(1, z.shape[1]):  # summed in the network's order
+            y += z[:, unit]
+        return y
 
 
 @dataclass(frozen=True)
@@ -108,12 +160,13 @@ class _SunsLocal:
     """
 
     rows: NDArray[np.int64]  # the vertex whose idleness enters each row
-    slope: NDArray[np.float64]  # (rows, 6): the hidden units' weights on ι
-    offset: NDArray[np.float64]  # (rows, 6): the rest of their pre-activations
-    out: NDArray[np.float64]  # (rows, 6): each row's output weights (self rows padded with 0)
+    slope: NDArray[np.float64]  # (rows, units): the hidden units' weights on ι
+    offset: NDArray[np.float64]  # (rows, units): the rest of their pre-activations
+    out: NDArray[np.float64]  # (rows, units): each row's output weights (the narrower branch padded with 0)
     messages: list[tuple[int, int]]  # per neighbour: its message rows, a slice (start, stop)
     fixed: NDArray[np.float64]  # (rows, 2): each row's inputs other than ι, (δ, A) (A = 0: self)
     magnitude: float  # bound on |y| over the neighbours for ι in [0, 1] (for the error bound)
+    operations: int  # operations on the longest way to a neighbour's score (for the error bound)
 
     def same_inputs(self, iota: NDArray[np.float64], i: int, j: int) -> bool:
         """Whether neighbours ``i`` and ``j`` are scored from the same numbers (an exact tie)."""
@@ -130,16 +183,17 @@ class SunsStrategy(PooledTableStrategy):
     Edge weights are the belief matrix divided by its mean non-zero entry.
     """
 
+    Params = SunsParams
     summary = "SUNS graph network on (idleness, distance) and normalised edge times, MNS coordination"
 
-    def __init__(self, params: Any, context: AgentContext) -> None:
+    def __init__(self, params: SunsParams, context: AgentContext) -> None:
         super().__init__(params, context)
         import torch
 
         from patrol_sumo.strategies.networks import DTYPE, SunsNetwork, message_edges
 
         self._torch, self._dtype, self._message_edges = torch, DTYPE, message_edges
-        self.network = SunsNetwork().eval()
+        self.network = SunsNetwork(suns_weights(params.weights)).eval()
         self._edges_of: tuple[NDArray[np.float64], Any] | None = None
         self._local_of: tuple[NDArray[np.float64] | None, dict[int, _SunsLocal]] = (None, {})
         self._scale_of: tuple[NDArray[np.float64] | None, float] = (None, 1.0)
@@ -151,12 +205,24 @@ class SunsStrategy(PooledTableStrategy):
         self._self_hidden, self._self_out = weight(net.self_hidden), weight(net.self_out)[0]
         self._edge_hidden, self._edge_out = weight(net.edge_hidden), weight(net.edge_out)[0]
         self._combine = tuple(float(c) for c in weight(net.combine)[0])
-        # a row's weights on ι and δ (and A), and its output weights; the self branch's 4 units padded to 6
-        self._self_rows = tuple(np.pad(u, (0, 2)) for u in (*self._self_hidden.T, self._self_out))
-        self._edge_rows = (*self._edge_hidden.T, self._edge_out)
-        # |output| per unit of input magnitude (leaky units never grow a value: slope 0.3 < 1)
-        self._self_gain = float(np.abs(self._self_out) @ np.abs(self._self_hidden).sum(axis=1))
-        self._edge_gain = float(np.abs(self._edge_out) @ np.abs(self._edge_hidden).sum(axis=1))
+        # a row's weights on ι and δ (and A), and its output weights, both branches as wide as the wider
+        self._width = width = max(len(self._self_out), len(self._edge_out))
+
+        def padded(rows: tuple[NDArray[np.float64], ...]) -> tuple[NDArray[np.float64], ...]:
+            return tuple(np.pad(u, (0, width - len(u))) for u in rows)
+
+        self._self_rows = padded((*self._self_hidden.T, self._self_out))
+        self._edge_rows = padded((*self._edge_hidden.T, self._edge_out))
+        # |output| per unit of input magnitude; a leaky unit grows a value by at most max(1, |slope|)
+        grow = max(1.0, abs(net.slope))
+        self._self_gain = grow**2 * float(np.abs(self._self_out) @ np.abs(self._self_hidden).sum(axis=1))
+        self._edge_gain = grow**2 * float(np.abs(self._edge_out) @ np.abs(self._edge_hidden).sum(axis=1))
+        self._combine_gain = grow
+        # leaky with a slope in [0, 1] is the larger of z and slope·z (one numpy call, not where)
+        self._leaky_is_max = 0.0 <= net.slope <= 1.0
+        # per row: up to 3 products and 2 sums into each unit, its slope and output weight, the sum
+        # over the units and the row's slope
+        self._row_operations = 7 * width + 1
 
     def _scale(self, weights: NDArray[np.float64]) -> float:
         """The mean non-zero entry of ``weights`` (kept while the matrix is the same)."""
@@ -189,7 +255,8 @@ class SunsStrategy(PooledTableStrategy):
         a_in = w[senders, nbrs[group]] / scale
         m = len(senders)
         rows = np.concatenate([nbrs, senders])
-        slope, offset, out = np.empty((k + m, 6)), np.empty((k + m, 6)), np.empty((k + m, 6))
+        width = self._width
+        slope, offset, out = (np.empty((k + m, width)) for _ in range(3))
         (s_iota, s_delta, s_out), (e_iota, e_delta, e_a, e_out) = self._self_rows, self._edge_rows
         slope[:k], slope[k:] = s_iota, e_iota
         np.multiply(delta[nbrs][:, None], s_delta, out=offset[:k])
@@ -201,9 +268,14 @@ class SunsStrategy(PooledTableStrategy):
         fixed = np.stack([delta[rows], np.concatenate([np.zeros(k), a_in])], axis=1)
         c_self, c_in = (abs(c) for c in self._combine)
         per_message = np.bincount(group, weights=np.maximum(1.0, a_in), minlength=k)
-        magnitude = float((c_self * self._self_gain + c_in * self._edge_gain * per_message).max())
+        magnitude = self._combine_gain * float(
+            (c_self * self._self_gain + c_in * self._edge_gain * per_message).max()
+        )
+        # the self row and every message of the busiest neighbour, their sum, the combination
+        most = int(per_neighbour.max()) if k else 0
+        operations = (1 + most) * self._row_operations + most + 4
         local = self._local_of[1][view.vertex] = _SunsLocal(
-            rows, slope, offset, out, messages, fixed, magnitude
+            rows, slope, offset, out, messages, fixed, magnitude, operations
         )
         return local
 
@@ -215,17 +287,15 @@ class SunsStrategy(PooledTableStrategy):
         imax = float(idleness.max())
         iota = idleness[local.rows] / imax if imax > 0 else np.zeros(len(local.rows))
         h = iota[:, None] * local.slope + local.offset
-        h = np.maximum(h, h * slope)  # leaky with slope 0.3 < 1 is the larger of the two
+        h = np.maximum(h, h * slope) if self._leaky_is_max else np.where(h > 0, h, h * slope)
         z = [x if x > 0 else x * slope for x in (h * local.out).sum(axis=1).tolist()]
         c_self, c_in = self._combine
         scores = []
         for i, (start, stop) in enumerate(local.messages):
             y = c_self * z[i] + c_in * sum(z[start:stop])
             scores.append(y if y > 0 else y * slope)
-        # every operation's rounding is below 2^-52 of the magnitudes it works on; 2^-30 of the bound
-        # on |y| leaves a margin of over 10^4 for the few dozen operations on a score's way
         scale = max(1.0, -float(iota.min()))
-        error = local.magnitude * scale * 2.0**-30
+        error = rounding_bound(local.magnitude * scale, local.operations)
         choice = certain_argmax(scores, counts, error, lambda i, j: local.same_inputs(iota, i, j))
         return None if choice is None else view.neighbours[choice]
 

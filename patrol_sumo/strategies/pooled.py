@@ -130,6 +130,30 @@ class PooledTableStrategy(Strategy):
         return Decision(target, [IdleTable.snapshot(idleness), GoingTo(target)])
 
 
+#: How far :func:`rounding_bound` stays above the textbook bound on floating-point rounding.
+ROUNDING_MARGIN = 2.0**9
+
+
+def rounding_bound(magnitude: float, operations: int) -> float:
+    """A bound on how far one evaluation of a network's score may be from its exact value.
+
+    Each floating-point operation rounds its result by at most ``u = 2^-53`` of it, so ``n``
+    operations on values whose absolute terms sum to at most ``magnitude`` stay within
+    ``γ_n · magnitude``, ``γ_n = n·u / (1 - n·u)`` (Higham, *Accuracy and Stability of Numerical
+    Algorithms*, §3.1). Two evaluations of the same arithmetic in another order or fusion (plain
+    floats here, torch's kernels in the network) are then within twice that of each other, which
+    :func:`certain_argmax` allows for. :data:`ROUNDING_MARGIN` covers what the count leaves out
+    (the inputs' own division, a leaky unit's slope near zero).
+
+    Args:
+        magnitude: A bound on the sum of the absolute values of the terms, from the weights and
+            the inputs' range.
+        operations: The operations on the longest way from the inputs to the score.
+    """
+    n_u = operations * 2.0**-53
+    return ROUNDING_MARGIN * magnitude * n_u / (1.0 - n_u)
+
+
 def certain_argmax(
     scores: list[float], counts: list[int], error: float, same_inputs: Callable[[int, int], bool]
 ) -> int | None:
