@@ -22,9 +22,7 @@ def patrol(belief: str) -> int:
     with Simulation(scenario) as sim:
         sim.run_until(300.0)
         for a in sim.agents:
-            print(
-                f"{belief}: agent {a.index} at {a.vertex}, 12->13 believed {a.believed_weights[12, 13]:.0f} s"
-            )
+            print(f"{belief}: {a.index} at {a.vertex}, 12-13 believed {a.believed_weights[12, 13]:.0f} s")
         for u, v in CLOSED:
             sim.set_edge_factor(u, v, 0.05)  # a crawl: 20 times slower
         result = sim.run()

@@ -87,8 +87,9 @@ def test_imports_point_one_way(package: str) -> None:
             assert not bad, f"{f.relative_to(REPO)} imports {name}"
 
 
-# the design card, plus examples/ (issue 11: complete examples a test runs)
-TOP_LEVEL = {"pyproject.toml", "patrol_sumo", "scenarios", "tools", "tests", "results", "examples"}
+# the design card, plus examples/ (issue 11: complete examples a test runs) and docs/images/ (the
+# README's pictures, made by tools/figures/readme_images.py)
+TOP_LEVEL = {"pyproject.toml", "patrol_sumo", "scenarios", "tools", "tests", "results", "examples", "docs"}
 TOP_LEVEL_DOCS = {"README.md", "DEVELOPERS.md", "DATA.md"}
 BUILD_LEFTOVERS = ("build", "__pycache__")  # git ignores them; a local build may leave them
 
@@ -107,3 +108,20 @@ def test_nothing_outside_tools_reads_the_shared_folder() -> None:
     for f in places:
         text = f.read_text(encoding="utf-8")
         assert not any(n in text for n in needles), f.relative_to(REPO)
+
+
+def test_every_image_a_readme_shows_is_in_the_repository() -> None:
+    import re
+
+    readmes = [REPO / "README.md", REPO / "DEVELOPERS.md", *REPO.glob("results/*/README.md"),
+               *REPO.glob("scenarios/**/README.md"), REPO / "tools" / "bench" / "README.md"]  # fmt: skip
+    shown = 0
+    for readme in readmes:
+        for target in re.findall(r"!\[[^\]]*\]\(([^)\s]+)\)", readme.read_text(encoding="utf-8")):
+            if target.startswith(("http://", "https://")):
+                continue
+            assert (readme.parent / target).is_file(), (
+                f"{readme.relative_to(REPO)} shows {target}: not in the repository"
+            )
+            shown += 1
+    assert shown >= 4  # the README's own four pictures at least

@@ -128,3 +128,44 @@ def test_the_readme_python_example_runs(tmp_path: Path, monkeypatch: pytest.Monk
     exec(compile(code, "README.md", "exec"), namespace)  # noqa: S102 - our own documentation
     result = namespace["result"]
     assert result.summary["strategy"] == "sebs" and result.summary["trips"] > 100  # type: ignore[attr-defined]
+
+
+def _readme_block(after: str) -> str:
+    """The first ```python block of the README after the line containing ``after``."""
+    text = (REPO / "README.md").read_text(encoding="utf-8")
+    start = text.index("```python\n", text.index(after)) + len("```python\n")
+    return text[start : text.index("```", start)]
+
+
+def test_the_readmes_messaging_strategy_runs_as_written(tmp_path: Path) -> None:
+    """Written from the README alone: it receives through the path the built-in strategies use."""
+    from patrol_sumo import Scenario, run_scenario
+    from patrol_sumo.comms import Inbox, Message
+    from patrol_sumo.strategies import AgentContext, Arrive, DecisionView, IdlenessEstimate
+    from strategy_views import neighbours_of
+
+    plugin = tmp_path / "polite.py"  # the README's block, saved as a user would save it
+    plugin.write_text(_readme_block("A strategy that shares its visits"), encoding="utf-8")
+    import_plugin(str(plugin))
+    polite = STRATEGIES.get("polite")
+    claim = sys.modules[polite.__module__].Claim
+
+    # its receive, as the agent calls it: a teammate's visit and claim, then the choice avoids the claim
+    w = weights_of(4, {(0, 1): 5.0, (0, 2): 5.0, (0, 3): 5.0})
+    ctx = AgentContext(0, 3, neighbours_of(w), np.zeros((4, 2)), np.random.default_rng(0))
+    s, est = polite(polite.Params(), ctx), IdlenessEstimate(4)
+    s.receive(Inbox.holding([Message(1, 40.0, Arrive(2, 0)), Message(2, 40.0, claim(3))]), est)
+    assert est.last_visit.tolist() == [0.0, 0.0, 40.0, 0.0]  # vertex 2 visited at 40 s
+    decision = s.decide(DecisionView(50.0, 0, 0, (1, 2, 3), est, w))
+    assert decision.target == 1  # 3 is claimed, 2 was just visited
+    assert decision.messages == [Arrive(0, 1), claim(1)]
+
+    # and in a run on SUMO, its messages delivered to every teammate
+    sc = Scenario.from_dict({"graph": {"source": "grid"}, "team": {"size": 4}, "strategy": {"name": "polite"},
+                             "scenario": {"duration": 600.0}})  # fmt: skip
+    summary = run_scenario(sc).summary
+    sent, trips = summary["messages_sent"], summary["trips"]
+    assert trips > 40 and sent % 2 == 0 and sent >= 2 * trips  # two payloads on every decision
+    # each read by the three others, but for the last decisions' (at most two of each agent's)
+    assert 3 * sent - 3 * 2 * 2 * 4 <= summary["messages_delivered"] <= 3 * sent
+    assert summary["unvisited_vertices"] == 0
