@@ -8,6 +8,8 @@ same state, so a strategy calls a book once per inbox and never chooses.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -127,24 +129,21 @@ class TargetBook:
     @property
     def targets(self) -> NDArray[np.int64]:
         """Each agent's last announced target (-1: none, and always for this agent); read-only."""
-        record = self._record
-        if record is None:
-            out = self._targets.view()
-        else:
-            out = record.next.copy()
-            out[self.me] = -1
-        out.setflags(write=False)
-        return out
+        return self._read(self._targets, "next", -1)
 
     @property
     def times(self) -> NDArray[np.float64]:
         """When each agent announced it (``-inf``: never); read-only."""
+        return self._read(self._times, "sent_at", -np.inf)
+
+    def _read(self, own: NDArray[Any], field: str, mine: float) -> NDArray[Any]:
+        """A read-only view of ``own``, or of the followed record's ``field`` with ``mine`` for this agent."""
         record = self._record
         if record is None:
-            out = self._times.view()
+            out = own.view()
         else:
-            out = record.sent_at.copy()
-            out[self.me] = -np.inf
+            out = getattr(record, field).copy()
+            out[self.me] = mine
         out.setflags(write=False)
         return out
 
