@@ -5,6 +5,6 @@ What a payload kind may declare for the bus is in :mod:`patrol_sumo.comms.messag
 """
 
 from patrol_sumo.comms.bus import CommsBus, Inbox, PositionsFn
-from patrol_sumo.comms.message import Digest, Message, columns_of, digest_of
+from patrol_sumo.comms.message import Digest, Message, Payload, columns_of, digest_of
 
-__all__ = ["CommsBus", "Digest", "Inbox", "Message", "PositionsFn", "columns_of", "digest_of"]
+__all__ = ["CommsBus", "Digest", "Inbox", "Message", "Payload", "PositionsFn", "columns_of", "digest_of"]

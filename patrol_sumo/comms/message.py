@@ -23,7 +23,7 @@ to this contract.
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any, NamedTuple, Protocol
+from typing import NamedTuple, Protocol
 
 
 class Message(NamedTuple):
@@ -41,7 +41,7 @@ class Message(NamedTuple):
 
     sender: int
     sent_at: float
-    payload: Any
+    payload: Any  # a Payload: receivers read its fields by its kind, so typed as any
     delivered_at: float = 0.0
 
 
@@ -54,6 +54,19 @@ class Digest(Protocol):
 
     def add(self, message: Message) -> None:
         """Fold one message into the summary."""
+
+
+class Payload(Protocol):
+    """What a message carries: any object, usually a frozen dataclass of the sender's own.
+
+    Its class may declare, both optional (read with :func:`columns_of` and :func:`digest_of`)::
+
+        columns: ClassVar[tuple[str, ...]] = ("vertex", "next")  # numeric fields, as log columns
+        digest: ClassVar[type[Digest]] = ArriveDigest  # a running summary of every such message
+
+    A consumer may assume what this module's docstring says of a digest, and nothing else: a
+    payload without them is carried and delivered the same way.
+    """
 
 
 def columns_of(kind: type) -> tuple[str, ...]:

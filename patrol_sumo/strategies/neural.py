@@ -15,6 +15,9 @@ from patrol_sumo.strategies.base import STRATEGIES, AgentContext, DecisionView
 from patrol_sumo.strategies.network_weights import mns_weights, suns_weights
 from patrol_sumo.strategies.pooled import PooledTableStrategy, certain_argmax, rounding_bound
 
+#: Up to this many vertices, MNS's shortcut reads the idleness as Python floats (the same values).
+IDLENESS_AS_FLOATS_UP_TO = 64
+
 
 def _checked(file: Path | None, read: Any) -> None:
     """Read the weight file now, so that a bad one is refused when the scenario is read."""
@@ -114,7 +117,7 @@ class MinimalNetworkStrategy(PooledTableStrategy):
     ) -> int | None:
         # the network at the neighbours only, in Python floats: the choice when its margin is certain
         delta = self.deltas(view)[1]
-        if len(idleness) <= 64:  # a small graph: Python floats beat numpy's per-call cost (same values)
+        if len(idleness) <= IDLENESS_AS_FLOATS_UP_TO:  # Python floats beat numpy's per-call cost
             values = idleness.tolist()
             imax = max(values)
             iota = [values[j] / imax for j in view.neighbours] if imax > 0 else [0.0] * len(delta)
