@@ -23,7 +23,7 @@ to this contract.
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import NamedTuple, Protocol
+from typing import Any, NamedTuple, Protocol
 
 
 class Message(NamedTuple):
