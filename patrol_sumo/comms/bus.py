@@ -224,8 +224,8 @@ class _Listed(Inbox):
 
     __slots__ = ("_messages",)
 
-    def __init__(self, log: _Log, messages: list[Message]) -> None:
-        super().__init__(log)
+    def __init__(self, log: _Log, messages: list[Message]) -> None:  # one per read: kept lean
+        self._log = log
         self._messages = messages
 
     def __len__(self) -> int:
@@ -453,6 +453,10 @@ class CommsBus:
         own = self._own[receiver]
         while own and own[0] < log.base + lo:  # read (or dropped) before: not in this inbox
             own.popleft()
+        if 0 < hi - lo <= FILTER_IN_PYTHON_UP_TO and not log.hidden:  # the common read, inline
+            messages = self._without_own(lo, hi, own)
+            self.delivered += len(messages)
+            return _Listed(log, messages)
         inbox = self._inbox(receiver, lo, hi, own)
         self.delivered += len(inbox)
         return inbox
