@@ -93,14 +93,16 @@ def cmd_run(args: argparse.Namespace) -> int:
         last[0] = min(t, sc.duration)
 
     try:
-        result = run_scenario(sc, backend=args.backend, gui=gui, progress=progress)
+        backend = "libsumo" if args.backend == "graph" else args.backend  # the world is in the scenario
+        result = run_scenario(sc, backend=backend, gui=gui, progress=progress)
     finally:
         bar.close()
+    sc = result.scenario  # --backend graph runs the scenario in the graph world
     folder = write_run(result, sc.output.dir, plot=args.plot or sc.output.plot)
     s = result.summary
     print(
         f"{sc.name}: {s['strategy']}/{s['belief']}, {s['agents']} agents, seed {s['seed']}, {sc.duration:g} s"
-        f"{_window(sc)}"
+        f"{_window(sc)}{' (graph world)' if s['world'] == 'graph' else ''}"
     )
     print(f"  mean idleness  {s['mean_idleness']:.2f} s   max idleness {s['max_idleness']:.2f} s")
     trip = s["mean_trip_time"]

@@ -146,7 +146,10 @@ def _parser() -> argparse.ArgumentParser:
         " string); repeatable, applied after the other options",
     )
     r.add_argument(
-        "--backend", choices=("libsumo", "traci"), default="libsumo", help="SUMO API (default libsumo)"
+        "--backend",
+        choices=("libsumo", "traci", "graph"),
+        default="libsumo",
+        help="SUMO's API (default libsumo), or graph: the graph world, no SUMO (scenario.world = graph)",
     )
     r.add_argument("--gui", action="store_true", help="watch it in sumo-gui (uses traci; same results)")
     _add_view_options(r)
@@ -207,6 +210,12 @@ def _parser() -> argparse.ArgumentParser:
     sw.add_argument("--executor", choices=("local", "ray"), default="local", help="where runs execute")
     sw.add_argument("--address", help="Ray cluster address (default: start a local Ray instance)")
     sw.add_argument("--output", type=Path, help="results root (default: the sweep's output, results)")
+    sw.add_argument(
+        "--backend",
+        choices=("libsumo", "graph"),
+        default="libsumo",
+        help="graph: every run in the graph world, no SUMO (results in <name>-graph)",
+    )
     sw.add_argument(
         "--timeout", type=_positive_float, help="wall-time limit per run in seconds (overrides the sweep's)"
     )
@@ -369,6 +378,8 @@ def overrides_from(args: Any) -> tuple[dict[str, Any], dict[str, tuple[str, str]
             ) from None
     if args.output is not None:
         given("output.dir", str(args.output), "--output")
+    if getattr(args, "backend", None) == "graph":
+        given("scenario.world", "graph", "--backend")
     for item in getattr(args, "set", []):
         key, value = parse_setting(item)
         given(key, value, "--set")

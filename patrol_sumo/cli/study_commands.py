@@ -14,9 +14,12 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
     from patrol_sumo.sweep import EXECUTORS, RayExecutor, load_sweep, prepare, run_sweep, sweep_folder
+    from patrol_sumo.sweep.spec import in_the_graph_world
     from patrol_sumo.sweep.work import results_folder
 
     spec = load_sweep(args.folder)
+    if args.backend == "graph":
+        spec = in_the_graph_world(spec)
     if args.timeout is not None:
         spec = dataclasses.replace(spec, timeout=args.timeout)
     folder = sweep_folder(spec, args.output)

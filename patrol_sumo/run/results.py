@@ -202,6 +202,7 @@ def summarise(rec: RunRecord, visits: pd.DataFrame) -> dict[str, Any]:
         "agents": len(rec.starts),
         "seed": sc.seed,
         "begin": sc.begin,
+        "world": sc.world,
         "starts": list(rec.starts),
         "map": graph.name,
         "vertices": graph.n,

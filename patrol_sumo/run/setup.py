@@ -44,6 +44,7 @@ LANE_WIDTH = {"robot": 0.8, "car": 3.2}
 #: "as before": left out of the hash at that value, so that an older scenario's runs keep their ids.
 LATER_DEFAULTS: dict[tuple[str, ...], Any] = {
     ("begin",): 0.0,
+    ("world",): "sumo",
     ("vehicle", "vclass"): "passenger",
     ("vehicle", "routing"): "fixed",
     ("graph", "seed"): 1,

@@ -26,7 +26,7 @@ from patrol_sumo.beliefs import BELIEFS
 from patrol_sumo.clock import format_clock
 from patrol_sumo.dynamics import SpeedProfile
 from patrol_sumo.dynamics.profile import with_changes
-from patrol_sumo.errors import PluginError, SimulationError
+from patrol_sumo.errors import InputError, PluginError, SimulationError
 from patrol_sumo.monitor import IdlenessMonitor
 from patrol_sumo.run.recorder import WeightRecorder
 from patrol_sumo.run.results import (
@@ -52,6 +52,7 @@ from patrol_sumo.run.truth import TripOracle, TrueWeights, edge_matrix
 from patrol_sumo.scenario import Scenario
 from patrol_sumo.world.base import Arrival, World
 from patrol_sumo.world.connection import SumoStartError
+from patrol_sumo.world.graph_world import GraphLayout, GraphWorld
 from patrol_sumo.world.gui import GuiOptions
 from patrol_sumo.world.layout import Layout, RoadLayout
 from patrol_sumo.world.sumo_world import SumoOptions, SumoWorld
@@ -100,7 +101,8 @@ class Simulation:
 
     Args:
         scenario: The validated scenario.
-        backend: ``"libsumo"`` or ``"traci"`` (``gui`` forces traci).
+        backend: ``"libsumo"`` or ``"traci"`` (``gui`` forces traci), the API to SUMO; or
+            ``"graph"``: the graph world instead of SUMO (the scenario's ``world = "graph"``).
         gui: Show sumo-gui: ``True``, or :class:`~patrol_sumo.world.gui.GuiOptions` for the delay,
             the colour scale, screenshots. The view never changes the results.
         progress: Called with the simulation time after every step.
@@ -123,11 +125,16 @@ class Simulation:
         world_factory: WorldFactory | None = None,
         layout: Layout | None = None,
     ) -> None:
+        if backend == "graph":  # the world is part of the scenario (and of its run id)
+            scenario, backend = scenario.replace(world="graph"), "libsumo"
         self.scenario = scenario
         self._backend, self._progress = backend, progress
         self._gui: GuiOptions | None = gui if isinstance(gui, GuiOptions) else GuiOptions() if gui else None
         self._cache_dir, self._sumo_log = cache_dir, sumo_log
-        self._world_factory: WorldFactory = world_factory or SumoWorld
+        graph_world = scenario.world == "graph"
+        if graph_world and gui:
+            raise InputError([scenario.problem("scenario.world", "the graph world has no sumo-gui view")])
+        self._world_factory: WorldFactory = world_factory or (GraphWorld if graph_world else SumoWorld)
         self._layout_given = layout
         self._world: World | None = None
         self._closed = False
@@ -153,7 +160,12 @@ class Simulation:
         sc = self.scenario
         self._started = datetime.now(UTC)
         self._wall0 = time.perf_counter()
-        layout = self._layout_given or build_layout(sc, self._cache_dir)
+        if self._layout_given is not None:
+            layout = self._layout_given
+        elif sc.world == "graph":  # no SUMO network: the patrol graph is the world's map
+            layout = GraphLayout(sc.patrol_graph().graph)
+        else:
+            layout = build_layout(sc, self._cache_dir)
         graph = layout.graph
         self._road = layout.road if isinstance(layout, RoadLayout) else None
         seeds = RunSeeds(sc.seed)

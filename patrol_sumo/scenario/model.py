@@ -39,6 +39,9 @@ class RunSettings:
         begin: Time of day the run starts at: SUMO seconds since midnight, or ``"HH:MM"`` /
             ``"HH:MM:SS"``. SUMO's clock reads ``begin + t`` at the run's time ``t``; every time the
             run reports or takes (visits, faults, closures, screenshots) is ``t``.
+        world: Who moves the vehicles: ``"sumo"`` (SUMO's vehicle dynamics, roads and traffic) or
+            ``"graph"`` (vehicles at constant speed along the patrol edges, no SUMO: see
+            ``patrol_sumo.world.graph_world``).
     """
 
     name: str | None = None
@@ -46,6 +49,7 @@ class RunSettings:
     duration: Annotated[float, POSITIVE] = 2500.0
     seed: Annotated[int, NON_NEGATIVE] = 1
     begin: Annotated[float | str, Described("seconds >= 0 or a time of day 'HH:MM[:SS]'")] = 0.0
+    world: Literal["sumo", "graph"] = "sumo"
 
     def __post_init__(self) -> None:
         at = parse_clock(self.begin)
@@ -242,8 +246,8 @@ def named_where_given(problem: Problem, label: str, given: Mapping[str, tuple[st
     Returns:
         The problem in ``given``'s file and key where one of the overrides covers its key.
     """
-    if problem.file != label:
-        return problem
+    if problem.file != label and Path(problem.file).resolve() != Path(label).resolve():
+        return problem  # (a Scenario names its file by its resolved folder, the loader as given)
     for dotted, (file, key) in given.items():
         if problem.key == dotted or problem.key.startswith((dotted + ".", dotted + "[")):
             return Problem(file, key + problem.key[len(dotted) :], problem.message)
@@ -304,6 +308,7 @@ class Scenario:
         dynamics: Where the run's dynamics come from.
         faults: Breakdowns and comms blackouts (``[[faults]]``), in the file's order.
         begin: SUMO's clock at the run's t = 0 (s since midnight).
+        world: ``"sumo"`` or ``"graph"`` (who moves the vehicles).
         origins: Where each value a ``sumo.config`` could give came from (the scenario file, the
             configuration, or a default), for the run's manifest; empty without a configuration.
         given: Where each override of the file came from, ``(file, key)`` (``("--set",
@@ -327,6 +332,7 @@ class Scenario:
     dynamics: DynamicsSource = NoDynamics()
     faults: tuple[FaultSettings, ...] = ()
     begin: float = 0.0
+    world: Literal["sumo", "graph"] = "sumo"
     origins: Mapping[str, str] = dataclasses.field(default_factory=dict, compare=False, repr=False)
     given: Mapping[str, tuple[str, str]] = dataclasses.field(default_factory=dict, compare=False, repr=False)
 
@@ -354,6 +360,20 @@ class Scenario:
         if not (isinstance(self.duration, int | float) and 0 < self.duration < math.inf):
             problems.append(
                 Problem(where, "scenario.duration", f"expected a positive number, got {self.duration!r}")
+            )
+        if self.world == "graph":  # what the graph world cannot do: other vehicles
+            if not type(self.dynamics).future_known:
+                source = source_name(self.dynamics)
+                why = f"{source!r} needs SUMO's vehicles: the graph world has none (scenario.world = 'graph')"
+                problems.append(self.problem("dynamics.source", why))
+            if self.sumo.route_files:
+                why = (
+                    "the graph world drives no other vehicles: leave them out or use scenario.world = 'sumo'"
+                )
+                problems.append(self.problem("sumo.route_files", why))
+        if self.world not in ("sumo", "graph"):
+            problems.append(
+                Problem(where, "scenario.world", f"expected 'sumo' or 'graph', got {self.world!r}")
             )
         if not (isinstance(self.begin, int | float) and 0 <= self.begin < math.inf):
             problems.append(Problem(where, "scenario.begin", f"expected seconds >= 0, got {self.begin!r}"))
@@ -425,7 +445,7 @@ class Scenario:
             return dataclasses.replace(self, **changes)
         except InputError as exc:
             label = f"Scenario.replace({', '.join(f'{k}=...' for k in changes)})"
-            sections = {"name", "description", "duration", "seed", "begin"} & set(changes)
+            sections = {"name", "description", "duration", "seed", "begin", "world"} & set(changes)
             changed = set(changes) | ({"scenario"} if sections else set())
             raise InputError(
                 [

@@ -224,6 +224,7 @@ def scenario_from_dict(
         duration=float(run.duration),
         seed=run.seed,
         begin=float(run.begin),
+        world=run.world,
         graph=graph,  # type: ignore[arg-type]
         vehicle=vehicle,  # type: ignore[arg-type]
         sumo=sumo,

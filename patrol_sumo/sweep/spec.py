@@ -410,3 +410,15 @@ def resolve_start_set(task: Task, map_name: str, n_vertices: int, team_size: int
     starts = list(magesim_start_set(map_name, n_vertices, team_size, r))
     overrides = task.overrides | {"team.starts": starts}
     return dataclasses.replace(task, overrides=overrides)
+
+
+def in_the_graph_world(spec: SweepSpec) -> SweepSpec:
+    """``spec`` with every run in the graph world (``scenario.world = "graph"``), named ``<name>-graph``.
+
+    Its runs have their own ids (the world is part of the configuration), so its results sit beside
+    the SUMO study's without mixing with them.
+    """
+    import dataclasses
+
+    parts = tuple(dataclasses.replace(p, fixed={**p.fixed, "scenario.world": "graph"}) for p in spec.parts)
+    return dataclasses.replace(spec, name=f"{spec.name}-graph", parts=parts)
