@@ -112,3 +112,14 @@ def test_the_cli_and_a_sweep_run_in_the_graph_world(tmp_path: Path) -> None:
 
     rows = pd.read_parquet(tmp_path / "r" / "tiny-graph" / "runs.parquet")
     assert len(rows) == 2 and set(rows["world"]) == {"graph"}
+
+
+def test_a_road_network_runs_on_its_patrol_edges_in_the_graph_world() -> None:
+    """Bristol's roads with the per-road fit: no roads to fit, so the patrol edges' own factors drive it."""
+    from patrol_sumo.scenario import load_scenario
+
+    roads = GRID.parents[1] / "bristol" / "roads"
+    sc = load_scenario(roads, {"scenario.world": "graph", "scenario.duration": 1800.0, "team.size": 4})
+    s = run_scenario(sc).summary
+    assert s["world"] == "graph" and s["trips"] > 10 and s["speed_edits"] > 0
+    assert s["road_fit_rms_residual"] is None  # nothing was fitted

@@ -8,6 +8,7 @@ recorded by the ground-truth monitor and handed to its agent, whose next target 
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import math
 import time
@@ -171,7 +172,11 @@ class Simulation:
         seeds = RunSeeds(sc.seed)
         self.starts = tuple(sc.team.starts or draw_starts(seeds.starts(), graph.n, sc.team.size))
         n = len(self.starts)
-        plan = build_plan(sc, layout, self._cache_dir)
+        planned = sc
+        if sc.world == "graph" and getattr(sc.dynamics, "fit", "patrol-edges") != "patrol-edges":
+            # no roads to fit speeds to: the graph world drives the patrol edges' own factors
+            planned = sc.replace(dynamics=dataclasses.replace(sc.dynamics, fit="patrol-edges"))  # type: ignore[call-arg]
+        plan = build_plan(planned, layout, self._cache_dir)
         self._base_profile, self._road_fit = plan.profile, plan.road_fit
         self._options = sumo_options(sc, plan, seeds, self._backend, self._gui, self._sumo_log)
         world = self._world_factory(layout, sc.vehicle, self._options)
