@@ -43,6 +43,7 @@ FORBIDDEN = {
         *ABOVE_RUN,
     ),
     "run": pkgs("sweep", "cli"),
+    "env": pkgs("sweep", "report", "cli"),
     "sweep": pkgs("cli", "report"),
     "report": (*DRIVES_SUMO, *pkgs("world", "strategies", "beliefs", "agents", "sweep", "cli")),
     "cli": (),

@@ -12,7 +12,7 @@ import dataclasses
 import logging
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
@@ -51,6 +51,7 @@ from patrol_sumo.run.setup import (
 )
 from patrol_sumo.run.truth import TripOracle, TrueWeights, edge_matrix
 from patrol_sumo.scenario import Scenario
+from patrol_sumo.strategies import AgentContext, Strategy
 from patrol_sumo.world.base import Arrival, World
 from patrol_sumo.world.connection import SumoStartError
 from patrol_sumo.world.graph_world import GraphLayout, GraphWorld
@@ -112,6 +113,8 @@ class Simulation:
         world_factory: Builds the world instead of :class:`SumoWorld` (for tests of the loop).
         layout: The network binding to use instead of building one (with ``world_factory``, no
             SUMO tool runs at all).
+        strategies: Agents whose strategy is made here instead of from the scenario, by index: a
+            function of the agent's context (a mixed team; ``patrol_sumo.env`` puts its learners in).
     """
 
     def __init__(
@@ -125,6 +128,7 @@ class Simulation:
         sumo_log: Path | None = None,
         world_factory: WorldFactory | None = None,
         layout: Layout | None = None,
+        strategies: Mapping[int, Callable[[AgentContext], Strategy]] | None = None,
     ) -> None:
         if backend == "graph":  # the world is part of the scenario (and of its run id)
             scenario, backend = scenario.replace(world="graph"), "libsumo"
@@ -137,6 +141,7 @@ class Simulation:
             raise InputError([scenario.problem("scenario.world", "the graph world has no sumo-gui view")])
         self._world_factory: WorldFactory = world_factory or (GraphWorld if graph_world else SumoWorld)
         self._layout_given = layout
+        self._strategies = dict(strategies or {})
         self._world: World | None = None
         self._closed = False
 
@@ -212,6 +217,9 @@ class Simulation:
             self._oracle = self._trip_oracle(layout, plan.profile, plan.traffic)
             future = self._oracle.at if self._oracle is not None else None
             self._agents = make_agents(sc, graph, prior, seeds, n, self._bus, self._truth.at, future)
+            for index, make in self._strategies.items():
+                agent = self._agents[index]
+                agent.strategy = make(agent.context)
             self._recorder = WeightRecorder(sc.output.record_edges, self._truth.at)
             self._monitor = IdlenessMonitor(graph.n)
             self._changes: list[tuple[float, int, float]] = []
