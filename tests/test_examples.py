@@ -169,3 +169,16 @@ def test_the_readmes_messaging_strategy_runs_as_written(tmp_path: Path) -> None:
     # each read by the three others, but for the last decisions' (at most two of each agent's)
     assert 3 * sent - 3 * 2 * 2 * 4 <= summary["messages_delivered"] <= 3 * sent
     assert summary["unvisited_vertices"] == 0
+
+
+def test_the_training_example_learns_a_policy_that_beats_random() -> None:
+    proc = subprocess.run(
+        [sys.executable, str(EXAMPLES / "train_patrol_policy.py"), "--iterations", "8", "--episodes", "2",
+         "--duration", "300"],
+        capture_output=True, text=True, timeout=600, check=False,
+    )  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    m = re.search(r"trained: mean idleness ([\d.]+) s; random: ([\d.]+) s", proc.stdout)
+    assert m is not None, proc.stdout
+    trained, random = float(m.group(1)), float(m.group(2))
+    assert trained < 0.8 * random  # the learned weights look at idleness and at teammates' intentions
