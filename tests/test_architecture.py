@@ -44,7 +44,9 @@ FORBIDDEN = {
     ),
     "run": pkgs("sweep", "cli"),
     "env": pkgs("sweep", "report", "cli"),
-    "sweep": pkgs("cli", "report"),
+    "sweep": pkgs("cli", "report", "train"),
+    # training runs candidates through the sweep's executors; the CLI draws its curve
+    "train": (*DRIVES_SUMO, *pkgs("report", "cli", "env")),
     "report": (*DRIVES_SUMO, *pkgs("world", "strategies", "beliefs", "agents", "sweep", "cli")),
     "cli": (),
 }

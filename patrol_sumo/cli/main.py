@@ -224,6 +224,34 @@ def _parser() -> argparse.ArgumentParser:
     )
     sw.add_argument("--no-progress", action="store_true", help="no progress bar")
 
+    tr = sub.add_parser("train", help="train MNS's or SUNS's weights (CMA-ES) on a folder's runs (resumable)")
+    tr.add_argument(
+        "folder", type=Path, metavar="TRAINING_DIR", help="a sweep folder, a scenario, or scenario folders"
+    )
+    tr.add_argument("--strategy", choices=("mns", "suns"), default="mns", help="the network (default mns)")
+    tr.add_argument(
+        "--out", type=Path, required=True, metavar="WEIGHTS.json", help="the weight file to write"
+    )
+    tr.add_argument(
+        "--budget", type=_positive_int, default=200,
+        help="candidate evaluations, rounded up to whole generations (default 200)",
+    )  # fmt: skip
+    tr.add_argument("--seed", type=int, default=1, help="seeds CMA-ES's draws (default 1)")
+    tr.add_argument(
+        "--population", type=_positive_int, help="candidates per generation (default 4 + 3 ln weights)"
+    )
+    tr.add_argument("--sigma", type=_positive_float, default=0.3, help="CMA-ES's initial step (default 0.3)")
+    tr.add_argument("--start", type=Path, help="weight file to start from (default: the published weights)")
+    tr.add_argument(
+        "--backend", choices=("graph", "libsumo", "scenario"), default="graph",
+        help="graph: no SUMO (default); libsumo: every run on SUMO; scenario: as each scenario says",
+    )  # fmt: skip
+    tr.add_argument("--resume", action="store_true", help="go on from the checkpoint a killed training left")
+    tr.add_argument("--jobs", "-j", type=_positive_int, default=1, help="worker processes (default 1)")
+    tr.add_argument("--executor", choices=("local", "ray"), default="local", help="where runs execute")
+    tr.add_argument("--address", help="Ray cluster address (default: start a local Ray instance)")
+    tr.add_argument("--no-progress", action="store_true", help="no progress bar")
+
     rp = sub.add_parser("report", help="tables, tests and figures from a sweep's results folder")
     rp.add_argument("results", type=Path, help="a sweep's results folder (holding runs.parquet)")
     rp.add_argument("--output", type=Path, help="where the report goes (default: RESULTS/report)")

@@ -13,7 +13,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
     from tqdm import tqdm
 
-    from patrol_sumo.sweep import EXECUTORS, RayExecutor, load_sweep, prepare, run_sweep, sweep_folder
+    from patrol_sumo.sweep import load_sweep, prepare, run_sweep, sweep_folder
     from patrol_sumo.sweep.spec import in_the_graph_world
     from patrol_sumo.sweep.work import results_folder
 
@@ -30,12 +30,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
             print(f"{r.key}  " + " ".join(f"{k}={v}" for k, v in r.task.factors.items()))
         print(f"{len(runs)} runs, {done} finished, {len(runs) - done} to do -> {folder}")
         return 0
-    cls = EXECUTORS[args.executor]
-    executor = (
-        RayExecutor(args.jobs, spec.timeout, spec.plugins, address=args.address)
-        if cls is RayExecutor
-        else cls(args.jobs, spec.timeout, spec.plugins)
-    )
+    executor = _executor(args, spec.timeout, spec.plugins)
     bar: Any = None
 
     def progress(ok: int, failed: int, total: int) -> None:
@@ -68,6 +63,63 @@ def cmd_sweep(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
         return 1
+    return 0
+
+
+def _executor(args: argparse.Namespace, timeout: float | None, plugins: tuple[str, ...]) -> Any:
+    """The executor ``--executor``, ``--jobs`` and ``--address`` ask for."""
+    from patrol_sumo.sweep import EXECUTORS, RayExecutor
+
+    cls = EXECUTORS[args.executor]
+    if cls is RayExecutor:
+        return RayExecutor(args.jobs, timeout, plugins, address=args.address)
+    return cls(args.jobs, timeout, plugins)
+
+
+def cmd_train(args: argparse.Namespace) -> int:
+    """``train DIR``: CMA-ES over MNS's or SUNS's weights on the folder's runs; writes the weight file."""
+    from tqdm import tqdm
+
+    from patrol_sumo.train import Trainer, TrainingConfig, load_training_set
+
+    world = {"graph": "graph", "libsumo": "sumo", "scenario": None}[args.backend]
+    training = load_training_set(args.folder, world)
+    config = TrainingConfig(
+        network=args.strategy,
+        out=args.out,
+        budget=args.budget,
+        seed=args.seed,
+        population=args.population,
+        sigma=args.sigma,
+        start=args.start,
+    )
+    bar = tqdm(unit="run", disable=args.no_progress or None, leave=False)
+
+    def progress(done: int, batch: int) -> None:
+        bar.update(1)
+
+    trainer = Trainer(config, training, _executor(args, None, training.plugins), progress)
+    bar.total = trainer.planned_runs()
+    print(
+        f"train {args.strategy}: {len(training.runs)} training runs per candidate, "
+        f"{trainer.population} candidates per generation, budget {args.budget}, "
+        f"{args.jobs} {args.executor} workers"
+    )
+    try:
+        outcome = trainer.run(resume=args.resume)
+    finally:
+        bar.close()
+    from patrol_sumo.report.plots import training_curve
+
+    png = training_curve(outcome.curve, config.work / "curve.png", args.strategy)
+    resumed = f", resumed after generation {outcome.resumed_at}" if outcome.resumed_at else ""
+    print(
+        f"trained {args.strategy}: fitness {outcome.fitness:.4f} (1 = the starting weights) after "
+        f"{outcome.evaluations} evaluations in {len(outcome.curve)} generations, "
+        f"{outcome.wall_time_s:.0f} s{resumed}"
+    )
+    print(f'weights: {outcome.weights}  (strategy.params.weights = "{outcome.weights}")')
+    print(f"curve: {png}")
     return 0
 
 

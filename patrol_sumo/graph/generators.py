@@ -70,3 +70,58 @@ def ring_graph(k: int, edge_length: float, speed: float = 1.0, name: str = "ring
     edges = [(i, (i + 1) % k) for i in range(k)]
     lengths = {(min(u, v), max(u, v)): edge_length for u, v in edges}
     return PatrolGraph.from_undirected(positions, edges, speed=speed, lengths=lengths, name=name)
+
+
+def random_planar_graph(
+    vertices: int,
+    width: float,
+    height: float,
+    seed: int,
+    speed: float = 1.0,
+    min_separation: float = 0.0,
+    name: str = "random",
+) -> PatrolGraph:
+    """A random map: points spread over a rectangle, joined to their Delaunay neighbours.
+
+    Points are drawn uniformly (each at least ``min_separation`` from the others, redrawn up to
+    a thousand times per point), from a generator seeded by ``seed`` alone, so a map is the same
+    in every run. Delaunay triangulations of random points have long thin triangles at the hull:
+    edges over twice the median length are dropped, longest first, while every vertex stays
+    reachable from every other, so the map looks like a building's or a district's.
+
+    Args:
+        vertices: Number of vertices (at least 3).
+        width: Rectangle width (m).
+        height: Rectangle height (m).
+        seed: The map's seed.
+        speed: Nominal speed in m/s.
+        min_separation: Least distance between two vertices (m).
+        name: Graph name.
+    """
+    import networkx as nx
+    import numpy as np
+
+    from patrol_sumo.graph.road_net import _delaunay_pairs
+
+    if vertices < 3:
+        raise ValueError("a random map needs at least 3 vertices")
+    rng = np.random.default_rng(np.random.SeedSequence(seed))
+    points: list[tuple[float, float]] = []
+    for _ in range(vertices):
+        for _attempt in range(1000):
+            p = (float(rng.uniform(0, width)), float(rng.uniform(0, height)))
+            if all(math.dist(p, q) >= min_separation for q in points):
+                break
+        points.append(p)
+    pairs = sorted({(min(u, v), max(u, v)) for u, v in _delaunay_pairs(points)})
+    length = {e: math.dist(points[e[0]], points[e[1]]) for e in pairs}
+    g = nx.Graph(pairs)
+    limit = 2.0 * float(np.median(list(length.values())))
+    for e in sorted(pairs, key=lambda e: (-length[e], e)):
+        if length[e] <= limit:
+            break
+        g.remove_edge(*e)
+        if not nx.is_connected(g):
+            g.add_edge(*e)
+    kept = sorted((min(u, v), max(u, v)) for u, v in g.edges)
+    return PatrolGraph.from_undirected(points, kept, speed=speed, name=name)

@@ -12,6 +12,7 @@ from patrol_sumo.graph.generators import (
     PATROLLING_SIM_GRID_ORIGIN,
     PATROLLING_SIM_GRID_SPACING,
     grid_graph,
+    random_planar_graph,
     ring_graph,
 )
 from patrol_sumo.graph.patrol_graph import PatrolGraph
@@ -82,6 +83,38 @@ class RingSource:
     def load(self, speed: float, vclass: str = "passenger") -> LoadedGraph:
         """Generate the graph with nominal times at ``speed`` (its built network admits every class)."""
         return LoadedGraph(ring_graph(self.vertices, self.edge_length, speed=speed))
+
+
+@dataclass(frozen=True)
+class RandomSource:
+    """A generated random map: points in a rectangle joined to their Delaunay neighbours.
+
+    The same ``seed`` gives the same map (the run's seed does not move it), so a folder of
+    scenarios that differ in ``seed`` is a family of maps, e.g. for training a strategy on maps
+    it will not be tested on.
+
+    Attributes:
+        vertices: Number of vertices.
+        width: Rectangle width (m).
+        height: Rectangle height (m).
+        min_separation: Least distance between two vertices (m).
+        seed: The map's seed.
+    """
+
+    vertices: Annotated[int, Range(ge=3)] = 30
+    width: Annotated[float, POSITIVE] = 40.0
+    height: Annotated[float, POSITIVE] = 30.0
+    min_separation: Annotated[float, Range(ge=0.0)] = 3.0
+    seed: Annotated[int, Range(ge=0)] = 1
+
+    def load(self, speed: float, vclass: str = "passenger") -> LoadedGraph:
+        """Generate the map with nominal times at ``speed`` (its built network admits every class)."""
+        name = f"random-{self.vertices}-s{self.seed}"
+        return LoadedGraph(
+            random_planar_graph(
+                self.vertices, self.width, self.height, self.seed, speed, self.min_separation, name
+            )
+        )
 
 
 @dataclass(frozen=True)
@@ -193,11 +226,18 @@ class GeoJsonRoadsSource:
 
 
 GraphSource = (
-    GridSource | RingSource | PatrollingSimSource | SumoNetSource | PoiGraphSource | GeoJsonRoadsSource
+    GridSource
+    | RingSource
+    | RandomSource
+    | PatrollingSimSource
+    | SumoNetSource
+    | PoiGraphSource
+    | GeoJsonRoadsSource
 )
 SOURCES: dict[str, Any] = {
     "grid": GridSource,
     "ring": RingSource,
+    "random": RandomSource,
     "patrolling_sim": PatrollingSimSource,
     "sumo_net": SumoNetSource,
     "pois": PoiGraphSource,

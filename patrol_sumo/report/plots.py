@@ -171,3 +171,42 @@ def plot_travel_times(table: Any, edges: list[tuple[int, int]], path: Path, titl
     fig.tight_layout()
     fig.savefig(path, format="png")
     plt.close(fig)
+
+
+def training_curve(curve: list[Any], path: Path, network: str = "") -> Path:
+    """A training's fitness by candidate evaluations: the best so far, each generation's best and mean.
+
+    Args:
+        curve: :class:`~patrol_sumo.train.Generation` rows.
+        path: PNG to write (atomically).
+        network: The network's name, for the title.
+
+    Returns:
+        ``path``.
+    """
+    from patrol_sumo.atomic import atomic_path
+
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(7, 4), dpi=120)
+    evals = [g.evaluations for g in curve]
+    ax.plot(evals, [g.generation_mean for g in curve], color="0.6", linewidth=1, label="generation mean")
+    ax.plot(
+        evals,
+        [g.generation_best for g in curve],
+        "o",
+        color="tab:blue",
+        markersize=3,
+        label="generation best",
+    )
+    ax.plot(evals, [g.best for g in curve], color="tab:red", linewidth=2, label="best so far")
+    ax.axhline(1.0, color="black", linewidth=0.8, linestyle="--", label="starting weights")
+    ax.set_xlabel("candidate evaluations")
+    ax.set_ylabel("fitness: mean idleness / the starting weights'")
+    ax.set_title(f"training {network.upper()} with CMA-ES", fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper right", fontsize=8)
+    fig.tight_layout()
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format="png")
+    plt.close(fig)
+    return path

@@ -36,6 +36,25 @@ class MnsWeights:
     hidden: NDArray[np.float64]
     slopes: NDArray[np.float64]
 
+    def vector(self) -> NDArray[np.float64]:
+        """Every weight in one vector: ``hidden`` row by row, then ``slopes`` (what training varies)."""
+        return np.concatenate([self.hidden.ravel(), self.slopes])
+
+    def with_vector(self, x: NDArray[np.float64]) -> MnsWeights:
+        """Weights of this network's shape with the values of ``x`` (as :meth:`vector` orders them)."""
+        units = len(self.slopes)
+        x = np.asarray(x, dtype=float)
+        return MnsWeights(x[: 2 * units].reshape(units, 2).copy(), x[2 * units : 3 * units].copy())
+
+    def table(self) -> dict[str, Any]:
+        """The weight file's ``mns`` table."""
+        return {"hidden": self.hidden.tolist(), "negative_slopes": self.slopes.tolist()}
+
+    def input_weights(self) -> dict[str, float]:
+        """How strongly the network reads each input: the summed ``|w|`` over its units."""
+        a = np.abs(self.hidden)
+        return {"idleness": float(a[:, 0].sum()), "distance": float(a[:, 1].sum())}
+
 
 @dataclass(frozen=True)
 class SunsWeights:
@@ -56,6 +75,45 @@ class SunsWeights:
     edge_hidden: NDArray[np.float64]
     edge_out: NDArray[np.float64]
     combine: NDArray[np.float64]
+
+    def _parts(self) -> list[NDArray[np.float64]]:
+        return [np.array([self.slope]), self.self_hidden, self.self_out, self.edge_hidden, self.edge_out]
+
+    def vector(self) -> NDArray[np.float64]:
+        """Every weight in one vector: the slope, then each table row by row, ``combine`` last."""
+        return np.concatenate([p.ravel() for p in self._parts()] + [self.combine])
+
+    def with_vector(self, x: NDArray[np.float64]) -> SunsWeights:
+        """Weights of this network's shape with the values of ``x`` (as :meth:`vector` orders them)."""
+        x = np.asarray(x, dtype=float)
+        out, start = [], 0
+        for p in [*self._parts(), self.combine]:
+            out.append(x[start : start + p.size].reshape(p.shape).copy())
+            start += p.size
+        return SunsWeights(float(out[0][0]), *out[1:])
+
+    def table(self) -> dict[str, Any]:
+        """The weight file's ``suns`` table."""
+        return {
+            "negative_slope": self.slope,
+            "self_hidden": self.self_hidden.tolist(),
+            "self_out": self.self_out.tolist(),
+            "edge_hidden": self.edge_hidden.tolist(),
+            "edge_out": self.edge_out.tolist(),
+            "combine": self.combine.tolist(),
+        }
+
+    def input_weights(self) -> dict[str, float]:
+        """How strongly the network reads each input: the summed ``|w|`` of its first layers.
+
+        ``edge`` is the message branch's weight on the normalised edge time ``A_qv``.
+        """
+        s, e = np.abs(self.self_hidden), np.abs(self.edge_hidden)
+        return {
+            "idleness": float(s[:, 0].sum() + e[:, 0].sum()),
+            "distance": float(s[:, 1].sum() + e[:, 1].sum()),
+            "edge": float(e[:, 2].sum()),
+        }
 
 
 def _array(
@@ -100,6 +158,21 @@ def _table(file: Path | None, name: str) -> tuple[dict[str, Any], str]:
     if not isinstance(table, dict):
         raise InputError([Problem(where, name, f"expected a table of the {name.upper()} network's weights")])
     return table, where
+
+
+def write_weight_file(file: Path, tables: dict[str, MnsWeights | SunsWeights], about: dict[str, Any]) -> Path:
+    """Write a weight file (atomically): ``_about`` (where the weights come from) and one table each.
+
+    Args:
+        file: Where to write it.
+        tables: ``"mns"`` and/or ``"suns"`` -> the weights.
+        about: What made them (method, budget, training set, …).
+    """
+    from patrol_sumo.atomic import write_text_atomic
+
+    doc: dict[str, Any] = {"_about": about} | {name: w.table() for name, w in tables.items()}
+    write_text_atomic(file, json.dumps(doc, indent=2) + "\n")
+    return file
 
 
 def mns_weights(file: Path | None = None) -> MnsWeights:

@@ -51,7 +51,28 @@ class Executor(ABC):
 
     @abstractmethod
     def run(self, runs: list[PreparedRun], on_done: OnDone) -> None:
-        """Run every run, calling ``on_done`` as each finishes or fails."""
+        """Run every run, calling ``on_done`` as each finishes or fails.
+
+        Workers start for the call and stop after it, unless the executor is used as a context
+        manager (``with executor: …``): then they are kept for every call inside it (a training
+        calls it once per generation, and a worker's start costs seconds).
+        """
+
+    def __enter__(self) -> Executor:
+        self._keep = True
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._keep = False
+        self.close()
+
+    @property
+    def keeps_workers(self) -> bool:
+        """Whether workers outlive :meth:`run` (inside ``with executor:``)."""
+        return getattr(self, "_keep", False)
+
+    def close(self) -> None:  # noqa: B027 (executors that keep nothing have nothing to close)
+        """Stop the workers kept between calls."""
 
 
 def _describe(exc: BaseException) -> str:
@@ -64,15 +85,16 @@ def _describe(exc: BaseException) -> str:
     return f"{type(exc).__name__}: {exc}{where}\n{trace}"
 
 
-def _worker_main(conn: Connection, plugins: tuple[str, ...], write_to: Path | None = None) -> None:
+def _worker_main(conn: Connection, plugins: tuple[str, ...]) -> None:
     logging.getLogger().setLevel(logging.ERROR)  # the driver owns the terminal (progress bar)
     while True:
         try:
-            run = conn.recv()
+            message = conn.recv()
         except (EOFError, OSError):
             return  # the driver is gone
-        if run is None:
+        if message is None:
             return
+        run, write_to = message
         try:
             result = execute(run, plugins, write_to)
             reply: tuple[str, Any] = ("ok", result)
@@ -92,12 +114,24 @@ class _Worker:
     started: float = 0.0
 
 
+def _stop(workers: list[_Worker]) -> None:
+    for w in workers:
+        with contextlib.suppress(BrokenPipeError, OSError):
+            w.conn.send(None)
+    for w in workers:
+        w.process.join(timeout=2)
+        if w.process.is_alive():
+            w.process.kill()
+
+
 class LocalExecutor(Executor):
     """Worker processes on this machine; a crashed or overdue worker is replaced."""
 
+    _kept: list[_Worker] | None = None
+
     def _spawn(self, ctx: Any) -> _Worker:
         parent, child = ctx.Pipe()
-        proc = ctx.Process(target=_worker_main, args=(child, self.plugins, self.write_to), daemon=True)
+        proc = ctx.Process(target=_worker_main, args=(child, self.plugins), daemon=True)
         proc.start()
         child.close()
         return _Worker(proc, parent)
@@ -105,13 +139,15 @@ class LocalExecutor(Executor):
     def run(self, runs: list[PreparedRun], on_done: OnDone) -> None:  # noqa: D102
         ctx = mp.get_context("spawn")  # fork after libsumo or torch is unsafe
         pending = deque(runs)
-        workers = [self._spawn(ctx) for _ in range(min(self.jobs, max(len(runs), 1)))]
+        workers, self._kept = self._kept or [], None
+        workers += [self._spawn(ctx) for _ in range(min(self.jobs, max(len(runs), 1)) - len(workers))]
+        finished = False
         try:
             while pending or any(w.run is not None for w in workers):
                 for w in workers:
                     if w.run is None and pending:
                         w.run, w.started = pending.popleft(), time.monotonic()
-                        w.conn.send(w.run)
+                        w.conn.send((w.run, self.write_to))
                 busy = [w for w in workers if w.run is not None]
                 ready = wait([w.conn for w in busy], timeout=0.5)
                 for i, w in enumerate(workers):
@@ -134,14 +170,16 @@ class LocalExecutor(Executor):
                         self._fail(workers, i, ctx, on_done, f"worker died (exit code {w.process.exitcode})")
                     elif self.timeout is not None and time.monotonic() - w.started > self.timeout:
                         self._fail(workers, i, ctx, on_done, f"timed out after {self.timeout:g} s")
+            finished = True
         finally:
-            for w in workers:
-                with contextlib.suppress(BrokenPipeError, OSError):
-                    w.conn.send(None)
-            for w in workers:
-                w.process.join(timeout=2)
-                if w.process.is_alive():
-                    w.process.kill()
+            if finished and self.keeps_workers:
+                self._kept = workers  # every one idle
+            else:
+                _stop(workers)
+
+    def close(self) -> None:  # noqa: D102
+        workers, self._kept = self._kept or [], None
+        _stop(workers)
 
     def _fail(self, workers: list[_Worker], i: int, ctx: Any, on_done: OnDone, why: str) -> None:
         w = workers[i]
@@ -177,31 +215,52 @@ class RayExecutor(Executor):
         super().__init__(jobs, timeout, plugins)
         self.address = address
 
-    def run(self, runs: list[PreparedRun], on_done: OnDone) -> None:  # noqa: D102
+    _ray: Any = None
+    _started_here = False
+    _actors: list[Any] | None = None
+
+    def _connect(self) -> Any:
+        """Ray, initialised (a local instance, or the cluster at ``address``)."""
+        if self._ray is not None:
+            return self._ray
         try:
             import ray
         except ImportError:
-            from patrol_sumo.errors import PatrolSumoError
-
             raise PatrolSumoError(
                 "the ray executor needs Ray: pip install 'patrol-sumo[ray]' (or pip install ray)"
             ) from None
-        started_here = not ray.is_initialized()
-        if started_here:
+        self._started_here = not ray.is_initialized()
+        if self._started_here:
             if self.address:
                 ray.init(address=self.address, log_to_driver=False)
             else:
                 ray.init(num_cpus=self.jobs, include_dashboard=False, log_to_driver=False)
+        self._ray = ray
+        return ray
+
+    def run(self, runs: list[PreparedRun], on_done: OnDone) -> None:  # noqa: D102
+        ray = self._connect()
+        finished = False
         try:
             self._run(ray, runs, on_done)
+            finished = True
         finally:
-            if started_here:
-                ray.shutdown()
+            if not (finished and self.keeps_workers):
+                self.close()
+
+    def close(self) -> None:  # noqa: D102
+        ray, self._ray, self._actors = self._ray, None, None
+        if ray is not None and self._started_here:
+            ray.shutdown()
 
     def _run(self, ray: Any, runs: list[PreparedRun], on_done: OnDone) -> None:
         actor_cls = ray.remote(num_cpus=1)(_RayWorker)
         pending = deque(runs)
-        actors = [actor_cls.remote(self.plugins) for _ in range(min(self.jobs, max(len(runs), 1)))]
+        actors = self._actors or []
+        actors += [
+            actor_cls.remote(self.plugins) for _ in range(min(self.jobs, max(len(runs), 1)) - len(actors))
+        ]
+        self._actors = actors
         running: dict[Any, tuple[int, PreparedRun, float]] = {}
         idle = list(range(len(actors)))
         while pending or running:
