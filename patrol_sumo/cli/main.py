@@ -206,7 +206,12 @@ def _parser() -> argparse.ArgumentParser:
 
     sw = sub.add_parser("sweep", help="run a sweep.toml's matched runs in parallel workers (resumable)")
     sw.add_argument("folder", type=Path, help="folder holding sweep.toml")
-    sw.add_argument("--jobs", "-j", type=_positive_int, default=1, help="worker processes (default 1)")
+    sw.add_argument(
+        "--jobs",
+        "-j",
+        type=_positive_int,
+        help="workers (default: one per CPU this process may use; with --executor ray, the cluster's CPUs)",
+    )
     sw.add_argument("--executor", choices=("local", "ray"), default="local", help="where runs execute")
     sw.add_argument("--address", help="Ray cluster address (default: start a local Ray instance)")
     sw.add_argument("--output", type=Path, help="results root (default: the sweep's output, results)")
@@ -246,8 +251,19 @@ def _parser() -> argparse.ArgumentParser:
         "--backend", choices=("graph", "libsumo", "scenario"), default="graph",
         help="graph: no SUMO (default); libsumo: every run on SUMO; scenario: as each scenario says",
     )  # fmt: skip
+    tr.add_argument(
+        "--folder",
+        type=Path,
+        dest="work",
+        help="checkpoint, candidates and curve (default: WEIGHTS.training beside --out)",
+    )
     tr.add_argument("--resume", action="store_true", help="go on from the checkpoint a killed training left")
-    tr.add_argument("--jobs", "-j", type=_positive_int, default=1, help="worker processes (default 1)")
+    tr.add_argument(
+        "--jobs",
+        "-j",
+        type=_positive_int,
+        help="workers (default: one per CPU this process may use; with --executor ray, the cluster's CPUs)",
+    )
     tr.add_argument("--executor", choices=("local", "ray"), default="local", help="where runs execute")
     tr.add_argument("--address", help="Ray cluster address (default: start a local Ray instance)")
     tr.add_argument("--no-progress", action="store_true", help="no progress bar")

@@ -41,8 +41,16 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         bar.set_postfix(failed=failed)
 
     command = "patrol-sumo " + " ".join(sys.argv[1:])
+    where = [""]
+
+    def started(total: int, todo: int, workers: str) -> None:
+        where[0] = workers
+        print(f"sweep {spec.name}: {total} runs, {total - todo} finished before, {todo} to do on {workers}")
+
     try:
-        outcome = run_sweep(spec, executor, output=args.output, progress=progress, command=command)
+        outcome = run_sweep(
+            spec, executor, output=args.output, progress=progress, command=command, on_start=started
+        )
     finally:
         if bar is not None:
             bar.close()
@@ -50,7 +58,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     print(
         f"sweep {spec.name}: {outcome.total} runs, {outcome.skipped} already done, "
         f"{outcome.finished} finished, {outcome.failed} failed, {outcome.wall_time:.1f} s "
-        f"({per_run:.2f} s per run with {args.jobs} jobs)"
+        f"({per_run:.2f} s per run on {where[0]})"
     )
     print(f"results: {outcome.folder / 'runs.parquet'}")
     if outcome.failed:
@@ -92,18 +100,21 @@ def cmd_train(args: argparse.Namespace) -> int:
         population=args.population,
         sigma=args.sigma,
         start=args.start,
+        folder=args.work,
     )
     bar = tqdm(unit="run", disable=args.no_progress or None, leave=False)
 
     def progress(done: int, batch: int) -> None:
         bar.update(1)
 
-    trainer = Trainer(config, training, _executor(args, None, training.plugins), progress)
+    executor = _executor(args, None, training.plugins)
+    trainer = Trainer(config, training, executor, progress)
     bar.total = trainer.planned_runs()
+    batch = trainer.population * len(training.runs)
     print(
         f"train {args.strategy}: {len(training.runs)} training runs per candidate, "
         f"{trainer.population} candidates per generation, budget {args.budget}, "
-        f"{args.jobs} {args.executor} workers"
+        f"on {executor.describe(batch)}"
     )
     try:
         outcome = trainer.run(resume=args.resume)

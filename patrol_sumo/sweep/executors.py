@@ -10,6 +10,7 @@ from __future__ import annotations
 import contextlib
 import logging
 import multiprocessing as mp
+import os
 import time
 import traceback
 from abc import ABC, abstractmethod
@@ -31,23 +32,48 @@ log = logging.getLogger("patrol_sumo.sweep")
 OnDone = Callable[[PreparedRun, RunResult | RunWritten | None, str | None], None]
 
 
+def available_cpus() -> int:
+    """The CPUs this process may run on (its affinity, not the machine's count), at least 1."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # no affinity on this platform (macOS, Windows)
+        return max(1, os.cpu_count() or 1)
+
+
 class Executor(ABC):
     """Runs prepared runs and reports each one back.
 
     Args:
-        jobs: Number of workers.
+        jobs: Number of workers; ``None``: as many as the executor can use (the CPUs this
+            process may use; a Ray cluster's CPUs).
         timeout: Wall-time limit per run (s); ``None`` for none.
         plugins: Modules each worker imports first.
     """
 
-    def __init__(self, jobs: int, timeout: float | None = None, plugins: tuple[str, ...] = ()) -> None:
-        if jobs < 1:
+    def __init__(
+        self, jobs: int | None = None, timeout: float | None = None, plugins: tuple[str, ...] = ()
+    ) -> None:
+        if jobs is not None and jobs < 1:
             raise ValueError("jobs must be at least 1")
-        self.jobs = jobs
+        self.requested = jobs
         self.timeout = timeout
         self.plugins = plugins
         #: Where workers write finished runs themselves (set by the sweep runner); ``None``: the driver does.
         self.write_to: Path | None = None
+
+    @property
+    @abstractmethod
+    def jobs(self) -> int:
+        """How many workers run at most (the request, or what the executor can use)."""
+
+    def workers_for(self, runs: int) -> int:
+        """How many workers a call with ``runs`` runs starts (no more than there are runs)."""
+        return max(1, min(self.jobs, runs))
+
+    def describe(self, runs: int) -> str:
+        """Where ``runs`` runs go, for the first line of a sweep: ``"8 local workers"``."""
+        n = self.workers_for(runs)
+        return f"{n} local worker{'s' * (n != 1)}"
 
     @abstractmethod
     def run(self, runs: list[PreparedRun], on_done: OnDone) -> None:
@@ -125,9 +151,16 @@ def _stop(workers: list[_Worker]) -> None:
 
 
 class LocalExecutor(Executor):
-    """Worker processes on this machine; a crashed or overdue worker is replaced."""
+    """Worker processes on this machine; a crashed or overdue worker is replaced.
+
+    Without ``jobs``, one worker per CPU this process may use (:func:`available_cpus`).
+    """
 
     _kept: list[_Worker] | None = None
+
+    @property
+    def jobs(self) -> int:  # noqa: D102
+        return self.requested or available_cpus()
 
     def _spawn(self, ctx: Any) -> _Worker:
         parent, child = ctx.Pipe()
@@ -140,7 +173,7 @@ class LocalExecutor(Executor):
         ctx = mp.get_context("spawn")  # fork after libsumo or torch is unsafe
         pending = deque(runs)
         workers, self._kept = self._kept or [], None
-        workers += [self._spawn(ctx) for _ in range(min(self.jobs, max(len(runs), 1)) - len(workers))]
+        workers += [self._spawn(ctx) for _ in range(self.workers_for(len(runs)) - len(workers))]
         finished = False
         try:
             while pending or any(w.run is not None for w in workers):
@@ -193,13 +226,23 @@ class LocalExecutor(Executor):
             on_done(run, None, why)
 
 
-class RayExecutor(Executor):
-    """Ray actors (long-lived workers, one per job) on an existing cluster or a local instance.
+#: How many times a run is started on a Ray actor that dies under it before it counts as failed.
+RAY_ATTEMPTS = 3
+#: How long a sweep whose Ray actors have all died waits for the cluster to have a free CPU (s).
+RAY_WAIT_FOR_CPU = 60.0
 
-    Workers need the scenario folders (and any data they name) at the same paths.
+
+class RayExecutor(Executor):
+    """Ray actors (long-lived workers, one CPU each) on an existing cluster or a local instance.
+
+    Without ``jobs``, one actor per CPU the cluster has when the executor connects; ``jobs``
+    caps that. An actor that dies (its node lost, its process killed) has its run started again
+    on another actor (up to :data:`RAY_ATTEMPTS` times); a replacement actor is started while the
+    cluster has a free CPU. Every run is reported once. Workers need the scenario folders (and
+    any data they name) at the same paths.
 
     Args:
-        jobs: Number of actors.
+        jobs: Most actors; ``None``: the cluster's CPUs.
         timeout: Wall-time limit per run (s).
         plugins: Modules each actor imports first.
         address: Ray cluster address (``"auto"``, ``"ray://host:10001"``); ``None`` starts a local instance.
@@ -207,7 +250,7 @@ class RayExecutor(Executor):
 
     def __init__(
         self,
-        jobs: int,
+        jobs: int | None = None,
         timeout: float | None = None,
         plugins: tuple[str, ...] = (),
         address: str | None = None,
@@ -218,9 +261,11 @@ class RayExecutor(Executor):
     _ray: Any = None
     _started_here = False
     _actors: list[Any] | None = None
+    _cpus = 0
+    _nodes = 0
 
     def _connect(self) -> Any:
-        """Ray, initialised (a local instance, or the cluster at ``address``)."""
+        """Ray, initialised (a local instance, or the cluster at ``address``), its CPUs counted."""
         if self._ray is not None:
             return self._ray
         try:
@@ -234,9 +279,24 @@ class RayExecutor(Executor):
             if self.address:
                 ray.init(address=self.address, log_to_driver=False)
             else:
-                ray.init(num_cpus=self.jobs, include_dashboard=False, log_to_driver=False)
+                cpus = self.requested or available_cpus()
+                ray.init(num_cpus=cpus, include_dashboard=False, log_to_driver=False)
         self._ray = ray
+        self._cpus = int(ray.cluster_resources().get("CPU", 0))
+        nodes: list[dict[str, Any]] = ray.nodes()  # type: ignore[no-untyped-call]
+        self._nodes = len([n for n in nodes if n.get("Alive") and n.get("Resources", {}).get("CPU", 0) > 0])
+        log.info("Ray: %d CPUs on %d nodes", self._cpus, self._nodes)
         return ray
+
+    @property
+    def jobs(self) -> int:  # noqa: D102
+        self._connect()
+        cpus = max(1, self._cpus)
+        return min(self.requested, cpus) if self.requested else cpus
+
+    def describe(self, runs: int) -> str:  # noqa: D102
+        n = self.workers_for(runs)
+        return f"{n} Ray actor{'s' * (n != 1)} on {self._nodes} node{'s' * (self._nodes != 1)}"
 
     def run(self, runs: list[PreparedRun], on_done: OnDone) -> None:  # noqa: D102
         ray = self._connect()
@@ -257,37 +317,65 @@ class RayExecutor(Executor):
         actor_cls = ray.remote(num_cpus=1)(_RayWorker)
         pending = deque(runs)
         actors = self._actors or []
-        actors += [
-            actor_cls.remote(self.plugins) for _ in range(min(self.jobs, max(len(runs), 1)) - len(actors))
-        ]
+        actors += [actor_cls.remote(self.plugins) for _ in range(self.workers_for(len(runs)) - len(actors))]
         self._actors = actors
-        running: dict[Any, tuple[int, PreparedRun, float]] = {}
-        idle = list(range(len(actors)))
+        running: dict[Any, tuple[Any, PreparedRun, float]] = {}
+        idle = list(actors)
+        attempts: dict[str, int] = {}
+        no_actor_since: float | None = None
+
+        def lost(actor: Any, run: PreparedRun, why: str) -> None:
+            """``actor`` died running ``run``: drop it, run it again elsewhere, replace it if we can."""
+            actors.remove(actor)
+            attempts[run.key] = attempts.get(run.key, 0) + 1
+            if attempts[run.key] < RAY_ATTEMPTS:
+                log.warning("a Ray actor died running %s (%s); starting it again on another", run.key, why)
+                pending.appendleft(run)
+            else:
+                on_done(run, None, f"worker died {attempts[run.key]} times running it: {why}")
+            if ray.available_resources().get("CPU", 0) >= 1:
+                fresh = actor_cls.remote(self.plugins)
+                actors.append(fresh)
+                idle.append(fresh)
+
         while pending or running:
             while idle and pending:
-                i = idle.pop()
+                actor = idle.pop()
                 run = pending.popleft()
-                running[actors[i].run.remote(run)] = (i, run, time.monotonic())
+                running[actor.run.remote(run)] = (actor, run, time.monotonic())
+            if pending and not actors and not running:  # every actor died and none could be replaced
+                no_actor_since = no_actor_since or time.monotonic()
+                if ray.available_resources().get("CPU", 0) >= 1:
+                    fresh = actor_cls.remote(self.plugins)
+                    actors.append(fresh)
+                    idle.append(fresh)
+                    no_actor_since = None
+                elif time.monotonic() - no_actor_since > RAY_WAIT_FOR_CPU:
+                    while pending:
+                        on_done(pending.popleft(), None, "no Ray actor left: the cluster has no free CPU")
+                else:
+                    time.sleep(0.5)
+                continue
             done, _ = ray.wait(list(running), num_returns=1, timeout=0.5)
             for ref in done:
-                i, run, _ = running.pop(ref)
+                actor, run, _ = running.pop(ref)
                 try:
                     status, payload = ray.get(ref)
                 except ray.exceptions.RayActorError as exc:
-                    actors[i] = actor_cls.remote(self.plugins)
-                    on_done(run, None, f"worker died: {str(exc).splitlines()[0]}")
-                else:
-                    on_done(run, payload if status == "ok" else None, None if status == "ok" else payload)
-                idle.append(i)
+                    lost(actor, run, str(exc).splitlines()[0] if str(exc) else type(exc).__name__)
+                    continue
+                on_done(run, payload if status == "ok" else None, None if status == "ok" else payload)
+                idle.append(actor)
             if self.timeout is not None:
                 now = time.monotonic()
-                for ref, (i, run, t0) in list(running.items()):
+                for ref, (actor, run, t0) in list(running.items()):
                     if now - t0 > self.timeout:
                         running.pop(ref)
-                        ray.kill(actors[i])
-                        actors[i] = actor_cls.remote(self.plugins)
+                        ray.kill(actor)
+                        fresh = actor_cls.remote(self.plugins)
+                        actors[actors.index(actor)] = fresh
                         on_done(run, None, f"timed out after {self.timeout:g} s")
-                        idle.append(i)
+                        idle.append(fresh)
 
 
 class _RayWorker:

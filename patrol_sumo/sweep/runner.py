@@ -74,6 +74,7 @@ def run_sweep(
     output: Path | None = None,
     progress: Callable[[int, int, int], None] | None = None,
     command: str = "",
+    on_start: Callable[[int, int, str], None] | None = None,
 ) -> SweepOutcome:
     """Run every unfinished run of ``spec`` and rebuild the sweep's dataset.
 
@@ -83,6 +84,8 @@ def run_sweep(
         output: Results root (default: the sweep's ``output``).
         progress: Called with (done, failed, to do) after each run of this invocation.
         command: The command line, for the manifest.
+        on_start: Called once the runs are known, before any starts: with the runs in the sweep,
+            the runs to do and where they go (``"8 local workers"``, ``"24 Ray actors on 3 nodes"``).
 
     Returns:
         Counts and wall time of this invocation.
@@ -123,10 +126,14 @@ def run_sweep(
         if progress is not None:
             progress(counts["ok"], counts["failed"], len(todo))
 
-    if todo:
-        if isinstance(executor, LocalExecutor):  # workers on this machine write their own folders
-            executor.write_to = runs_dir
-        executor.run(todo, on_done)
+    with executor:  # connected (a Ray cluster) once, for the count and the runs
+        workers = executor.workers_for(len(todo))
+        if on_start is not None:
+            on_start(len(runs), len(todo), executor.describe(len(todo)))
+        if todo:
+            if isinstance(executor, LocalExecutor):  # workers on this machine write their own folders
+                executor.write_to = runs_dir
+            executor.run(todo, on_done)
     write_dataset(runs, runs_dir, fail_dir, folder)
     wall = time.perf_counter() - t0
     manifest = environment_manifest() | {
@@ -135,7 +142,7 @@ def run_sweep(
         "command": command,
         "package_version": patrol_sumo.__version__,
         "executor": type(executor).__name__,
-        "jobs": executor.jobs,
+        "jobs": workers,
         "runs": len(runs),
         "skipped": skipped,
         "finished": counts["ok"],
