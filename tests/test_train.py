@@ -180,3 +180,37 @@ def test_mns_weights_of_any_unit_count_train(tmp_path: Path) -> None:
     args = ("--start", str(start), "--budget", "4", "--population", "4")
     assert _train(tmp_path / "one", tmp_path / "w.json", *args) == 0
     assert mns_weights(tmp_path / "w.json").hidden.shape == (5, 2)
+
+
+def test_the_shipped_sets_load_by_name_and_a_missing_table_is_one_line() -> None:
+    from patrol_sumo.errors import InputError
+
+    assert np.array_equal(mns_weights("published").vector(), mns_weights().vector())
+    retrained = mns_weights("retrained")
+    assert retrained.hidden.shape == mns_weights().hidden.shape
+    assert not np.array_equal(retrained.vector(), mns_weights().vector())
+    doc = json.loads((PUBLISHED.parent / "network_weights_retrained.json").read_text())
+    assert doc["_about"]["method"].startswith("CMA-ES")
+    with pytest.raises(InputError) as info:
+        suns_weights("retrained")
+    assert str(info.value) == (
+        "patrol_sumo/data/network_weights_retrained.json: suns: expected a table of the SUNS network's weights"
+    )
+
+
+def test_workers_are_kept_inside_with_and_stopped_after(training_dir: Path) -> None:
+    import multiprocessing
+
+    from patrol_sumo.sweep import LocalExecutor
+    from patrol_sumo.train import load_training_set
+
+    runs = list(load_training_set(training_dir).runs)
+    done: list[str] = []
+    executor = LocalExecutor(2)
+    with executor:
+        executor.run(runs, lambda run, result, error: done.append(run.key))
+        kept = {w.process.pid for w in executor._kept or []}
+        executor.run(runs, lambda run, result, error: done.append(run.key))
+        assert {w.process.pid for w in executor._kept or []} == kept and len(kept) == 2
+    assert len(done) == 4
+    assert not multiprocessing.active_children()

@@ -53,7 +53,7 @@ LATER_DEFAULTS: dict[tuple[str, ...], Any] = {
     ("dynamics", "volume"): None,  # the traffic source's
     ("dynamics", "volume_column"): "multiplier",
     ("dynamics", "volume_interval"): 3600.0,
-    ("strategy", "params", "weights"): None,  # mns and suns: the published weights
+    ("strategy", "params", "weights"): "published",  # mns and suns
 }
 
 

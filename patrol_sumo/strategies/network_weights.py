@@ -1,7 +1,9 @@
 """The MNS and SUNS networks' weights, read from a weight file and checked (no torch needed).
 
-A weight file is JSON with an ``"mns"`` and/or a ``"suns"`` table (the shipped one,
-``patrol_sumo/data/network_weights.json``, holds the published weights). Rows are output units,
+A weight file is JSON with an ``"mns"`` and/or a ``"suns"`` table. Two sets are shipped, by name:
+``"published"`` (``patrol_sumo/data/network_weights.json``, the paper's MNS and SUNS) and
+``"retrained"`` (``patrol_sumo/data/network_weights_retrained.json``, MNS trained here under
+dynamic environments with ``patrol-sumo train``; see ``results/learning/README.md``). Rows are output units,
 columns inputs; there are no biases. The number of hidden units is the file's: every shape is read
 from it and checked against the others, so any consistent file runs (on the fast path too) and an
 inconsistent one is refused with a line naming the file and the key.
@@ -21,7 +23,11 @@ from numpy.typing import NDArray
 
 from patrol_sumo.errors import InputError, Problem
 
-PUBLISHED = "patrol_sumo/data/network_weights.json"
+#: The weight sets shipped with the package: name -> file under ``patrol_sumo/``.
+SHIPPED = {"published": "data/network_weights.json", "retrained": "data/network_weights_retrained.json"}
+#: A weight set: a shipped one by name, or a weight file.
+WeightSet = Path | str | None
+PUBLISHED = f"patrol_sumo/{SHIPPED['published']}"
 
 
 @dataclass(frozen=True)
@@ -135,12 +141,11 @@ def _array(
 
 @cache
 def _document(file: str | None) -> tuple[dict[str, Any], str]:
-    """The weight file's JSON and the name problems use (the shipped file for ``None``)."""
-    if file is None:
-        text = (
-            resources.files("patrol_sumo").joinpath("data/network_weights.json").read_text(encoding="utf-8")
-        )
-        return json.loads(text), PUBLISHED
+    """The weight file's JSON and the name problems use (a shipped set by name; ``None``: published)."""
+    if file is None or file in SHIPPED:
+        name = SHIPPED[file or "published"]
+        text = resources.files("patrol_sumo").joinpath(name).read_text(encoding="utf-8")
+        return json.loads(text), f"patrol_sumo/{name}"
     try:
         doc = json.loads(Path(file).read_text(encoding="utf-8"))
     except OSError as exc:
@@ -152,7 +157,7 @@ def _document(file: str | None) -> tuple[dict[str, Any], str]:
     return doc, file
 
 
-def _table(file: Path | None, name: str) -> tuple[dict[str, Any], str]:
+def _table(file: WeightSet, name: str) -> tuple[dict[str, Any], str]:
     doc, where = _document(None if file is None else str(file))
     table = doc.get(name)
     if not isinstance(table, dict):
@@ -175,8 +180,8 @@ def write_weight_file(file: Path, tables: dict[str, MnsWeights | SunsWeights], a
     return file
 
 
-def mns_weights(file: Path | None = None) -> MnsWeights:
-    """The MNS weights of ``file`` (default: the published ones), their shapes checked."""
+def mns_weights(file: WeightSet = None) -> MnsWeights:
+    """The MNS weights of ``file`` (a shipped set's name, or a file; default: published), shapes checked."""
     t, where = _table(file, "mns")
     hidden = _array(t, "mns.hidden", (None, 2), where, "one [w_idleness, w_distance] row per hidden unit")
     units = len(hidden)
@@ -184,8 +189,8 @@ def mns_weights(file: Path | None = None) -> MnsWeights:
     return MnsWeights(hidden, slopes)
 
 
-def suns_weights(file: Path | None = None) -> SunsWeights:
-    """The SUNS weights of ``file`` (default: the published ones), their shapes checked."""
+def suns_weights(file: WeightSet = None) -> SunsWeights:
+    """The SUNS weights of ``file`` (a shipped set's name, or a file; default: published), shapes checked."""
     t, where = _table(file, "suns")
     slope = _array(t, "suns.negative_slope", (), where, "one number, the leaky units' slope")
     self_hidden = _array(t, "suns.self_hidden", (None, 2), where, "one [w_idleness, w_distance] row per unit")

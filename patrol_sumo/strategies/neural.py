@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -19,10 +19,15 @@ from patrol_sumo.strategies.pooled import PooledTableStrategy, certain_argmax, r
 IDLENESS_AS_FLOATS_UP_TO = 64
 
 
-def _checked(file: Path | None, read: Any) -> None:
+#: A network's weights: a shipped set by name, or a weight file.
+Weights = Annotated[
+    Literal["published", "retrained"] | Path,
+    Described("'published', 'retrained' or a weight file (JSON)"),
+]
+
+
+def _checked(file: Path | str, read: Any) -> None:
     """Read the weight file now, so that a bad one is refused when the scenario is read."""
-    if file is None:
-        return
     try:
         read(file)
     except InputError as exc:  # a parameter's check: "field: what is wrong"
@@ -34,12 +39,13 @@ class MnsParams:
     """Parameters of MNS.
 
     Attributes:
-        weights: A weight file (JSON with an ``mns`` table: ``hidden``, one ``[w_idleness,
-            w_distance]`` row per hidden unit, and ``negative_slopes``, one per unit); unset: the
-            published weights.
+        weights: ``"published"`` (the paper's), ``"retrained"`` (trained here under dynamic
+            environments, ``results/learning/``), or a weight file (JSON with an ``mns`` table:
+            ``hidden``, one ``[w_idleness, w_distance]`` row per hidden unit, and
+            ``negative_slopes``, one per unit), e.g. one ``patrol-sumo train`` wrote.
     """
 
-    weights: Annotated[Path | None, Described("a weight file (JSON)")] = None
+    weights: Weights = "published"
 
     def __post_init__(self) -> None:
         _checked(self.weights, mns_weights)
@@ -50,11 +56,12 @@ class SunsParams:
     """Parameters of SUNS.
 
     Attributes:
-        weights: A weight file (JSON with a ``suns`` table: ``negative_slope``, ``self_hidden``,
-            ``self_out``, ``edge_hidden``, ``edge_out``, ``combine``); unset: the published weights.
+        weights: ``"published"`` (the paper's) or a weight file (JSON with a ``suns`` table:
+            ``negative_slope``, ``self_hidden``, ``self_out``, ``edge_hidden``, ``edge_out``,
+            ``combine``), e.g. one ``patrol-sumo train --strategy suns`` wrote.
     """
 
-    weights: Annotated[Path | None, Described("a weight file (JSON)")] = None
+    weights: Weights = "published"
 
     def __post_init__(self) -> None:
         _checked(self.weights, suns_weights)

@@ -75,6 +75,8 @@ class TrainingConfig:
         population: Candidates per generation (``None``: CMA-ES's default, ``4 + 3 ln(weights)``).
         sigma: CMA-ES's initial step, in weight units.
         start: Weight file to start from (``None``: the published weights).
+        folder: Where the checkpoint, the candidates and the curve go (``None``: beside ``out``,
+            ``<out>.training``).
     """
 
     network: str
@@ -84,6 +86,7 @@ class TrainingConfig:
     population: int | None = None
     sigma: float = 0.3
     start: Path | None = None
+    folder: Path | None = None
 
     def __post_init__(self) -> None:
         if self.network not in READERS:
@@ -101,7 +104,9 @@ class TrainingConfig:
 
     @property
     def work(self) -> Path:
-        """The training's folder beside the weight file: checkpoint, candidates, curve."""
+        """The training's folder: checkpoint, candidates, curve (default: beside the weight file)."""
+        if self.folder is not None:
+            return self.folder
         return self.out.with_name(self.out.name.removesuffix(".json") + ".training")
 
 

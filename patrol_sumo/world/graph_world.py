@@ -77,6 +77,7 @@ class GraphWorld(World):
         self._row = {e: i for i, e in enumerate(edges)}
         self._nominal = [float(x) for x in self.graph.edge_nominal_times]
         self._factors = [1.0] * len(edges)
+        self._factor_array = np.ones(len(edges))  # the same, for comparing a whole profile column
         self._positions = np.array([self.graph.position(v) for v in range(self.graph.n)], dtype=float)
         self._k = 0  # steps since the start
         self._stats = WorldStats()
@@ -176,17 +177,21 @@ class GraphWorld(World):
             self._schedule(agent)
 
     def apply_speed_factors(self, factors: NDArray[np.float64]) -> None:  # noqa: D102
-        new = [float(f) for f in factors]
-        changed = {i for i, (a, b) in enumerate(zip(self._factors, new, strict=True)) if abs(a - b) > 1e-9}
-        self._stats.speed_edits += len(changed)
-        if not changed:
+        new = np.asarray(factors, dtype=float)
+        if new.shape != self._factor_array.shape:
+            raise ValueError(f"expected {len(self._factor_array)} speed factors, got {new.shape}")
+        # one comparison over the column: profiles change a few edges per step, or none
+        moved = np.flatnonzero(np.abs(new - self._factor_array) > 1e-9)
+        self._stats.speed_edits += len(moved)
+        if not len(moved):
             return
+        changed = set(moved.tolist())
         driving = [
             a for a, t in enumerate(self._trip) if t is not None and t[0] in changed and a not in self._down
         ]
         for a in driving:
             self._catch_up(a)
-        self._factors = new
+        self._factors, self._factor_array = new.tolist(), new.copy()
         for a in driving:
             self._schedule(a)
 
