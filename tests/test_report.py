@@ -11,6 +11,7 @@ import pytest
 from scipy.stats import wilcoxon
 
 from conftest import REPO
+from patrol_sumo.errors import InputError
 from patrol_sumo.report.study import write_report
 from patrol_sumo.report.tables import relative_to_lazy, relative_to_no_dynamics, wilcoxon_tests
 from patrol_sumo.sweep import LocalExecutor, load_sweep, run_sweep
@@ -269,3 +270,60 @@ def test_a_part_of_extra_instances_pairs_with_the_baseline_runs_of_another_part(
     assert pairing_keys(twice, dynamics, [starts]) == ["start_set", "part"]
     _, within = paired(twice, dynamics, [starts], "mean_idleness")
     assert within[("blockages", 2)] == pytest.approx([32 / 40, 34 / 40, 36 / 40])
+
+
+def test_within_repeats_the_comparison_in_each_level_of_another_factor(tmp_path: Path) -> None:
+    folder = _user_sweep(
+        tmp_path / "w",
+        """
+        [sweep]
+        name = "within"
+        scenarios = ["grid6"]
+        [factors]
+        "strategy.name" = ["sebs", "cr"]
+        "belief.name" = ["lazy", "decay"]
+        dynamics = [{ source = "blockages", seed = 1 }]
+        start_set = [1, 2, 3]
+        [report]
+        within = ["belief.name"]
+        """,
+    )
+    spec = load_sweep(folder)
+    out = run_sweep(spec, LocalExecutor(2), output=tmp_path / "r")
+    md = (write_report(out.folder) / "report.md").read_text()
+    assert (
+        "**strategy** against sebs within each belief.name (`tables/paired_strategy_within_belief.csv`)" in md
+    )
+    table = _tidy(
+        out.folder / "report" / "tables" / "paired_strategy_within_belief.csv",
+        {"belief", "strategy", "baseline", "pairs", "mean_ratio", "p_two_sided"},
+    )
+    runs = (
+        pd.read_parquet(out.folder / "runs.parquet")
+        .set_index(["belief", "strategy", "start_set"])
+        .sort_index()
+    )
+    for belief in ("lazy", "decay"):
+        row = table.set_index("belief").loc[belief]
+        idle = runs.loc[belief, "mean_idleness"]
+        ratios = [idle["cr", k] / idle["sebs", k] for k in (1, 2, 3)]
+        assert row["pairs"] == 3 and row["mean_ratio"] == pytest.approx(np.mean(ratios))
+
+
+def test_within_must_name_factors_of_the_sweep(tmp_path: Path) -> None:
+    folder = _user_sweep(
+        tmp_path / "bad",
+        """
+        [sweep]
+        scenarios = ["grid6"]
+        [factors]
+        "strategy.name" = ["sebs", "cr"]
+        [report]
+        within = [["strategy.name", "belief.nme"], 3]
+        """,
+    )
+    with pytest.raises(InputError) as info:
+        load_sweep(folder)
+    text = str(info.value)
+    assert "report.within[0]: 'belief.nme' is not a factor of the sweep (strategy.name)" in text
+    assert "report.within[1]: expected a factor, or a list of factors, of the sweep" in text

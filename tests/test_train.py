@@ -194,7 +194,8 @@ def test_the_shipped_sets_load_by_name_and_a_missing_table_is_one_line() -> None
     with pytest.raises(InputError) as info:
         suns_weights("retrained")
     assert str(info.value) == (
-        "patrol_sumo/data/network_weights_retrained.json: suns: expected a table of the SUNS network's weights"
+        "patrol_sumo/data/network_weights_retrained.json: suns: "
+        "expected a table of the SUNS network's weights"
     )
 
 

@@ -77,20 +77,27 @@ class Settings:
         baseline: Factor key (or column) -> the baseline level's value.
         metrics: The metrics to tabulate.
         factors: The sweep's factors from its manifest (key -> columns and levels), if it lists them.
+        within: ``[report] within``: groups of factors (keys) within each of whose level
+            combinations every other factor's levels are compared with its baseline again.
     """
 
     baseline: dict[str, Any] = field(default_factory=dict)
     metrics: tuple[str, ...] = METRICS
     factors: dict[str, Any] = field(default_factory=dict)
+    within: tuple[tuple[str, ...], ...] = ()
 
     @classmethod
     def of(cls, manifest: dict[str, Any]) -> Settings:
         """The settings a sweep's manifest holds (defaults for an older one)."""
         report = manifest.get("report") or {}
+        within = tuple(
+            (entry,) if isinstance(entry, str) else tuple(entry) for entry in report.get("within", [])
+        )
         return cls(
             dict(report.get("baseline", {})),
             tuple(report.get("metrics") or METRICS),
             dict(manifest.get("factors") or {}),
+            within,
         )
 
 
@@ -358,24 +365,70 @@ def write_factor_report(df: pd.DataFrame, results: Path, out: Path, manifest: di
         if len(unpaired):
             md += [f"Not compared (no baseline run equal in every other factor): "
                    f"{', '.join(str(v) for v in unpaired[f.name])}.", ""]  # fmt: skip
+    for group in settings.within:
+        md += _within(df, out, factors, reps, group, main)
     md += _figures(df, results, out, factors, reps, all_ratios, main)
     return md
 
 
-def _paired_table(table: pd.DataFrame, name: str) -> str:
+def _within(
+    df: pd.DataFrame,
+    out: Path,
+    factors: list[Factor],
+    reps: list[Factor],
+    group: tuple[str, ...],
+    metric: str,
+) -> list[str]:
+    """Each other factor against its baseline within every level combination of ``group``'s factors."""
+    by = [f for key in group for f in factors if key in (f.key, f.name)]
+    title = " × ".join(group)
+    md = [f"## Each level against a baseline within each {title} ({_metric_label(metric)})", ""]
+    if len(by) != len(group):
+        missing = [key for key in group if not any(key in (f.key, f.name) for f in factors)]
+        return [*md, f"Not made: the sweep does not vary {', '.join(missing)}.", ""]
+    for f in factors:
+        if f in by:
+            continue
+        others = [g for g in [*factors, *reps] if g is not f]
+        parts = []
+        for combo in itertools.product(*[g.levels for g in by]):
+            mask = np.ones(len(df), dtype=bool)
+            for g, level in zip(by, combo, strict=True):
+                mask &= (level_column(df, g) == level).to_numpy()
+            if not mask.any():
+                continue
+            table, _ = paired(df[mask], f, others, metric)
+            for g, level in reversed(list(zip(by, combo, strict=True))):
+                table.insert(0, g.name, g.label(level))
+            parts.append(table)
+        table = pd.concat(parts, ignore_index=True) if parts else pd.DataFrame()
+        name = f"paired_{f.name}_within_{'_'.join(g.name for g in by)}.csv"
+        with atomic_path(out / "tables" / name) as tmp:
+            table.to_csv(tmp, index=False)
+        if table.empty or not table["pairs"].any():
+            md += [f"{f.name}: not compared within {title}: no pairs.", ""]
+            continue
+        shown = table[table["pairs"] > 0]
+        md += [f"**{f.name}** against {f.label(f.baseline)} within each {title} (`tables/{name}`):", ""]
+        md += [_paired_table(shown, f.name, [g.name for g in by]), ""]
+    return md
+
+
+def _paired_table(table: pd.DataFrame, name: str, lead: list[str] | None = None) -> str:
     def cell(r: pd.Series, k: str, fmt: str) -> str:
         v = r.get(k)
         return format(v, fmt) if v is not None and np.isfinite(v) else "–"
 
+    lead = lead or []
     rows = [
-        [str(r[name]), str(int(r["pairs"])),
+        [*(str(r[c]) for c in lead), str(r[name]), str(int(r["pairs"])),
          f"{cell(r, 'mean_ratio', '.3f')} "
          f"[{cell(r, 'ratio_ci95_low', '.3f')}, {cell(r, 'ratio_ci95_high', '.3f')}]",
          f"{100 * r['lower_share']:.0f}%" if np.isfinite(r.get("lower_share", np.nan)) else "–",
          cell(r, "p_two_sided", ".3g"), cell(r, "p_one_sided_lower", ".3g"), cell(r, "rank_biserial", "+.3f")]
         for _, r in table.iterrows()
     ]  # fmt: skip
-    head = [name, "pairs", "mean ratio [95 % CI]", "lower", "p two-sided", "p one-sided", "effect"]
+    head = [*lead, name, "pairs", "mean ratio [95 % CI]", "lower", "p two-sided", "p one-sided", "effect"]
     return markdown_table(head, rows)
 
 

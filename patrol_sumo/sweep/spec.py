@@ -319,11 +319,27 @@ def load_sweep(folder: Path) -> SweepSpec:
     report = doc.get("report", {})
     factor_keys = {k for p in parts for k in p.factors}
     if not isinstance(report, dict):
-        problems.append(Problem(label, "report", "expected a [report] table (baseline, metrics)"))
+        problems.append(Problem(label, "report", "expected a [report] table (baseline, metrics, within)"))
         report = {}
     for k in report:
-        if k not in ("baseline", "metrics"):
-            problems.append(Problem(label, f"report.{k}", "unknown key (allowed: baseline, metrics)"))
+        if k not in ("baseline", "metrics", "within"):
+            problems.append(Problem(label, f"report.{k}", "unknown key (allowed: baseline, metrics, within)"))
+    within = report.get("within", [])
+    if not isinstance(within, list):
+        within = [within]
+    for i, entry in enumerate(within):
+        keys = [entry] if isinstance(entry, str) else entry
+        if not isinstance(keys, list) or not keys or not all(isinstance(k, str) for k in keys):
+            problems.append(
+                Problem(label, f"report.within[{i}]", "expected a factor, or a list of factors, of the sweep")
+            )
+            continue
+        for key in keys:
+            if key not in factor_keys:
+                shown = ", ".join(sorted(factor_keys))
+                problems.append(
+                    Problem(label, f"report.within[{i}]", f"{key!r} is not a factor of the sweep ({shown})")
+                )
     baseline = report.get("baseline", {})
     if not isinstance(baseline, dict):
         problems.append(
