@@ -215,3 +215,12 @@ def test_workers_are_kept_inside_with_and_stopped_after(training_dir: Path) -> N
         assert {w.process.pid for w in executor._kept or []} == kept and len(kept) == 2
     assert len(done) == 4
     assert not multiprocessing.active_children()
+
+
+def test_mns_sensitivity_is_the_mean_gradient_over_the_inputs() -> None:
+    # one unit z = ι - 2δ with slope 0.5 below zero: z > 0 on a quarter of [0, 1]²
+    w = MnsWeights(np.array([[1.0, -2.0]]), np.array([0.5]))
+    s = w.sensitivity(points=401)
+    assert s["idleness"] == pytest.approx(0.25 + 0.75 * 0.5, abs=0.01)
+    assert s["distance"] == pytest.approx(2 * s["idleness"])
+    assert w.input_weights() == {"idleness": 1.0, "distance": 2.0}

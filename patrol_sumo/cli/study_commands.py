@@ -109,7 +109,7 @@ def cmd_train(args: argparse.Namespace) -> int:
 
     executor = _executor(args, None, training.plugins)
     trainer = Trainer(config, training, executor, progress)
-    bar.total = trainer.planned_runs()
+    bar.total = trainer.planned_runs(args.resume)
     batch = trainer.population * len(training.runs)
     print(
         f"train {args.strategy}: {len(training.runs)} training runs per candidate, "

@@ -61,6 +61,21 @@ class MnsWeights:
         a = np.abs(self.hidden)
         return {"idleness": float(a[:, 0].sum()), "distance": float(a[:, 1].sum())}
 
+    def sensitivity(self, points: int = 101) -> dict[str, float]:
+        """The mean ``|∂y/∂ι|`` and ``|∂y/∂δ|`` over the inputs' square ``[0, 1]²`` (a grid).
+
+        A unit's slope multiplies its weights where it is negative, so the raw weights alone do not
+        say how much a decision moves with each input; this does.
+        """
+        grid = np.linspace(0.0, 1.0, points)
+        iota, delta = (a.ravel() for a in np.meshgrid(grid, grid))
+        z = np.outer(iota, self.hidden[:, 0]) + np.outer(delta, self.hidden[:, 1])
+        gain = np.where(z > 0, 1.0, self.slopes)  # d leaky(z) / dz per point and unit
+        return {
+            "idleness": float(np.abs(gain @ self.hidden[:, 0]).mean()),
+            "distance": float(np.abs(gain @ self.hidden[:, 1]).mean()),
+        }
+
 
 @dataclass(frozen=True)
 class SunsWeights:

@@ -216,10 +216,17 @@ class Trainer:
         n = len(self.start.vector())
         return self.config.population or 4 + int(3 * math.log(n))
 
-    def planned_runs(self) -> int:
-        """Runs a training from scratch makes at most: the starting weights', then every generation's."""
-        generations = -(-self.config.budget // self.population)
-        return (1 + generations * self.population) * len(self.training.runs)
+    def planned_runs(self, resume: bool = False) -> int:
+        """Runs the training makes at most: the starting weights', then every generation's.
+
+        Args:
+            resume: Count only what is left after the checkpoint (if there is one).
+        """
+        done, start = 0, 1
+        if resume and self.checkpoint.exists():
+            done, start = int(self._read_checkpoint().es.countevals), 0
+        generations = -(-max(0, self.config.budget - done) // self.population)
+        return (start + generations * self.population) * len(self.training.runs)
 
     @property
     def checkpoint(self) -> Path:
@@ -417,6 +424,7 @@ class Trainer:
             "population": int(state.es.popsize),
             "sigma": c.sigma,
             "fitness": state.best_fitness,
+            "input_weights": {"start": self.start.input_weights(), "trained": trained.input_weights()},
             "training_set": describe(self.training),
             "wall_time_s": round(state.wall_time_s, 1),
             "stopped_because": {k: str(v) for k, v in state.es.stop().items()} or {"budget": str(c.budget)},
