@@ -206,14 +206,7 @@ def _parser() -> argparse.ArgumentParser:
 
     sw = sub.add_parser("sweep", help="run a sweep.toml's matched runs in parallel workers (resumable)")
     sw.add_argument("folder", type=Path, help="folder holding sweep.toml")
-    sw.add_argument(
-        "--jobs",
-        "-j",
-        type=_positive_int,
-        help="workers (default: one per CPU this process may use; with --executor ray, the cluster's CPUs)",
-    )
-    sw.add_argument("--executor", choices=("local", "ray"), default="local", help="where runs execute")
-    sw.add_argument("--address", help="Ray cluster address (default: start a local Ray instance)")
+    _add_executor_options(sw)
     sw.add_argument("--output", type=Path, help="results root (default: the sweep's output, results)")
     sw.add_argument(
         "--backend",
@@ -255,17 +248,11 @@ def _parser() -> argparse.ArgumentParser:
         "--folder",
         type=Path,
         dest="work",
+        metavar="DIR",
         help="checkpoint, candidates and curve (default: WEIGHTS.training beside --out)",
     )
     tr.add_argument("--resume", action="store_true", help="go on from the checkpoint a killed training left")
-    tr.add_argument(
-        "--jobs",
-        "-j",
-        type=_positive_int,
-        help="workers (default: one per CPU this process may use; with --executor ray, the cluster's CPUs)",
-    )
-    tr.add_argument("--executor", choices=("local", "ray"), default="local", help="where runs execute")
-    tr.add_argument("--address", help="Ray cluster address (default: start a local Ray instance)")
+    _add_executor_options(tr)
     tr.add_argument("--no-progress", action="store_true", help="no progress bar")
 
     rp = sub.add_parser("report", help="tables, tests and figures from a sweep's results folder")
@@ -344,6 +331,18 @@ def _parser() -> argparse.ArgumentParser:
     ):
         _add_plugin_option(sub.add_parser(name, help=f"list the registered {what} and their parameters"))
     return p
+
+
+def _add_executor_options(p: argparse.ArgumentParser) -> None:
+    """``--jobs``, ``--executor`` and ``--address``: where a sweep's or a training's runs execute."""
+    p.add_argument(
+        "--jobs",
+        "-j",
+        type=_positive_int,
+        help="workers (default: one per CPU this process may use; with --executor ray, the cluster's CPUs)",
+    )
+    p.add_argument("--executor", choices=("local", "ray"), default="local", help="where runs execute")
+    p.add_argument("--address", help="Ray cluster address (default: start a local Ray instance)")
 
 
 def _setup_logging(verbosity: int) -> None:
