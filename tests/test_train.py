@@ -224,3 +224,17 @@ def test_mns_sensitivity_is_the_mean_gradient_over_the_inputs() -> None:
     assert s["idleness"] == pytest.approx(0.25 + 0.75 * 0.5, abs=0.01)
     assert s["distance"] == pytest.approx(2 * s["idleness"])
     assert w.input_weights() == {"idleness": 1.0, "distance": 2.0}
+
+
+def test_a_shipped_set_by_name_has_the_run_id_of_its_file(tmp_path: Path) -> None:
+    from patrol_sumo.run.setup import run_id
+    from patrol_sumo.scenario import load_scenario
+    from patrol_sumo.strategies.network_weights import shipped_file
+
+    folder = _map_scenario(tmp_path / "m", 3)
+    by = {w: load_scenario(folder, {"strategy.name": "mns", "strategy.params.weights": w}) for w in
+          ("published", "retrained", str(shipped_file("retrained")))}  # fmt: skip
+    # edited weights behind the name give new ids (a resumed sweep reruns them); the default keeps old ids
+    assert run_id(by["retrained"]) == run_id(by[str(shipped_file("retrained"))])
+    assert run_id(by["published"]) == run_id(load_scenario(folder, {"strategy.name": "mns"}))
+    assert run_id(by["published"]) != run_id(by["retrained"])

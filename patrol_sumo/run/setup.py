@@ -29,6 +29,7 @@ from patrol_sumo.graph.sumo_net import RoadStyle, build_sumo_net
 from patrol_sumo.run.seeds import RunSeeds
 from patrol_sumo.scenario import Scenario
 from patrol_sumo.strategies import STRATEGIES, AgentContext
+from patrol_sumo.strategies.network_weights import SHIPPED, shipped_file
 from patrol_sumo.world.connection import SumoStartError
 from patrol_sumo.world.gui import GuiOptions
 from patrol_sumo.world.layout import JunctionLayout, Layout, RoadLayout
@@ -73,6 +74,9 @@ def run_id(scenario: Scenario) -> str:
             table = table.get(p, {})
         if last in table and table[last] == default:
             del table[last]
+    params = config.get("strategy", {}).get("params", {})
+    if params.get("weights") in SHIPPED:  # a shipped weight set by name: its contents, not its name
+        params["weights"] = str(shipped_file(params["weights"]))
     text = json.dumps(_with_digests(config), sort_keys=True, default=str)
     digest = hashlib.sha256(text.encode()).hexdigest()[:8]
     factors = f"{scenario.strategy.name}-{scenario.belief.name}-n{scenario.team.size}-seed{scenario.seed}"

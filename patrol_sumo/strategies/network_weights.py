@@ -172,6 +172,11 @@ def _document(file: str | None) -> tuple[dict[str, Any], str]:
     return doc, file
 
 
+def shipped_file(name: str) -> Path:
+    """The file a shipped weight set's name stands for (what a run id digests for it)."""
+    return Path(str(resources.files("patrol_sumo").joinpath(SHIPPED[name])))
+
+
 def _table(file: WeightSet, name: str) -> tuple[dict[str, Any], str]:
     doc, where = _document(None if file is None else str(file))
     table = doc.get(name)
