@@ -200,6 +200,12 @@ def training_curve(curve: list[Any], path: Path, network: str = "") -> Path:
     )
     ax.plot(evals, [g.best for g in curve], color="tab:red", linewidth=2, label="best so far")
     ax.axhline(1.0, color="black", linewidth=0.8, linestyle="--", label="starting weights")
+    means, low = [g.generation_mean for g in curve], min((g.best for g in curve), default=1.0)
+    top = max(1.05, min(max(means, default=1.0), 1.25))  # a few wild candidates must not flatten the rest
+    ax.set_ylim(min(low, 1.0) - 0.02, top + 0.02)
+    if max(means, default=1.0) > top:
+        ax.text(0.01, 0.98, "generation means above the frame are cut", transform=ax.transAxes,
+                fontsize=7, va="top", color="0.4")  # fmt: skip
     ax.set_xlabel("candidate evaluations")
     ax.set_ylabel("fitness: mean idleness / the starting weights'")
     ax.set_title(f"training {network.upper()} with CMA-ES", fontsize=9)

@@ -121,6 +121,8 @@ def _worker_main(conn: Connection, plugins: tuple[str, ...]) -> None:
         if message is None:
             return
         run, write_to = message
+        with contextlib.suppress(BrokenPipeError, OSError):
+            conn.send(("started", None))  # the run's clock starts now, not while this process started
         try:
             result = execute(run, plugins, write_to)
             reply: tuple[str, Any] = ("ok", result)
@@ -137,7 +139,8 @@ class _Worker:
     process: Any
     conn: Connection
     run: PreparedRun | None = None
-    started: float = 0.0
+    sent: float = 0.0
+    started: float | None = None  # when the worker said it began the run
 
 
 def _stop(workers: list[_Worker]) -> None:
@@ -148,6 +151,10 @@ def _stop(workers: list[_Worker]) -> None:
         w.process.join(timeout=2)
         if w.process.is_alive():
             w.process.kill()
+
+
+#: How long a new worker process may take to start (import) before its run counts as failed (s).
+WORKER_START_GRACE = 120.0
 
 
 class LocalExecutor(Executor):
@@ -179,7 +186,7 @@ class LocalExecutor(Executor):
             while pending or any(w.run is not None for w in workers):
                 for w in workers:
                     if w.run is None and pending:
-                        w.run, w.started = pending.popleft(), time.monotonic()
+                        w.run, w.sent, w.started = pending.popleft(), time.monotonic(), None
                         w.conn.send((w.run, self.write_to))
                 busy = [w for w in workers if w.run is not None]
                 ready = wait([w.conn for w in busy], timeout=0.5)
@@ -194,6 +201,9 @@ class LocalExecutor(Executor):
                             code = w.process.exitcode if w.process.exitcode is not None else "?"
                             self._fail(workers, i, ctx, on_done, f"worker died (exit code {code})")
                             continue
+                        if status == "started":
+                            w.started = time.monotonic()
+                            continue
                         run, w.run = w.run, None
                         if status == "ok":
                             on_done(run, payload, None)
@@ -201,8 +211,11 @@ class LocalExecutor(Executor):
                             on_done(run, None, payload)
                     elif not w.process.is_alive():
                         self._fail(workers, i, ctx, on_done, f"worker died (exit code {w.process.exitcode})")
-                    elif self.timeout is not None and time.monotonic() - w.started > self.timeout:
-                        self._fail(workers, i, ctx, on_done, f"timed out after {self.timeout:g} s")
+                    elif self.timeout is not None and self._overdue(w):
+                        why = (
+                            f"timed out after {self.timeout:g} s" if w.started else "its worker did not start"
+                        )
+                        self._fail(workers, i, ctx, on_done, why)
             finished = True
         finally:
             if finished and self.keeps_workers:
@@ -213,6 +226,14 @@ class LocalExecutor(Executor):
     def close(self) -> None:  # noqa: D102
         workers, self._kept = self._kept or [], None
         _stop(workers)
+
+    def _overdue(self, w: _Worker) -> bool:
+        """Past the timeout since the worker began the run (a starting worker gets a longer grace)."""
+        assert self.timeout is not None
+        now = time.monotonic()
+        if w.started is None:  # still importing (a loaded machine): only a worker that never starts
+            return now - w.sent > max(self.timeout, WORKER_START_GRACE)
+        return now - w.started > self.timeout
 
     def _fail(self, workers: list[_Worker], i: int, ctx: Any, on_done: OnDone, why: str) -> None:
         w = workers[i]
