@@ -83,6 +83,21 @@ def test_random_maps_are_connected_and_the_seed_alone_decides_them() -> None:
     assert 2 <= np.mean(degrees) <= 6  # a planar map, not a clique
 
 
+def test_corridor_maps_are_a_shortest_spanning_tree_plus_the_loops_asked_for() -> None:
+    full = random_planar_graph(60, 80, 50, seed=15, min_separation=3.0)
+    undirected = nx.Graph()
+    undirected.add_weighted_edges_from((u, v, full.length(u, v)) for u, v in full.undirected_edges())
+    shortest_tree = sum(d["weight"] for *_, d in nx.minimum_spanning_tree(undirected).edges(data=True))
+    for loops, extra in ((0.0, 0), (0.05, 3), (0.1, 6)):
+        g = random_planar_graph(60, 80, 50, seed=15, min_separation=3.0, loops=loops)
+        edges = g.undirected_edges()
+        assert len(edges) == 59 + extra  # a tree on 60 vertices has 59 edges
+        assert set(edges) <= set(full.undirected_edges()) and g.is_strongly_connected()
+        assert np.array_equal(g.positions, full.positions)
+    tree = random_planar_graph(60, 80, 50, seed=15, min_separation=3.0, loops=0.0)
+    assert sum(tree.length(u, v) for u, v in tree.undirected_edges()) == pytest.approx(shortest_tree)
+
+
 def test_training_is_deterministic_improves_on_its_set_and_the_weights_run(
     training_dir: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -95,7 +110,7 @@ def test_training_is_deterministic_improves_on_its_set_and_the_weights_run(
     assert one["mns"] == two["mns"]
     about = one["_about"]
     assert about["evaluations"] == 12 and about["generations"] == 3
-    assert about["training_set"]["runs"] == 2
+    assert about["training_set"]["runs"] == 2 and about["training_set"]["world"] == "graph"
     assert about["fitness"] < 1.0  # better than the published weights on its own runs
     curve = (tmp_path / "one.training" / "curve.csv").read_text().splitlines()
     assert len(curve) == 4 and curve[0].startswith("generation,evaluations,best")

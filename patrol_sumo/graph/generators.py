@@ -80,6 +80,7 @@ def random_planar_graph(
     speed: float = 1.0,
     min_separation: float = 0.0,
     name: str = "random",
+    loops: float | None = None,
 ) -> PatrolGraph:
     """A random map: points spread over a rectangle, joined to their Delaunay neighbours.
 
@@ -89,6 +90,11 @@ def random_planar_graph(
     edges over twice the median length are dropped, longest first, while every vertex stays
     reachable from every other, so the map looks like a building's or a district's.
 
+    With ``loops``, the map is thinned to corridors: the shortest spanning tree of those edges, plus
+    their shortest other edges, ``round(loops * vertices)`` of them (as many as there are), each
+    closing a loop. A building's corridor map has few loops (DIAG's floor: 60 vertices, 63 edges,
+    ``loops`` ≈ 0.07); the full map about 1.5 per vertex.
+
     Args:
         vertices: Number of vertices (at least 3).
         width: Rectangle width (m).
@@ -97,6 +103,7 @@ def random_planar_graph(
         speed: Nominal speed in m/s.
         min_separation: Least distance between two vertices (m).
         name: Graph name.
+        loops: Edges beyond a spanning tree, per vertex (``None``: every edge left after the pruning).
     """
     import networkx as nx
     import numpy as np
@@ -123,5 +130,15 @@ def random_planar_graph(
         g.remove_edge(*e)
         if not nx.is_connected(g):
             g.add_edge(*e)
+    if loops is not None:
+        for u, v in g.edges:
+            g.edges[u, v]["length"] = length[(min(u, v), max(u, v))]
+        tree = nx.minimum_spanning_tree(g, weight="length")
+        rest = sorted(
+            (e for e in map(tuple, map(sorted, g.edges)) if not tree.has_edge(*e)),
+            key=lambda e: (length[e], e),
+        )
+        tree.add_edges_from(rest[: round(loops * vertices)])
+        g = tree
     kept = sorted((min(u, v), max(u, v)) for u, v in g.edges)
     return PatrolGraph.from_undirected(points, kept, speed=speed, name=name)

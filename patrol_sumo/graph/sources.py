@@ -99,6 +99,8 @@ class RandomSource:
         height: Rectangle height (m).
         min_separation: Least distance between two vertices (m).
         seed: The map's seed.
+        loops: Edges beyond a spanning tree, per vertex, for a corridor map (unset: every Delaunay
+            edge but the hull's long ones).
     """
 
     vertices: Annotated[int, Range(ge=3)] = 30
@@ -106,15 +108,15 @@ class RandomSource:
     height: Annotated[float, POSITIVE] = 30.0
     min_separation: Annotated[float, Range(ge=0.0)] = 3.0
     seed: Annotated[int, Range(ge=0)] = 1
+    loops: Annotated[float, Range(ge=0.0)] | None = None
 
     def load(self, speed: float, vclass: str = "passenger") -> LoadedGraph:
         """Generate the map with nominal times at ``speed`` (its built network admits every class)."""
         name = f"random-{self.vertices}-s{self.seed}"
-        return LoadedGraph(
-            random_planar_graph(
-                self.vertices, self.width, self.height, self.seed, speed, self.min_separation, name
-            )
+        graph = random_planar_graph(
+            self.vertices, self.width, self.height, self.seed, speed, self.min_separation, name, self.loops
         )
+        return LoadedGraph(graph)
 
 
 @dataclass(frozen=True)

@@ -49,6 +49,7 @@ LATER_DEFAULTS: dict[tuple[str, ...], Any] = {
     ("vehicle", "vclass"): "passenger",
     ("vehicle", "routing"): "fixed",
     ("graph", "seed"): 1,
+    ("graph", "loops"): None,  # the random source's
     ("sumo", "config"): None,
     ("output", "fleet_figures"): None,
     ("dynamics", "volume"): None,  # the traffic source's

@@ -29,11 +29,13 @@ class TrainingSet:
         folder: The training folder.
         runs: The runs, with their scenarios' own strategies (replaced per candidate).
         plugins: Modules the workers import first (a sweep's ``plugins``).
+        world: The world every run is on (``"graph"``, ``"sumo"``), or ``None``: as each scenario says.
     """
 
     folder: Path
     runs: tuple[PreparedRun, ...]
     plugins: tuple[str, ...] = ()
+    world: str | None = "graph"
 
     def digest(self) -> str:
         """A fingerprint of the runs (scenario folder, name and overrides): a checkpoint's identity."""
@@ -76,7 +78,7 @@ def load_training_set(folder: Path, world: str | None = "graph") -> TrainingSet:
         spec: SweepSpec = load_sweep(folder)
         parts = tuple(replace(p, fixed=p.fixed | fixed) for p in spec.parts)
         spec = replace(spec, parts=parts)
-        return TrainingSet(folder, tuple(prepare(spec)), spec.plugins)
+        return TrainingSet(folder, tuple(prepare(spec)), spec.plugins, world)
     scenarios = _scenario_folders(folder)
     if not scenarios:
         raise InputError(
@@ -90,7 +92,7 @@ def load_training_set(folder: Path, world: str | None = "graph") -> TrainingSet:
         )
     tasks = [Task("train", s.name, s, {}, dict(fixed)) for s in scenarios]
     spec = SweepSpec(folder, folder.name, {s.name: s for s in scenarios}, ())
-    return TrainingSet(folder, tuple(_prepared(spec, tasks)))
+    return TrainingSet(folder, tuple(_prepared(spec, tasks)), world=world)
 
 
 def _prepared(spec: SweepSpec, tasks: list[Task]) -> list[PreparedRun]:
@@ -118,6 +120,7 @@ def describe(training: TrainingSet) -> dict[str, Any]:
     return {
         "folder": str(training.folder),
         "runs": len(training.runs),
+        "world": training.world or "as each scenario says",
         "scenarios": sorted({r.name for r in training.runs}),
         "digest": training.digest(),
     }
