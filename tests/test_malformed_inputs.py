@@ -131,3 +131,16 @@ def test_a_full_disk_names_the_folder_being_written(tmp_path: Path) -> None:
             raise OSError(errno.ENOSPC, "No space left on device")
         assert _os_error(caught.value) == f"{target}: no space left on the device"
         assert not target.exists() and not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]
+
+
+def test_output_piped_into_head_stops_quietly() -> None:
+    # a BrokenPipeError is an OSError: it must not be reported as a file-system fault
+    import subprocess
+
+    repo = Path(__file__).resolve().parents[1]
+    cli = Path(sys.executable).with_name("patrol-sumo")
+    sweep = repo / "scenarios" / "synthetic" / "learning"  # 720 runs: more than a pipe's buffer
+    command = f"'{cli}' sweep '{sweep}' --dry-run | head -1"
+    done = subprocess.run(command, shell=True, capture_output=True, text=True, check=False)
+    assert done.stdout.count("\n") == 1 and "start_set=1" in done.stdout
+    assert done.stderr == "", done.stderr
