@@ -90,6 +90,7 @@ OSM = """<?xml version="1.0" encoding="UTF-8"?>
 """
 
 
+@pytest.mark.filterwarnings("ignore:Module 'rtree' not available")  # sumolib's own search, in the test
 def test_import_osm_builds_a_geo_referenced_network(tmp_path) -> None:  # type: ignore[no-untyped-def]
     import sumolib
 
