@@ -130,15 +130,20 @@ def random_planar_graph(
         g.remove_edge(*e)
         if not nx.is_connected(g):
             g.add_edge(*e)
-    if loops is not None:
-        for u, v in g.edges:
-            g.edges[u, v]["length"] = length[(min(u, v), max(u, v))]
-        tree = nx.minimum_spanning_tree(g, weight="length")
-        rest = sorted(
-            (e for e in map(tuple, map(sorted, g.edges)) if not tree.has_edge(*e)),
-            key=lambda e: (length[e], e),
-        )
-        tree.add_edges_from(rest[: round(loops * vertices)])
-        g = tree
     kept = sorted((min(u, v), max(u, v)) for u, v in g.edges)
+    if loops is not None:
+        kept = _corridors(kept, length, round(loops * vertices))
     return PatrolGraph.from_undirected(points, kept, speed=speed, name=name)
+
+
+def _corridors(
+    pairs: list[tuple[int, int]], length: dict[tuple[int, int], float], loops: int
+) -> list[tuple[int, int]]:
+    """The shortest spanning tree of ``pairs`` plus their ``loops`` shortest other pairs."""
+    import networkx as nx
+
+    weighted = nx.Graph()
+    weighted.add_weighted_edges_from((u, v, length[(u, v)]) for u, v in pairs)
+    tree = nx.minimum_spanning_tree(weighted)
+    rest = sorted((e for e in pairs if not tree.has_edge(*e)), key=lambda e: (length[e], e))
+    return sorted([(min(u, v), max(u, v)) for u, v in tree.edges] + rest[:loops])
