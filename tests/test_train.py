@@ -94,8 +94,8 @@ def test_corridor_maps_are_a_shortest_spanning_tree_plus_the_loops_asked_for() -
         assert len(edges) == 59 + extra  # a tree on 60 vertices has 59 edges
         assert set(edges) <= set(full.undirected_edges()) and g.is_strongly_connected()
         assert np.array_equal(g.positions, full.positions)
-    tree = random_planar_graph(60, 80, 50, seed=15, min_separation=3.0, loops=0.0)
-    assert sum(tree.length(u, v) for u, v in tree.undirected_edges()) == pytest.approx(shortest_tree)
+        if loops == 0.0:  # the tree alone: the shortest spanning one
+            assert sum(g.length(u, v) for u, v in edges) == pytest.approx(shortest_tree)
 
 
 def test_training_is_deterministic_improves_on_its_set_and_the_weights_run(

@@ -35,7 +35,7 @@ class TrainingSet:
     folder: Path
     runs: tuple[PreparedRun, ...]
     plugins: tuple[str, ...] = ()
-    world: str | None = "graph"
+    world: str | None = None
 
     def digest(self) -> str:
         """A fingerprint of the runs (scenario folder, name and overrides): a checkpoint's identity."""
