@@ -165,6 +165,10 @@ def test_inbox_split_is_of_and_excluding(n_messages: int, kinds: int) -> None:
         assert len(mine) + len(rest) == len(inbox)
         assert all(type(m.payload) is kind for m in mine.messages)
         assert not any(type(m.payload) is kind for m in rest.messages)
+        for other in (A, B, C):  # a part asked again: itself for its kind, nothing for another
+            again = inbox.of(kind).of(other).messages
+            assert [m.payload for m in again] == ([m.payload for m in mine.messages] if other is kind else [])
+            assert len(inbox.of(kind).excluding(other)) == (0 if other is kind else len(mine))
 
 
 def test_array_receipt_equals_one_by_one() -> None:
@@ -230,6 +234,9 @@ def test_every_inbox_is_the_others_messages_delivered_since_the_last_read() -> N
             assert numbered.column("value", _Numbered).tolist() == [
                 p.value for *_, p in mine if isinstance(p, _Numbered)
             ]
+            for kind in (_Numbered, int, str):  # by kind, each less the receiver's own
+                expected = [p for *_, p in mine if type(p) is kind]
+                assert [m.payload for m in inbox.of(kind).messages] == expected
             assert inbox.column("sender").tolist() == [s for s, *_ in mine]
             assert inbox.column("delivered_at").tolist() == [d for _, d, _ in mine]
             assert len(inbox) == len(mine)
@@ -364,3 +371,38 @@ def test_an_inbox_held_across_another_receivers_trim_keeps_its_messages(range_m:
     assert held.column("sent_at").tolist() == [s for _, s, _ in first]
     assert held.of(_Numbered).column("value", _Numbered).tolist() == [float(k) for *_, k in first]
     assert [m.payload.value for m in bus.collect(0, t).messages][:2] == [0, -1]  # then the new ones
+
+
+@pytest.mark.parametrize("timeout", [float("inf"), 3.0])
+def test_a_target_book_holds_each_senders_last_announcement_however_often_read(timeout: float) -> None:
+    """Heard inboxes of every size, read now and then or not for a long while (past many folds)."""
+    from patrol_sumo.strategies import TargetBook
+    from patrol_sumo.strategies.books import FOLD_AFTER
+    from patrol_sumo.strategies.sebs import Arrive
+
+    rng = np.random.default_rng(21)
+    team = 40
+    bus = CommsBus(team, latency=0.5)
+    book = TargetBook(team, 0, timeout)
+    last: dict[int, tuple[int, float]] = {}  # sender -> (target, sent at): the brute-force answer
+    t, reads, since_read, longest = 0.0, 0, 0, 0  # inboxes heard between reads
+    for k in range(30_000):
+        t += 0.01
+        sender = int(rng.integers(team))
+        target = int(rng.integers(50))
+        bus.broadcast(sender, t, Arrive(int(rng.integers(50)), target))
+        # read often, then hear for a long while unread (past a fold), then read large inboxes
+        if rng.random() < (0.3 if k < 20_000 else 0.002):
+            inbox = bus.collect(0, t)
+            for m in inbox.messages:
+                last[m.sender] = (m.payload.next, m.sent_at)
+            book.hear(inbox, Arrive, "next")
+            since_read += 1
+            if not 10_000 <= k < 20_000 and rng.random() < 0.5:
+                expect = np.full(team, -1)
+                for s, (v, sent) in last.items():
+                    expect[s] = v if t - sent <= timeout else -1
+                assert np.array_equal(book.current(t), expect)
+                assert book.counts_at((1, 2, 3), t) == [int((expect == v).sum()) for v in (1, 2, 3)]
+                longest, since_read, reads = max(longest, since_read), 0, reads + 1
+    assert reads > 50 and longest > 10 * FOLD_AFTER and 0 not in last

@@ -131,6 +131,6 @@ class Agent:
                 raise PluginError(describe("strategy", self.strategy), t, self.index, vertex, wrong)
         for payload in decision.messages:
             self.bus.broadcast(self.index, t, payload)
-        believed = float(view.weights[vertex, decision.target])
+        believed = float(view.weights.item(vertex, decision.target))
         self._believed = (vertex, decision.target, believed) if believed > 0 else None
         return decision.target

@@ -16,7 +16,7 @@ import math
 from abc import ABC, abstractmethod
 from collections import deque
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -26,6 +26,9 @@ from patrol_sumo.comms.message import Digest, Message, columns_of, digest_of
 #: Where every agent is now, ``(n_agents, 2)`` in metres.
 PositionsFn = Callable[[], NDArray[np.float64]]
 
+
+#: The messages of one kind in the log, with their log indices (ascending).
+_Stream = tuple[list[Message], list[int]]
 
 #: An inbox of up to this many messages is a list of them, filtered in Python; a larger one names
 #: its rows of the log and filters them with arrays (about where the two cost the same).
@@ -55,6 +58,9 @@ class _Log:
         self.delivered_at: list[float] = []  # kept on every append: reads bisect it
         self.base = 0  # log index of messages[0] (earlier ones were read by everybody and dropped)
         self.kinds: dict[type, int] = {}
+        # per kind: its messages and their log indices, so that a receiver finds its inbox's
+        # messages of one kind by bisection instead of a test of each (a trim makes new lists)
+        self.streams: dict[type, _Stream] = {}
         self._lists: dict[str, list[Any]] = {name: [] for name in self.HEADER if name != "delivered_at"}
         self._filled = 0  # how many messages the lists hold
         self.hidden: dict[int, NDArray[np.bool_]] = {}  # log index -> receivers that must not read it
@@ -67,6 +73,7 @@ class _Log:
     def add_kind(self, payload_type: type) -> None:
         """Give ``payload_type`` its kind number, columns and (on a perfect bus) digest."""
         self.kinds[payload_type] = len(self.kinds)
+        self.streams[payload_type] = ([], [])
         for name in columns_of(payload_type):  # a payload field: NaN in other kinds' rows
             self._lists[f"{self.kinds[payload_type]}.{name}"] = [math.nan] * self._filled
         digest = digest_of(payload_type) if self.perfect else None
@@ -82,7 +89,11 @@ class _Log:
             digest.add(msg)
         self.messages.append(msg)
         self.delivered_at.append(msg.delivered_at)
-        return self.base + len(self.messages) - 1
+        index = self.base + len(self.messages) - 1
+        same, indices = self.streams[payload_type]
+        same.append(msg)
+        indices.append(index)
+        return index
 
     def column_list(self, name: str) -> list[Any]:
         """The column ``name`` as a list, one value per message in the log."""
@@ -135,7 +146,15 @@ class _Log:
         self._filled -= gone
         self._arrays.clear()
         self.hidden = {i: h for i, h in self.hidden.items() if i >= upto}
+        self.streams = {kind: _after(stream, upto) for kind, stream in self.streams.items()}
         self.base = upto
+
+
+def _after(stream: _Stream, upto: int) -> _Stream:
+    """A kind's messages from log index ``upto`` on, as new lists (inboxes may hold the old ones)."""
+    same, indices = stream
+    k = bisect.bisect_left(indices, upto)
+    return same[k:], indices[k:]
 
 
 class Inbox(ABC):
@@ -219,41 +238,110 @@ class Inbox(ABC):
         return None
 
 
+class _Span(NamedTuple):
+    """Where an inbox's messages are in the log: indices ``lo:hi`` less ``skipped``.
+
+    Attributes:
+        lo: Log index of the first message of the range.
+        hi: Log index past its last.
+        skipped: The receiver's own messages in the range (log indices, ascending).
+        streams: The log's streams of each kind when the inbox was read.
+    """
+
+    lo: int
+    hi: int
+    skipped: tuple[int, ...]
+    streams: dict[type, _Stream]
+
+
 class _Listed(Inbox):
-    """An inbox that is a list of its messages."""
+    """An inbox that is a list of its messages.
 
-    __slots__ = ("_messages",)
+    An inbox the bus read from a span of its log finds its messages of one kind in the log's
+    stream of that kind (two bisections and a slice, less the receiver's own); another sorts its
+    list by kind in one pass when first asked, and keeps the parts. A part knows its kind, so
+    asking it again costs nothing. The messages are never changed.
+    """
 
-    def __init__(self, log: _Log, messages: list[Message]) -> None:  # one per read: kept lean
+    # `messages` a plain attribute (the inbox's own list, nothing else holds it): read on every
+    # receipt, so without a property's call
+    __slots__ = ("messages", "_kind", "_span", "_parts")
+    messages: list[Message]
+
+    def __init__(
+        self, log: _Log, messages: list[Message], kind: type | None = None, span: _Span | None = None
+    ) -> None:  # one per read: kept lean
         self._log = log
-        self._messages = messages
+        self.messages = messages
+        self._kind = kind  # every message's payload is a `kind` (None: not known to be one kind)
+        self._span = span  # where in the log the messages are (None: not known)
+        self._parts: dict[type, _Listed] | None = None  # the messages by kind, once sorted
 
     def __len__(self) -> int:
-        return len(self._messages)
+        return len(self.messages)
 
-    @property
-    def messages(self) -> list[Message]:  # noqa: D102
-        return self._messages  # this inbox's own list (nothing else holds it)
+    def of(self, kind: type) -> Inbox:  # noqa: D102 (the books' call, kept short)
+        if self._kind is not None:
+            return self if kind is self._kind else _Listed(self._log, [], kind)
+        span = self._span
+        if span is None:
+            return self._select(kind, True)
+        stream = span.streams.get(kind)
+        if stream is None:  # no such message in the log when the inbox was read
+            return _Listed(self._log, [], kind)
+        same, indices = stream
+        a = bisect.bisect_left(indices, span.lo)
+        b = bisect.bisect_left(indices, span.hi, a)
+        start, out = a, []
+        for own in span.skipped:  # the receiver's own messages, a few: cut out where of this kind
+            k = bisect.bisect_left(indices, own, start, b)
+            if k < b and indices[k] == own:
+                out += same[start:k]
+                start = k + 1
+        return _Listed(self._log, same[start:b] if not out else out + same[start:b], kind)
 
     def _select(self, kind: type, keep: bool) -> Inbox:
+        if self._kind is not None:
+            return self if (kind is self._kind) == keep else _Listed(self._log, [])
         settled = self._trivial(kind, keep)
         if settled is not None:
             return settled
-        return _Listed(self._log, [m for m in self._messages if (type(m.payload) is kind) == keep])
+        if keep and self._span is not None:
+            return self.of(kind)
+        if keep:
+            part = self._by_kind().get(kind)
+            return part if part is not None else _Listed(self._log, [], kind)
+        return _Listed(self._log, [m for m in self.messages if type(m.payload) is not kind])
+
+    def _by_kind(self) -> dict[type, _Listed]:
+        """The messages of each kind, in their order (sorted in one pass when first asked for)."""
+        parts = self._parts
+        if parts is None:
+            lists: dict[type, list[Message]] = {}
+            for m in self.messages:
+                kind = type(m[2])  # m[2] is the payload (an index reads faster than a name)
+                same = lists.get(kind)
+                if same is None:
+                    lists[kind] = [m]
+                else:
+                    same.append(m)
+            log = self._log
+            parts = self._parts = {kind: _Listed(log, same, kind) for kind, same in lists.items()}
+        return parts
 
     def split(self, kind: type) -> tuple[Inbox, Inbox]:  # noqa: D102 (one pass over the list)
-        if kind not in self._log.kinds or len(self._log.kinds) == 1:
+        if self._kind is not None or kind not in self._log.kinds or len(self._log.kinds) == 1:
             return super().split(kind)
         mine: list[Message] = []
         others: list[Message] = []
-        for m in self._messages:
+        for m in self.messages:
             (mine if type(m.payload) is kind else others).append(m)
-        return _Listed(self._log, mine), _Listed(self._log, others)
+        return _Listed(self._log, mine, kind), _Listed(self._log, others)
 
     def column(self, name: str, kind: type | None = None) -> NDArray[Any]:  # noqa: D102
         if kind is None:
-            return np.array([getattr(m, name) for m in self._messages])
-        return np.array([getattr(m.payload, name) for m in self._messages], dtype=float)
+            return np.array([getattr(m, name) for m in self.messages])
+        return np.array([getattr(m.payload, name) for m in self.messages], dtype=float)
 
 
 class _Rows(Inbox):
@@ -454,9 +542,10 @@ class CommsBus:
         while own and own[0] < log.base + lo:  # read (or dropped) before: not in this inbox
             own.popleft()
         if 0 < hi - lo <= FILTER_IN_PYTHON_UP_TO and not log.hidden:  # the common read, inline
-            messages = self._without_own(lo, hi, own)
+            messages, skipped = self._without_own(lo, hi, own)
             self.delivered += len(messages)
-            return _Listed(log, messages)
+            base = log.base
+            return _Listed(log, messages, None, _Span(base + lo, base + hi, skipped, log.streams))
         inbox = self._inbox(receiver, lo, hi, own)
         self.delivered += len(inbox)
         return inbox
@@ -466,9 +555,7 @@ class CommsBus:
         log = self._log
         if hi <= lo:
             return _Listed(log, [])
-        if hi - lo <= FILTER_IN_PYTHON_UP_TO:
-            if not log.hidden:  # everybody hears everything: the range less the receiver's own
-                return _Listed(log, self._without_own(lo, hi, own))
+        if hi - lo <= FILTER_IN_PYTHON_UP_TO:  # (collect reads a small span without hidden inline)
             base, hidden = log.base, log.hidden
             return _Listed(
                 log,
@@ -493,24 +580,26 @@ class CommsBus:
         rows = lo + np.flatnonzero(keep)
         return _Rows(log, lo, hi, len(rows), receiver, rows)
 
-    def _without_own(self, lo: int, hi: int, own: deque[int]) -> list[Message]:
-        """The log's messages ``lo:hi`` except those at the (absolute) indices in ``own``, taken off it.
+    def _without_own(self, lo: int, hi: int, own: deque[int]) -> tuple[list[Message], tuple[int, ...]]:
+        """The log's messages ``lo:hi`` but those at the (log) indices in ``own``, and those indices.
 
-        A receiver's own messages are a few of the range (its last decision's), so the range is a
-        few slices joined, not a test of every message's sender.
+        The indices are taken off ``own``. A receiver's own messages are a few of the range (its
+        last decision's), so the range is a few slices joined, not a test of every message's sender.
         """
         log = self._log
         messages, base = log.messages, log.base
         if not own or own[0] >= base + hi:
-            return messages[lo:hi]
+            return messages[lo:hi], ()
         out: list[Message] = []
+        skipped: list[int] = []
         start = lo
         while own and own[0] < base + hi:
-            skip = own.popleft() - base
-            out += messages[start:skip]
-            start = skip + 1
+            index = own.popleft()
+            skipped.append(index)
+            out += messages[start : index - base]
+            start = index - base + 1
         out += messages[start:hi]
-        return out
+        return out, tuple(skipped)
 
     def _trim(self) -> None:
         """Drop the log's messages every receiver has read (those nobody reads are kept)."""

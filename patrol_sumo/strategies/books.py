@@ -21,6 +21,10 @@ from patrol_sumo.strategies.messages import IdleTable, IntentionDigest, TableDig
 LOOP_UP_TO = 32
 #: Announcements of a team up to this size are counted in a list; larger teams with a bincount.
 COUNT_IN_A_LIST_UP_TO = 64
+#: A target book folds the inboxes it has heard into its arrays when read, or when more than this
+#: many wait: a book nobody reads, such as ER's, keeps a few (kept longer, they would outlive the
+#: young generations of Python's garbage collector and make its full collections more frequent).
+FOLD_AFTER = 8
 #: Where a message's times are in the :class:`~patrol_sumo.comms.Message` tuple.
 _TIME_FIELD = {"sent_at": 1, "delivered_at": 3}
 
@@ -75,11 +79,13 @@ class IdlenessEstimate:
             np.maximum(self.last_visit[:k], visits[:k], out=self.last_visit[:k])
             return
         batch = inbox.of(kind)
-        if len(batch) <= LOOP_UP_TO:
+        messages = batch.messages
+        if len(messages) <= LOOP_UP_TO:
             last, when = self.last_visit, _TIME_FIELD[at]
-            for m in batch.messages:
+            latest = last.item  # item(v): a Python float, read faster than last[v]
+            for m in messages:
                 v, seen = getattr(m.payload, vertex), m[when]
-                if seen > last[v]:
+                if seen > latest(v):
                     last[v] = seen
             return
         np.maximum.at(self.last_visit, batch.column(vertex, kind).astype(np.int64), batch.column(at))
@@ -112,6 +118,10 @@ class IdlenessEstimate:
 class TargetBook:
     """The last announced target of every other agent (-1 = none yet), forgotten after a timeout.
 
+    What it hears is kept as heard and folded into its arrays when the book is next read (or when
+    many announcements wait): only each sender's last announcement counts, so a fold walks back
+    from the newest until it has one of every sender, and a book that is seldom read costs little.
+
     Args:
         team_size: Number of agents.
         me: This agent's index (never recorded).
@@ -125,6 +135,10 @@ class TargetBook:
         self._times = np.full(team_size, -np.inf)
         # a team-wide record this book follows (its arrays are read, not copied; see _follow)
         self._record: IntentionDigest | None = None
+        # heard and not yet folded in: inboxes of one kind, which names its target in one field
+        self._heard: list[Inbox] = []
+        self._heard_kind: type = object  # that kind
+        self._heard_field = ""  # and field
 
     @property
     def targets(self) -> NDArray[np.int64]:
@@ -138,6 +152,8 @@ class TargetBook:
 
     def _read(self, own: NDArray[Any], field: str, mine: float) -> NDArray[Any]:
         """A read-only view of ``own``, or of the followed record's ``field`` with ``mine`` for this agent."""
+        if self._heard:
+            self._fold()
         record = self._record
         if record is None:
             out = own.view()
@@ -159,28 +175,48 @@ class TargetBook:
         """
         digest = inbox.digest(kind)
         if isinstance(digest, IntentionDigest) and digest.intended == target:
+            self._heard.clear()  # the record holds every announcement so far
             self._follow(digest)
             return
-        batch = inbox.of(kind)
-        if not len(batch):
-            return
+        if kind is not self._heard_kind or target != self._heard_field:
+            if self._heard:
+                self._fold()
+            self._heard_kind, self._heard_field = kind, target
+        heard = self._heard
+        heard.append(inbox.of(kind))
+        if len(heard) > FOLD_AFTER:
+            self._fold()
+
+    def _fold(self) -> None:
+        """Write each sender's last heard announcement into the book's arrays."""
         targets, times = self._writable()
-        if len(batch) <= LOOP_UP_TO:
-            me = self.me
-            for m in batch.messages:
-                if m.sender != me:
-                    targets[m.sender] = getattr(m.payload, target)
-                    times[m.sender] = m.sent_at
-            return
-        senders = batch.column("sender")
-        # the last row of each sender: a maximum of row numbers (ufunc.at applies every one)
-        last_row = np.full(len(targets), -1, dtype=np.int64)
-        np.maximum.at(last_row, senders, np.arange(len(senders)))
-        last_row[self.me] = -1
-        who = np.flatnonzero(last_row >= 0)
-        rows = last_row[who]
-        targets[who] = batch.column(target, kind).astype(np.int64)[rows]
-        times[who] = batch.column("sent_at")[rows]
+        heard, kind, target = self._heard, self._heard_kind, self._heard_field
+        if sum(map(len, heard)) > LOOP_UP_TO * len(heard):  # large inboxes: each with arrays, in order
+            for batch in heard:
+                if not len(batch):
+                    continue
+                senders = batch.column("sender")
+                # the last row of each sender: a maximum of row numbers (ufunc.at applies every one)
+                last_row = np.full(len(targets), -1, dtype=np.int64)
+                np.maximum.at(last_row, senders, np.arange(len(senders)))
+                last_row[self.me] = -1
+                who = np.flatnonzero(last_row >= 0)
+                rows = last_row[who]
+                targets[who] = batch.column(target, kind).astype(np.int64)[rows]
+                times[who] = batch.column("sent_at")[rows]
+        else:  # newest first: each sender's first one seen counts, until every other sender has one
+            me, others = self.me, len(targets) - 1
+            seen: set[int] = set()
+            for batch in reversed(heard):
+                for m in reversed(batch.messages):
+                    sender = m.sender
+                    if sender != me and sender not in seen:
+                        seen.add(sender)
+                        targets[sender] = getattr(m.payload, target)
+                        times[sender] = m.sent_at
+                if len(seen) == others:
+                    break
+        heard.clear()
 
     def _writable(self) -> tuple[NDArray[np.int64], NDArray[np.float64]]:
         """The book's own arrays, to be written (a followed record copied in first)."""
@@ -219,6 +255,8 @@ class TargetBook:
 
     def counts_at(self, vertices: tuple[int, ...], now: float = 0.0) -> list[int]:
         """How many other agents target each of ``vertices`` (announcements in force at ``now``)."""
+        if self._heard:
+            self._fold()
         record = self._record
         if record is not None:  # counted team-wide as the announcements came in (see _follow)
             # item() reads an entry as a Python int, at a fraction of int(array[v])'s cost

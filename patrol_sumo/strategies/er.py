@@ -87,20 +87,23 @@ class ExpectedReactiveStrategy(Strategy):
     def receive(self, inbox: Inbox, idleness: IdlenessEstimate) -> None:  # noqa: D102
         # written without SEBS's latency correction: a VISITED vertex counts as visited on receipt
         idleness.hear_visits(inbox, Visited, "vertex", "delivered_at")
-        queue = self.queue
-        for m in inbox.of(Eta).messages:
+        queue, announced = self.queue, inbox.of(Eta)
+        for m in announced.messages:
             p = m.payload
-            q = queue[p.vertex]
-            i = bisect.bisect_left(q, p.time)
-            if i == len(q) or q[i] != p.time:
-                q.insert(i, p.time)
-        self.intent.hear(inbox, Eta, "vertex")
+            q, time = queue[p.vertex], p.time
+            if not q or q[-1] < time:  # later than any announced yet: most are
+                q.append(time)
+                continue
+            i = bisect.bisect_left(q, time)
+            if q[i] != time:
+                q.insert(i, time)
+        self.intent.hear(announced, Eta, "vertex")
 
     def utilities(self, view: DecisionView) -> list[float]:
         """``U_j`` for each neighbour (after pruning announcements older than now)."""
         t = view.time
-        weights = view.weights[view.vertex]
-        last = view.idleness.last_visit
+        weight = view.weights[view.vertex].item  # item(j): entry j as a Python float
+        last = view.idleness.last_visit.item
         absolute = self.params.er_abs_utility
         queue = self.queue
         out = []
@@ -109,13 +112,13 @@ class ExpectedReactiveStrategy(Strategy):
             # only a neighbour's queue is read, so only those are pruned (the others are, when read)
             if q and q[0] < t:
                 del q[: bisect.bisect_left(q, t)]
-            expected = q[0] if q else float(last[j])
-            out.append(er_utility(t, float(weights[j]), expected, absolute))
+            expected = q[0] if q else last(j)
+            out.append(er_utility(t, weight(j), expected, absolute))
         return out
 
     def decide(self, view: DecisionView) -> Decision:  # noqa: D102
         nbrs = view.neighbours
         target = nbrs[0] if len(nbrs) == 1 else nbrs[first_maximum(self.utilities(view))]
         reset = target if self.params.er_reset_on_commit else view.vertex
-        eta = view.time + math.ceil(view.weights[view.vertex, target] - 1e-9)
+        eta = view.time + math.ceil(view.weights.item(view.vertex, target) - 1e-9)
         return Decision(target, [Visited(reset), Eta(target, eta)])
