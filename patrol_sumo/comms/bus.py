@@ -258,14 +258,14 @@ class _Listed(Inbox):
     """An inbox that is a list of its messages.
 
     An inbox the bus read from a span of its log finds its messages of one kind in the log's
-    stream of that kind (two bisections and a slice, less the receiver's own); another sorts its
-    list by kind in one pass when first asked, and keeps the parts. A part knows its kind, so
-    asking it again costs nothing. The messages are never changed.
+    stream of that kind (two bisections and a slice, less the receiver's own); another tests each
+    of its messages. A part knows its kind, so asking it again costs nothing. The messages are
+    never changed.
     """
 
     # `messages` a plain attribute (the inbox's own list, nothing else holds it): read on every
     # receipt, so without a property's call
-    __slots__ = ("messages", "_kind", "_span", "_parts")
+    __slots__ = ("messages", "_kind", "_span")
     messages: list[Message]
 
     def __init__(
@@ -275,7 +275,6 @@ class _Listed(Inbox):
         self.messages = messages
         self._kind = kind  # every message's payload is a `kind` (None: not known to be one kind)
         self._span = span  # where in the log the messages are (None: not known)
-        self._parts: dict[type, _Listed] | None = None  # the messages by kind, once sorted
 
     def __len__(self) -> int:
         return len(self.messages)
@@ -285,7 +284,10 @@ class _Listed(Inbox):
             return self if kind is self._kind else _Listed(self._log, [], kind)
         span = self._span
         if span is None:
-            return self._select(kind, True)
+            settled = self._trivial(kind, True)
+            if settled is not None:
+                return settled
+            return _Listed(self._log, [m for m in self.messages if type(m.payload) is kind], kind)
         stream = span.streams.get(kind)
         if stream is None:  # no such message in the log when the inbox was read
             return _Listed(self._log, [], kind)
@@ -301,33 +303,14 @@ class _Listed(Inbox):
         return _Listed(self._log, same[start:b] if not out else out + same[start:b], kind)
 
     def _select(self, kind: type, keep: bool) -> Inbox:
+        if keep:
+            return self.of(kind)
         if self._kind is not None:
-            return self if (kind is self._kind) == keep else _Listed(self._log, [])
+            return _Listed(self._log, []) if kind is self._kind else self
         settled = self._trivial(kind, keep)
         if settled is not None:
             return settled
-        if keep and self._span is not None:
-            return self.of(kind)
-        if keep:
-            part = self._by_kind().get(kind)
-            return part if part is not None else _Listed(self._log, [], kind)
         return _Listed(self._log, [m for m in self.messages if type(m.payload) is not kind])
-
-    def _by_kind(self) -> dict[type, _Listed]:
-        """The messages of each kind, in their order (sorted in one pass when first asked for)."""
-        parts = self._parts
-        if parts is None:
-            lists: dict[type, list[Message]] = {}
-            for m in self.messages:
-                kind = type(m[2])  # m[2] is the payload (an index reads faster than a name)
-                same = lists.get(kind)
-                if same is None:
-                    lists[kind] = [m]
-                else:
-                    same.append(m)
-            log = self._log
-            parts = self._parts = {kind: _Listed(log, same, kind) for kind, same in lists.items()}
-        return parts
 
     def split(self, kind: type) -> tuple[Inbox, Inbox]:  # noqa: D102 (one pass over the list)
         if self._kind is not None or kind not in self._log.kinds or len(self._log.kinds) == 1:
