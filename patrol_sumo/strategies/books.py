@@ -79,11 +79,10 @@ class IdlenessEstimate:
             np.maximum(self.last_visit[:k], visits[:k], out=self.last_visit[:k])
             return
         batch = inbox.of(kind)
-        messages = batch.messages
-        if len(messages) <= LOOP_UP_TO:
+        if len(batch) <= LOOP_UP_TO:
             last, when = self.last_visit, _TIME_FIELD[at]
             latest = last.item  # item(v): a Python float, read faster than last[v]
-            for m in messages:
+            for m in batch.messages:
                 v, seen = getattr(m.payload, vertex), m[when]
                 if seen > latest(v):
                     last[v] = seen
