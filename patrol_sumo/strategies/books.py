@@ -117,9 +117,9 @@ class IdlenessEstimate:
 class TargetBook:
     """The last announced target of every other agent (-1 = none yet), forgotten after a timeout.
 
-    What it hears is kept as heard and folded into its arrays when the book is next read (or when
-    many announcements wait): only each sender's last announcement counts, so a fold walks back
-    from the newest until it has one of every sender, and a book that is seldom read costs little.
+    The inboxes it hears are kept as heard and folded into its arrays when the book is next read,
+    or when more than ``FOLD_AFTER`` wait: only each sender's last announcement counts, so a fold
+    walks back from the newest until it has one of every sender, and a book seldom read costs little.
 
     Args:
         team_size: Number of agents.
