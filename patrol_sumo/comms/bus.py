@@ -282,14 +282,14 @@ class _Listed(Inbox):
     def of(self, kind: type) -> Inbox:  # noqa: D102 (the books' call, kept short)
         if self._kind is not None:
             return self if kind is self._kind else _Listed(self._log, [], kind)
+        settled = self._trivial(kind, True)
+        if settled is not None:  # the log has no such kind, or only it
+            return settled
         span = self._span
         if span is None:
-            settled = self._trivial(kind, True)
-            if settled is not None:
-                return settled
             return _Listed(self._log, [m for m in self.messages if type(m.payload) is kind], kind)
         stream = span.streams.get(kind)
-        if stream is None:  # no such message in the log when the inbox was read
+        if stream is None:  # no such kind in the log when the inbox was read
             return _Listed(self._log, [], kind)
         same, indices = stream
         a = bisect.bisect_left(indices, span.lo)
