@@ -44,7 +44,8 @@ def atomic_path(path: Path) -> Iterator[Path]:
         A temporary file path in the same directory (so the rename is atomic).
     """
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    # the final name's extension kept: a writer that picks its format by it (netconvert's .gz) picks the same
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=f".tmp{path.suffix}", dir=path.parent)
     os.close(fd)
     tmp = Path(tmp_name)
     try:

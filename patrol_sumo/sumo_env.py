@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import shutil
+from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
@@ -63,3 +64,59 @@ def sumo_version() -> str:
             return "unknown"
         first = out.stdout.splitlines()[0] if out.stdout else ""
         return first.rsplit(" ", 1)[-1] if first else "unknown"
+
+
+@dataclass(frozen=True)
+class SumoOption:
+    """One option of the ``sumo`` binary, as its configuration template declares it.
+
+    Attributes:
+        name: The option's name (``time-to-teleport``).
+        section: The configuration section it belongs to (``processing``, ``output``, …).
+        kind: Its type as SUMO names it (``FILE``, ``BOOL``, ``TIME``, ``INT``, ``STR``, …).
+        default: SUMO's default value, as text (``""`` where there is none).
+    """
+
+    name: str
+    section: str
+    kind: str
+    default: str
+
+
+@lru_cache(maxsize=1)
+def sumo_options() -> dict[str, SumoOption]:
+    """Every option of the ``sumo`` binary by name and by each of its synonyms (``n`` for ``net-file``).
+
+    Read once per process from ``sumo --save-template`` (a few tens of milliseconds).
+
+    Raises:
+        PatrolSumoError: If SUMO cannot write its template.
+    """
+    import subprocess
+    import tempfile
+    import xml.etree.ElementTree as ET
+
+    with tempfile.TemporaryDirectory(prefix="patrol-sumo-") as folder:
+        template = Path(folder) / "template.xml"
+        try:
+            proc = subprocess.run(
+                [str(sumo_binary("sumo")), "--save-template", str(template)],
+                capture_output=True,
+                text=True,
+                check=False,
+            )
+        except OSError as exc:
+            raise PatrolSumoError(f"sumo --save-template failed: {exc}") from None
+        try:
+            root = ET.parse(template).getroot()
+        except (OSError, ET.ParseError):
+            said = proc.stderr.strip() or f"exit status {proc.returncode}"
+            raise PatrolSumoError(f"sumo --save-template failed: {said}") from None
+    options: dict[str, SumoOption] = {}
+    for section in root:
+        for el in section:
+            option = SumoOption(el.tag, section.tag, el.get("type", "STR"), el.get("value", ""))
+            options[el.tag] = option
+            for synonym in el.get("synonymes", "").split():
+                options.setdefault(synonym, option)
+    return options

@@ -277,7 +277,21 @@ CASES: list[Case] = [
     ),
     v("grid-spacing-zero", "graph.spacing: expected a positive number", "graph.spacing=0"),
     v("grid-origin-shape", "graph.origin: expected [x, y] in metres", "graph.origin=[1]"),
-    v("team-size-zero", "team.size: expected an integer >= 1, got 0", "team.size=0"),
+    v("team-size-negative", "team.size: expected an integer >= 0, got -1", "team.size=-1"),
+    v(
+        "baseline-graph-world",
+        "team.size: a baseline (team.size = 0) is the scenario's traffic alone: the graph world has none",
+        "team.size=0",
+        "scenario.world=graph",
+    ),
+    v(
+        "baseline-record-edges",
+        "output.record_edges: a baseline (team.size = 0) has no agents whose beliefs to record",
+        "team.size=0",
+        "output.record_edges=[[0, 1]]",
+    ),
+    v("sumo-seed-text", "sumo.seed: expected an integer >= 0, got 'abc'", "sumo.seed=abc"),
+    v("sumo-seed-negative", "sumo.seed: expected an integer >= 0, got -3", "sumo.seed=-3"),
     v("starts-count", "team.starts: has 1 entries but team.size is 2", "team.starts=[3]"),
     v("starts-duplicate", "team.starts: has vertex 3 more than once", "team.starts=[3, 3]"),
     v("starts-outside", "team.starts[1]: vertex 99 is not in the graph", "team.starts=[0, 99]"),
@@ -530,8 +544,8 @@ CASES: list[Case] = [
     ),  # fmt: skip
     sweep(
         "sweep-bad-run",
-        "team.size: expected an integer >= 1, got 0 (in the run team.size=0)",
-        SWEEP_HEAD + '[factors]\n"team.size" = [2, 0]\n',
+        "team.size: expected an integer >= 0, got -1 (in the run team.size=-1)",
+        SWEEP_HEAD + '[factors]\n"team.size" = [2, -1]\n',
     ),  # fmt: skip
     Case(
         "sweep-not-utf8",
@@ -542,9 +556,14 @@ CASES: list[Case] = [
     # --- command-line values ------------------------------------------------------------------
     r("cli-duration-inf", "scenario.duration: expected a positive number, got inf", "scenario.duration=inf"),
     Case(
-        "cli-agents-0",
-        ("run", "{dir}", "--agents", "0", "--no-progress"),
-        "team.size: expected an integer >= 1",
+        "cli-agents-negative",
+        ("run", "{dir}", "--agents", "-1", "--no-progress"),
+        "team.size: expected an integer >= 0",
+    ),
+    Case(
+        "cli-agents-0-strategy",
+        ("run", "{dir}", "--agents", "0", "--strategy", "sebs", "--no-progress"),
+        "--agents: 0: runs the scenario's traffic alone (a baseline): --strategy sebs has no team to patrol",
     ),
     Case(
         "cli-starts-text",

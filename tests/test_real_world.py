@@ -127,7 +127,11 @@ def test_a_patrol_on_the_users_sumocfg_runs_at_its_time_of_day(feature_cfg: Path
         and manifest["sumo_config"]["values_from"]["graph.net"] == "city.sumocfg"
     )
     assert manifest["sumo_config"]["options_passed"] == ["--ignore-route-errors", "true"]
-    assert "tripinfo-output" in manifest["sumo_config"]["options_the_run_sets"]
+    changes = manifest["sumo_config"]["changes"]
+    assert any(c.startswith("tripinfo-output 'tripinfo.xml' -> left out: an output") for c in changes)
+    # SUMO's own defaults where the configuration is silent: teleports at 300 s, SUMO's seed
+    assert manifest["sumo_config"]["values_from"]["sumo.time_to_teleport"] == "SUMO's default"
+    assert "--time-to-teleport" in manifest["sumo_command"] and manifest["sumo_seed"] == 23423
     assert any(p["moved_m"] > 60 and "note" in p for p in manifest["pois"])
 
 

@@ -91,8 +91,8 @@ def test_a_scenario_changed_in_code_is_checked_as_a_file_is() -> None:
     assert sc.replace(seed=3).seed == 3
     for change, line in (
         (
-            {"team": TeamSettings(size=0)},
-            "Scenario.replace(team=...): team.size: expected an integer >= 1, got 0",
+            {"team": TeamSettings(size=-1)},
+            "Scenario.replace(team=...): team.size: expected an integer >= 0, got -1",
         ),
         (
             {"strategy": Component("sebs", SebsParams(g1=5))},

@@ -77,8 +77,8 @@ def test_overrides_are_validated_like_the_file() -> None:
     grid = REPO / "scenarios" / "synthetic" / "grid"
     sc = load_scenario(grid, {"team.size": 8, "strategy.name": "random", "scenario.seed": 7})
     assert (sc.team.size, sc.strategy.name, sc.seed) == (8, "random", 7)
-    with pytest.raises(InputError, match="team.size: expected an integer >= 1"):
-        load_scenario(grid, {"team.size": 0})
+    with pytest.raises(InputError, match="team.size: expected an integer >= 0"):
+        load_scenario(grid, {"team.size": -1})
     with pytest.raises(InputError, match="team.starts: has 1 entries but team.size is 2"):
         load_scenario(grid, {"team.size": 2, "team.starts": [3]})
     cli = subprocess.run(
@@ -174,8 +174,8 @@ def test_a_dict_given_in_code_is_named_as_such() -> None:
     from patrol_sumo import Scenario
 
     with pytest.raises(InputError) as caught:
-        Scenario.from_dict({"graph": {"source": "grid"}, "team": {"size": 0}})
-    assert str(caught.value) == "Scenario.from_dict(data): team.size: expected an integer >= 1, got 0"
+        Scenario.from_dict({"graph": {"source": "grid"}, "team": {"size": -1}})
+    assert str(caught.value) == "Scenario.from_dict(data): team.size: expected an integer >= 0, got -1"
 
 
 def test_a_refused_sweep_says_each_problem_once_and_how_many_more() -> None:

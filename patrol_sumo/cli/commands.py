@@ -26,6 +26,8 @@ def cmd_validate(args: argparse.Namespace) -> int:
     sc = _load(args.scenario, dict(parse_setting(item) for item in args.set))
     for line in scenario_notes(sc):
         print(f"note: {line}")
+    for line in coverage_warnings(sc):
+        print(f"warning: {line}")
     print(
         f"ok: {args.scenario} ({sc.name}: {sc.strategy.name}/{sc.belief.name}, {sc.team.size} agents, "
         f"{sc.duration:g} s{_window(sc)})"
@@ -40,14 +42,33 @@ def _window(sc: Any) -> str:
     return f" from {format_clock(sc.begin)}" if sc.begin else ""
 
 
+def coverage_warnings(sc: Any) -> list[str]:
+    """What the team cannot cover in the run, from the patrol edges' nominal times (one line each)."""
+    from patrol_sumo.graph.coverage import coverage
+
+    graph = sc.patrol_graph().graph
+    return coverage(graph, sc.team.size).warnings(sc.duration, graph)
+
+
 def scenario_notes(sc: Any) -> list[str]:
     """What a user should know of how the scenario was read: POIs moved or spread, a SUMO configuration."""
     from patrol_sumo.graph.road_net import MOVED_NOTE
+    from patrol_sumo.scenario.demand import describe_demand
+    from patrol_sumo.scenario.validate import SUMO_DEFAULT
 
     notes = []
     if sc.origins:
-        taken = sorted(k for k, v in sc.origins.items() if v.startswith(sc.sumo.config.name))
-        notes.append(f"from {sc.sumo.config.name}: {', '.join(taken) or 'nothing'}")
+        name = sc.sumo.config.name
+        taken = sorted(k for k, v in sc.origins.items() if v.startswith(name))
+        notes.append(f"from {name}: {', '.join(taken) or 'nothing'}")
+        defaults = sorted(k for k, v in sc.origins.items() if v == SUMO_DEFAULT)
+        if defaults:
+            notes.append(f"SUMO's defaults ({name} leaves them unset): {', '.join(defaults)}")
+        notes += [f"{name} changed: {change}" for change in sc.sumo_config_changes()]
+    demand_files = [*sc.sumo.route_files, *getattr(sc.dynamics, "route_files", ()), *sc.sumo.additional]
+    demand = describe_demand(demand_files, sc.begin, sc.begin + sc.duration)
+    if demand is not None:
+        notes.append(f"demand: {demand}")
     road = sc.patrol_graph().road
     if road is None:
         return notes
@@ -69,10 +90,12 @@ def cmd_run(args: argparse.Namespace) -> int:
 
     from patrol_sumo.cli.main import gui_options_from, overrides_from
     from patrol_sumo.plugins import import_plugins
-    from patrol_sumo.run import run_scenario, write_run
+    from patrol_sumo.run import patrol_warnings, run_scenario, write_run
 
     import_plugins(args.plugin)
     sc = _load(args.scenario, *overrides_from(args))
+    for line in coverage_warnings(sc):  # before the run, so that a run that cannot patrol is not waited for
+        print(f"warning: {line}")
     gui = (
         gui_options_from(args, sc.output.dir / sc.name / "screenshots")
         if args.gui or args.screenshot_at
@@ -104,13 +127,16 @@ def cmd_run(args: argparse.Namespace) -> int:
         f"{sc.name}: {s['strategy']}/{s['belief']}, {s['agents']} agents, seed {s['seed']}, {sc.duration:g} s"
         f"{_window(sc)}{' (graph world)' if s['world'] == 'graph' else ''}"
     )
-    print(f"  mean idleness  {s['mean_idleness']:.2f} s   max idleness {s['max_idleness']:.2f} s")
     trip = s["mean_trip_time"]
-    print(
-        f"  visits {s['visits']}   trips {s['trips']}   mean trip {trip:.2f} s"
-        if trip is not None
-        else f"  visits {s['visits']}   no completed trips"
-    )
+    if not s["agents"]:
+        print("  baseline: no patrol (team.size = 0), the scenario's traffic alone")
+    elif trip is None:  # every idleness is just the time since the start: not a patrol's figure
+        print(f"  no trip finished: mean idleness {s['mean_idleness']:.2f} s is the time since t = 0")
+    else:
+        print(f"  mean idleness  {s['mean_idleness']:.2f} s   max idleness {s['max_idleness']:.2f} s")
+        print(f"  visits {s['visits']}   trips {s['trips']}   mean trip {trip:.2f} s")
+    for warning in patrol_warnings(s):
+        print(f"  warning: {warning}")
     if s["profile_digest"] is not None:
         print(
             f"  dynamics {s['dynamics']}: E[1/s] {s['profile_inverse_mean']:.2f}, "

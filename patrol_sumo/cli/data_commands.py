@@ -132,7 +132,7 @@ def cmd_import_sumo(args: argparse.Namespace) -> int:
     from patrol_sumo.clock import format_clock
     from patrol_sumo.graph.road_net import load_road_network
     from patrol_sumo.scenario import Scenario
-    from patrol_sumo.scenario.demand import scan_demand
+    from patrol_sumo.scenario.demand import describe_demand
     from patrol_sumo.scenario.sumocfg import read_sumo_config
     from patrol_sumo.scenario.template import scenario_template
 
@@ -152,8 +152,6 @@ def cmd_import_sumo(args: argparse.Namespace) -> int:
     def rel(p: Path) -> str:
         return os.path.relpath(p, final)
 
-    demand = [scan_demand(p) for p in config.route_files]
-    times = [d for d in demand if d.first is not None]
     sections: dict[str, dict[str, object]] = {
         "scenario": {
             "name": final.name,
@@ -186,13 +184,8 @@ def cmd_import_sumo(args: argparse.Namespace) -> int:
         sc = Scenario.from_dict(doc, tmp, file=str(out / "scenario.toml"))
     spread = f"spread over {config.net.name} (seed {args.seed})" if road.generated else f"from {pois}"
     print(f"imported {src} into {out}: {road.graph.n} POIs {spread}, {len(road.routes)} patrol edges")
-    if times:
-        first = min(d.first for d in times if d.first is not None)
-        last = max(d.last for d in times if d.last is not None)
-        count = sum(d.departures for d in demand)
-        print(
-            f"  demand: {count} vehicles, trips and flows, {format_clock(first)}-{format_clock(last)},"
-            " as background traffic"
-        )
+    demand = describe_demand([*config.route_files, *config.additional], sc.begin, sc.begin + sc.duration)
+    if demand is not None:
+        print(f"  demand: {demand}")
     print(f"  run: {sc.duration:g} s from {format_clock(sc.begin)} (patrol-sumo run {out})")
     return 0

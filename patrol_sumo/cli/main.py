@@ -410,6 +410,19 @@ def overrides_from(args: Any) -> tuple[dict[str, Any], dict[str, tuple[str, str]
     for option, key in OPTION_KEYS.items():
         if getattr(args, option) is not None:
             given(key, getattr(args, option), f"--{option}")
+    if args.agents == 0:  # a baseline runs no patrol: a strategy or belief asked for would do nothing
+        asked = [f"--{o} {getattr(args, o)}" for o in ("strategy", "belief") if getattr(args, o, None)]
+        if asked:
+            raise InputError(
+                [
+                    Problem(
+                        "--agents",
+                        "0",
+                        f"runs the scenario's traffic alone (a baseline): {' and '.join(asked)} has no team "
+                        "to patrol (leave it out, or give --agents 1 or more)",
+                    )
+                ]
+            )
     if args.agents is not None and args.starts is None:
         out["team.starts"] = None  # a new team size needs new starts (drawn from the seed)
     if args.starts is not None:

@@ -7,16 +7,16 @@ import hashlib
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
-import pandas as pd
-import pyarrow as pa
-import pyarrow.parquet as pq
 from numpy.typing import NDArray
 
 from patrol_sumo.atomic import atomic_path
 from patrol_sumo.errors import InputError, Problem
+
+if TYPE_CHECKING:  # pandas and pyarrow load when a table is read or written, not with every scenario
+    import pandas as pd
 
 Interpolation = Literal["hold", "linear"]
 
@@ -133,6 +133,8 @@ class SpeedProfile:
     # --- files ----------------------------------------------------------------------------
     def to_frame(self) -> pd.DataFrame:
         """Long format: ``time, from_vertex, to_vertex, factor``."""
+        import pandas as pd
+
         e = np.array(self.edges, dtype=np.int32).reshape(-1, 2)
         k = len(self.times)
         return pd.DataFrame(
@@ -152,6 +154,9 @@ class SpeedProfile:
 
     def to_parquet_bytes(self) -> bytes:
         """The Parquet file :meth:`save` writes, as bytes."""
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
         table = pa.Table.from_pandas(self.to_frame(), preserve_index=False)
         meta = {
             b"patrol_sumo.profile": json.dumps(
@@ -170,6 +175,9 @@ class SpeedProfile:
         Raises:
             InputError: If the file is missing, unreadable or not a profile.
         """
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
         try:
             table = pq.read_table(path)
         except (OSError, pa.ArrowInvalid) as exc:
@@ -194,6 +202,8 @@ def from_long_frame(
     Raises:
         InputError: If some edge lacks a time the others have, or values are not positive.
     """
+    import pandas as pd
+
     if df.empty:
         raise InputError([Problem(file, "", "no rows: expected a value per edge and time")])
     if df.duplicated(["from_vertex", "to_vertex", "time"]).any():

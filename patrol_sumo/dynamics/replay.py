@@ -6,13 +6,15 @@ import csv
 import io
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, ClassVar, Literal
+from typing import TYPE_CHECKING, Annotated, ClassVar, Literal
 
 import numpy as np
-import pandas as pd
 
 from patrol_sumo.dynamics.base import DYNAMICS, BuildContext, DynamicsPlan, DynamicsSource
 from patrol_sumo.dynamics.profile import Interpolation, SpeedProfile, from_long_frame
+
+if TYPE_CHECKING:  # pandas loads when a table is read, not with every scenario
+    import pandas as pd
 from patrol_sumo.errors import InputError, Problem, read_text
 from patrol_sumo.params import NON_NEGATIVE, POSITIVE
 
@@ -49,6 +51,8 @@ class ReplaySource(DynamicsSource):
         Raises:
             InputError: Naming the file, the column and the first bad row.
         """
+        import pandas as pd
+
         name = str(self.file)
         text = read_text(self.file)
         header = next(csv.reader(io.StringIO(text)), [])

@@ -113,4 +113,4 @@ def smooth_walk(steps: int, dt: float, rng: np.random.Generator, p: SmoothWalkPa
     x = 1.0 + np.cumsum(v)
     c = np.cumsum(np.insert(x, 0, 0.0))
     avg = (c[w:] - c[:-w]) / w  # avg[i] = mean of x[i .. i+w-1]
-    return np.maximum(avg[1 : steps + 1], p.floor)
+    return np.asarray(np.maximum(avg[1 : steps + 1], p.floor), dtype=float)

@@ -2,8 +2,8 @@
 
 sumolib builds a Python object for every lane and connection of a network, which takes seconds on
 a city. This reader keeps the normal edges, their lanes (speed, length, permissions, shape), the
-connections between normal edges and the network's projection, read in one pass of the C XML
-parser. Its definitions are sumolib's, so that snapping and routing give what sumolib would: an
+connections between normal edges and the network's projection, read in one pass over its text.
+Its definitions are sumolib's, so that snapping and routing give what sumolib would: an
 edge's length is its first lane's and its speed its last lane's (``Edge.getLength``,
 ``Edge.getSpeed``); an edge's shape is its middle lane's (or the mean of its lanes') with the
 junctions added (``Edge.getShape(True)``); a connection is usable by a vehicle class when both
@@ -13,7 +13,8 @@ lanes and the connection allow it (``Edge.getAllowedOutgoing``).
 from __future__ import annotations
 
 import gzip
-import xml.etree.ElementTree as ET
+import html
+import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -89,14 +90,22 @@ def permissions(allow: str | None, disallow: str | None) -> frozenset[str]:
 
 def _shape(text: str) -> tuple[Point3, ...]:
     """A SUMO shape attribute (``"x,y x,y"`` or with z) as 3-D points."""
+    if not text:
+        return ()
+    points = text.split()
+    dims = points[0].count(",") + 1
+    numbers = [float(c) for c in text.replace(",", " ").split()]
+    if dims in (2, 3) and len(numbers) == dims * len(points):  # every point alike (SUMO writes them so)
+        if dims == 3:
+            return tuple(zip(numbers[0::3], numbers[1::3], numbers[2::3], strict=True))
+        return tuple((x, y, 0.0) for x, y in zip(numbers[0::2], numbers[1::2], strict=True))
     out = []
-    for point in text.split():
+    for point in points:
         p = [float(c) for c in point.split(",")]
         out.append((p[0], p[1], p[2] if len(p) > 2 else 0.0))
     return tuple(out)
 
 
-@dataclass(frozen=True)
 class Lane:
     """One lane of a road.
 
@@ -104,32 +113,91 @@ class Lane:
         speed: Speed limit (m/s).
         length: Length (m).
         allowed: The vehicle classes that may use it.
-        shape: Its centre line, 3-D points.
+        shape: Its centre line, 3-D points (read from the network's text when first asked for).
     """
 
-    speed: float
-    length: float
-    allowed: frozenset[str]
-    shape: tuple[Point3, ...]
+    __slots__ = ("_shape", "_text", "allowed", "length", "speed")
+
+    def __init__(self, speed: float, length: float, allowed: frozenset[str], shape: str | tuple[Point3, ...]):
+        self.speed, self.length, self.allowed = speed, length, allowed
+        self._text = shape if isinstance(shape, str) else ""
+        self._shape: tuple[Point3, ...] | None = None if isinstance(shape, str) else shape
+
+    @property
+    def shape(self) -> tuple[Point3, ...]:  # noqa: D102
+        if self._shape is None:
+            self._shape = _shape(self._text)
+        return self._shape
+
+    def shape_text(self) -> str:
+        """The shape as the network writes it (``"x,y x,y"``)."""
+        if self._text or self._shape is None:
+            return self._text
+        return " ".join(f"{x!r},{y!r},{z!r}" for x, y, z in self._shape)
 
 
 @dataclass(frozen=True)
-class Connection:
-    """A lane-to-lane link between two normal roads.
+class LanePoints:
+    """Every lane's shape in one table: the points of lane ``k`` are ``xy[start[k]:start[k] + count[k]]``.
 
     Attributes:
-        from_edge: Row of the road it leaves.
-        to_edge: Row of the road it enters.
-        from_lane: Lane index it leaves from.
-        to_lane: Lane index it enters.
-        allowed: The classes the connection itself admits.
+        xy: The points, ``(n, 2)``, lane after lane, in road order (a road's lanes from lane 0).
+        start: Each lane's first row.
+        count: Each lane's number of points.
+        road: Each lane's road row.
+        first: Each road's first lane (its lane 0), by road row.
     """
 
-    from_edge: int
-    to_edge: int
-    from_lane: int
-    to_lane: int
-    allowed: frozenset[str]
+    xy: NDArray[np.float64]
+    start: NDArray[np.int64]
+    count: NDArray[np.int64]
+    road: NDArray[np.int64]
+    first: NDArray[np.int64]
+
+    @classmethod
+    def of(cls, lanes: tuple[tuple[Lane, ...], ...]) -> LanePoints:
+        """The table of ``lanes``' shapes, their texts parsed by numpy in one go."""
+        flat = [lane for road in lanes for lane in road]
+        texts = [lane.shape_text() for lane in flat]
+        points = np.array([t.count(" ") + 1 if t else 0 for t in texts], dtype=np.int64)
+        commas = np.array([t.count(",") for t in texts], dtype=np.int64)
+        dims = np.where(points > 0, commas // np.maximum(points, 1) + 1, 2)
+        regular = (commas == (dims - 1) * points) & ((dims == 2) | (dims == 3))
+        for k in np.flatnonzero(~regular):  # points of mixed dimensions: one lane at a time
+            parsed = _shape(texts[k])
+            texts[k] = " ".join(f"{x!r},{y!r}" for x, y, _ in parsed)
+            points[k], dims[k] = len(parsed), 2
+        numbers = np.array(" ".join(texts).replace(",", " ").split(), dtype=float)
+        first_number = np.concatenate([[0], np.cumsum(points * dims)[:-1]])
+        lane = np.repeat(np.arange(len(flat)), points)
+        start = np.concatenate([[0], np.cumsum(points)[:-1]])
+        index = first_number[lane] + dims[lane] * (np.arange(len(lane)) - start[lane])
+        xy = np.stack([numbers[index], numbers[index + 1]], axis=1) if len(lane) else np.zeros((0, 2))
+        sizes = np.array([len(road) for road in lanes], dtype=np.int64)
+        road = np.repeat(np.arange(len(lanes)), sizes)
+        return cls(xy, start.astype(np.int64), points, road, np.concatenate([[0], np.cumsum(sizes)[:-1]]))
+
+
+@dataclass(frozen=True)
+class Connections:
+    """The lane-to-lane links between normal roads, one entry each, as arrays.
+
+    Attributes:
+        from_edge: Row of the road each leaves.
+        to_edge: Row of the road each enters.
+        from_lane: Lane index each leaves from.
+        to_lane: Lane index each enters.
+        allowed: The classes each link itself admits.
+    """
+
+    from_edge: NDArray[np.int64]
+    to_edge: NDArray[np.int64]
+    from_lane: NDArray[np.int64]
+    to_lane: NDArray[np.int64]
+    allowed: tuple[frozenset[str], ...]
+
+    def __len__(self) -> int:
+        return len(self.from_edge)
 
 
 @dataclass(frozen=True, eq=False)
@@ -142,7 +210,7 @@ class RoadModel:
         from_node: The junction each road leaves.
         to_node: The junction each road enters.
         lanes: Each road's lanes, lane 0 first (the rightmost).
-        connections: Links between normal roads (pedestrian crossings and internal lanes are left out).
+        connections: The links between normal roads (pedestrian crossings and internal lanes left out).
         nodes: Junction positions (3-D).
         net_offset: What the network adds to projected coordinates.
         boundary: ``(xmin, ymin, xmax, ymax)`` of the network (its ``convBoundary``).
@@ -154,7 +222,7 @@ class RoadModel:
     from_node: tuple[str, ...]
     to_node: tuple[str, ...]
     lanes: tuple[tuple[Lane, ...], ...]
-    connections: tuple[Connection, ...]
+    connections: Connections
     nodes: dict[str, Point3]
     net_offset: tuple[float, float] = (0.0, 0.0)
     boundary: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
@@ -194,21 +262,24 @@ class RoadModel:
         if made is None:
             from scipy.sparse import csr_matrix
 
-            pairs = {
-                (c.from_edge, c.to_edge)
-                for c in self.connections
-                if vclass in c.allowed
-                and vclass in self.lanes[c.from_edge][c.from_lane].allowed
-                and vclass in self.lanes[c.to_edge][c.to_lane].allowed
-            }
-            rows, cols = (
-                (np.array(x, dtype=np.int64) for x in zip(*sorted(pairs), strict=True))
-                if pairs
-                else (
-                    np.zeros(0, dtype=np.int64),
-                    np.zeros(0, dtype=np.int64),
-                )
+            c = self.connections
+            starts = np.cumsum([0] + [len(lanes) for lanes in self.lanes])  # each road's first lane
+            admits: dict[frozenset[str], bool] = {}  # a network has a few distinct permission sets
+
+            def admitted(allowed: frozenset[str]) -> bool:
+                known = admits.get(allowed)
+                if known is None:
+                    known = admits[allowed] = vclass in allowed
+                return known
+
+            lane_ok = np.array([admitted(lane.allowed) for lanes in self.lanes for lane in lanes], dtype=bool)
+            usable = (
+                np.array([admitted(a) for a in c.allowed], dtype=bool)
+                & lane_ok[starts[c.from_edge] + c.from_lane]
+                & lane_ok[starts[c.to_edge] + c.to_lane]
             )
+            links = np.unique(np.stack([c.from_edge[usable], c.to_edge[usable]], axis=1), axis=0)
+            rows, cols = links[:, 0], links[:, 1]
             n = len(self.ids)
             made = self._successors[vclass] = csr_matrix((self.length[cols], (rows, cols)), shape=(n, n))
         return made
@@ -236,15 +307,16 @@ class RoadModel:
         if len(lanes) % 2 == 1:
             shape3 = list(lanes[len(lanes) // 2].shape)
         else:
-            k = min(len(lane.shape) for lane in lanes)
+            shapes = [lane.shape for lane in lanes]
+            k = min(len(shape) for shape in shapes)
             n = float(len(lanes))
             shape3 = []
             for i in range(k):
                 x = y = z = 0.0
-                for lane in lanes:
-                    x += lane.shape[i][0]
-                    y += lane.shape[i][1]
-                    z += lane.shape[i][2]
+                for shape in shapes:
+                    x += shape[i][0]
+                    y += shape[i][1]
+                    z += shape[i][2]
                 shape3.append((x / n, y / n, z / n))
         start, end = self.nodes[self.from_node[edge]], self.nodes[self.to_node[edge]]
         if not junctions:
@@ -256,14 +328,23 @@ class RoadModel:
         return [(x, y) for x, y, _ in shape3]
 
     @cached_property
+    def lane_points(self) -> LanePoints:
+        """Every lane's shape as one table of 2-D points (read from the network's text at once)."""
+        return LanePoints.of(self.lanes)
+
+    @cached_property
     def boxes(self) -> NDArray[np.float64]:
         """Per road, ``(xmin, ymin, xmax, ymax)`` around every lane and both junctions (for a first cut)."""
-        out = np.empty((len(self.ids), 4))
-        for i, lanes in enumerate(self.lanes):
-            pts = [p for lane in lanes for p in lane.shape]
-            pts += [self.nodes[self.from_node[i]], self.nodes[self.to_node[i]]]
-            xs, ys = [p[0] for p in pts], [p[1] for p in pts]
-            out[i] = (min(xs), min(ys), max(xs), max(ys))
+        pts = self.lane_points
+        ends = np.array([self.nodes[n][:2] for n in (*self.from_node, *self.to_node)]).reshape(2, -1, 2)
+        out = np.concatenate([ends.min(axis=0), ends.max(axis=0)], axis=1)
+        shaped = np.flatnonzero(pts.count > 0)  # lanes with a shape, each a run of points
+        if len(shaped):
+            road = pts.road[shaped]
+            for axis, (lo, hi) in enumerate(((0, 2), (1, 3))):
+                values = pts.xy[:, axis]
+                np.minimum.at(out[:, lo], road, np.minimum.reduceat(values, pts.start[shaped]))
+                np.maximum.at(out[:, hi], road, np.maximum.reduceat(values, pts.start[shaped]))
         return out
 
     @property
@@ -310,92 +391,164 @@ def read_road_model(path: Path) -> RoadModel:
     Raises:
         InputError: If the file is not a SUMO network.
     """
-    ids: list[str] = []
-    from_node: list[str] = []
-    to_node: list[str] = []
-    lanes: list[tuple[Lane, ...]] = []
-    raw_connections: list[tuple[str, str, int, int, frozenset[str]]] = []
-    nodes: dict[str, Point3] = {}
-    location: dict[str, str] = {}
-    perms: dict[tuple[str | None, str | None], frozenset[str]] = {}
-    seen_net = False
+    reader = _NetReader()
     try:
         with open_xml(path) as fh:
-            # end events only (half the events of start and end); an edge's lanes are still its
-            # children when the edge ends
-            for _, el in ET.iterparse(fh):
-                tag = el.tag
-                if tag == "edge":
-                    a = el.attrib
-                    if a.get("function") in (None, ""):
-                        lane_list = []
-                        for lane in el.iter("lane"):
-                            la = lane.attrib
-                            key = (la.get("allow"), la.get("disallow"))
-                            allowed = perms.get(key)
-                            if allowed is None:
-                                allowed = perms[key] = permissions(*key)
-                            lane_list.append(
-                                Lane(
-                                    float(la["speed"]),
-                                    float(la["length"]),
-                                    allowed,
-                                    _shape(la.get("shape", "")),
-                                )
-                            )
-                        ids.append(a["id"])
-                        from_node.append(a["from"])
-                        to_node.append(a["to"])
-                        lanes.append(tuple(lane_list))
-                    el.clear()
-                elif tag == "connection":
-                    a = el.attrib
-                    if not a["from"].startswith(":") and not a["to"].startswith(":"):
-                        key = (a.get("allow"), a.get("disallow"))
-                        allowed = perms.get(key)
-                        if allowed is None:
-                            allowed = perms[key] = permissions(*key)
-                        raw_connections.append(
-                            (a["from"], a["to"], int(a["fromLane"]), int(a["toLane"]), allowed)
-                        )
-                    el.clear()
-                elif tag == "junction":
-                    a = el.attrib
-                    if not a["id"].startswith(":"):
-                        nodes[a["id"]] = (float(a["x"]), float(a["y"]), float(a.get("z", 0.0)))
-                    el.clear()
-                elif tag == "location":
-                    location = dict(el.attrib)
-                elif tag == "net":
-                    seen_net = True
-                elif tag in ("tlLogic", "request", "roundabout", "type"):
-                    el.clear()
-    except (ET.ParseError, KeyError, ValueError, EOFError, OSError) as exc:
+            reader.read(_decoded(fh.read()))
+    except (KeyError, ValueError, IndexError, EOFError, OSError, UnicodeDecodeError) as exc:
         if isinstance(exc, FileNotFoundError | PermissionError | IsADirectoryError):
             raise
         raise InputError([Problem(str(path), "", f"not a SUMO network: {exc}")]) from None
-    if not seen_net or not ids:
+    ids, lanes = reader.ids, reader.lanes
+    if not reader.seen_net or not ids:
         raise InputError([Problem(str(path), "", "not a SUMO network (no <net> with roads)")])
+    if not reader.closed:
+        raise InputError(
+            [Problem(str(path), "", "not a whole SUMO network: it ends before </net> (cut short?)")]
+        )
     index = {e: i for i, e in enumerate(ids)}
-    connections = tuple(
-        Connection(index[f], index[t], fl, tl, allowed)
-        for f, t, fl, tl, allowed in raw_connections
+    links = [
+        (index[f], index[t], fl, tl, allowed)
+        for f, t, fl, tl, allowed in reader.connections
         if f in index and t in index and fl < len(lanes[index[f]]) and tl < len(lanes[index[t]])
-    )
+    ]
+    columns: list[tuple[Any, ...]] = list(zip(*links, strict=True)) if links else [(), (), (), (), ()]
+    frm, to, frm_lane, to_lane = (np.array(column, dtype=np.int64) for column in columns[:4])
+    connections = Connections(frm, to, frm_lane, to_lane, tuple(columns[4]))
+    location = reader.location
     offset = tuple(float(v) for v in location.get("netOffset", "0,0").split(","))
     box = tuple(float(v) for v in location.get("convBoundary", "0,0,0,0").split(","))
     return RoadModel(
         path,
         tuple(ids),
-        tuple(from_node),
-        tuple(to_node),
-        tuple(lanes),
+        tuple(reader.from_node),
+        tuple(reader.to_node),
+        tuple(tuple(ls) for ls in lanes),
         connections,
-        nodes,
+        reader.nodes,
         (offset[0], offset[1]),
         (box[0], box[1], box[2], box[3]),
         location.get("projParameter", ""),
     )
 
 
-__all__ = ["VEHICLE_CLASSES", "Connection", "Lane", "RoadModel", "open_xml", "permissions", "read_road_model"]
+def _decoded(data: bytes) -> str:
+    """A network's text, in the encoding its XML declaration names (UTF-8 unless it says otherwise)."""
+    declared = re.match(rb"\s*<\?xml[^>]*encoding\s*=\s*[\"']([\w.:-]+)[\"']", data[:200])
+    return data.decode(declared.group(1).decode("ascii") if declared else "utf-8")
+
+
+#: The start tags a network's roads are read from, but junction-internal ones (whose first
+#: attribute, as netconvert writes it, is an id or an origin starting with ":"), and one attribute.
+_TAG = re.compile(
+    r"""<(lane|connection|edge|junction|location|net)(?=[\s/>])(?!\s+(?:id|from)=["']:)([^>]*)>"""
+)
+_ATTR = re.compile(r"""([^\s=/]+)\s*=\s*(?:"([^"]*)"|'([^']*)')""")
+_ATTR_DOUBLE = re.compile(r'([^\s=/]+)\s*=\s*"([^"]*)"')  # netconvert quotes every value so
+#: What the start tags may not be read inside of: comments and character data (opening, closing).
+_SKIPPED = (("<!--", "-->"), ("<![CDATA[", "]]>"))
+
+
+def _attributes(body: str) -> dict[str, str]:
+    """A start tag's attributes, entities resolved (``&amp;`` and the like)."""
+    if "'" in body:
+        found = {name: a if a or not b else b for name, a, b in _ATTR.findall(body)}
+    else:
+        found = dict(_ATTR_DOUBLE.findall(body))
+    if "&" in body:
+        found = {k: html.unescape(v) for k, v in found.items()}
+    return found
+
+
+class _NetReader:
+    """One pass over a network's text: its normal roads, their lanes, connections and junctions.
+
+    A network is tens of megabytes of XML, mostly junction-internal lanes, their connections and
+    junction logic; a regular expression finds the start tags the roads need, outside comments
+    and character data, passing over the internal ones (their id, or a connection's origin,
+    starts with ``:``) without a Python step, at about twice the speed of a full XML parser. A
+    lane belongs to the road whose start tag came last (a network nests lanes in their road;
+    the internal roads' lanes are passed over with them), and a lane's shape stays text until
+    it is asked for.
+    """
+
+    def __init__(self) -> None:
+        self.ids: list[str] = []
+        self.from_node: list[str] = []
+        self.to_node: list[str] = []
+        self.lanes: list[list[Lane]] = []
+        self.connections: list[tuple[str, str, int, int, frozenset[str]]] = []
+        self.nodes: dict[str, Point3] = {}
+        self.location: dict[str, str] = {}
+        self.seen_net = False
+        self.closed = False  # the text goes on to </net>
+        self._perms: dict[tuple[str | None, str | None], frozenset[str]] = {}
+        self._in_road = False  # the last road begun is a normal one: the lanes that follow are its own
+
+    def read(self, text: str) -> None:
+        pos = 0
+        while pos < len(text):
+            skipped = [(text.find(a, pos), a, b) for a, b in _SKIPPED]
+            skipped = [x for x in skipped if x[0] >= 0]
+            at, _, close = min(skipped) if skipped else (len(text), "", "")
+            self._scan(text, pos, at)
+            if not skipped:
+                break
+            after = text.find(close, at)
+            if after < 0:
+                raise ValueError("a comment or character data section is not closed")
+            pos = after + len(close)
+        self.closed = text.rfind("</net>") > 0
+
+    def _allowed(self, a: dict[str, str]) -> frozenset[str]:
+        key = (a.get("allow"), a.get("disallow"))
+        allowed = self._perms.get(key)
+        if allowed is None:
+            allowed = self._perms[key] = permissions(*key)
+        return allowed
+
+    def _scan(self, text: str, start: int, end: int) -> None:
+        in_road = self._in_road
+        lanes, connections = self.lanes, self.connections
+        for m in _TAG.finditer(text, start, end):
+            tag, body = m.groups()
+            if tag == "lane":
+                if in_road:
+                    a = _attributes(body)
+                    lanes[-1].append(
+                        Lane(float(a["speed"]), float(a["length"]), self._allowed(a), a.get("shape", ""))
+                    )
+            elif tag == "connection":
+                a = _attributes(body)
+                frm, to = a["from"], a["to"]
+                if frm[:1] != ":" and to[:1] != ":":
+                    connections.append((frm, to, int(a["fromLane"]), int(a["toLane"]), self._allowed(a)))
+            elif tag == "edge":
+                a = _attributes(body)
+                in_road = a.get("function") in (None, "") and a["id"][:1] != ":"
+                if in_road:
+                    self.ids.append(a["id"])
+                    self.from_node.append(a["from"])
+                    self.to_node.append(a["to"])
+                    lanes.append([])
+            elif tag == "junction":
+                a = _attributes(body)
+                if a["id"][:1] != ":":
+                    self.nodes[a["id"]] = (float(a["x"]), float(a["y"]), float(a.get("z", 0.0)))
+            elif tag == "location":
+                self.location = _attributes(body)
+            else:
+                self.seen_net = True
+        self._in_road = in_road
+
+
+__all__ = [
+    "VEHICLE_CLASSES",
+    "Connections",
+    "Lane",
+    "LanePoints",
+    "RoadModel",
+    "open_xml",
+    "permissions",
+    "read_road_model",
+]

@@ -19,7 +19,6 @@ import io
 import logging
 import math
 import pickle
-import warnings
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -39,7 +38,16 @@ MIN_STOP_ROAD = 10.0  # metres: a stop needs a road at least this long
 MOVED_NOTE = 10.0  # metres: a POI moved further than this to its stop is reported
 STOP_MARGINS = (5.0, 1.0)  # metres a stop keeps from the start and the end of its road
 #: Bump when what a cached road network holds, or how it is made, changes.
-CACHE_VERSION = 2
+CACHE_VERSION = 3
+#: Spread POIs: points sampled along the roads at least this far apart (m), and about this many per POI.
+SPREAD_SPACING = 20.0
+SPREAD_SAMPLES = 32
+#: How spread POIs are placed (in the run id of a scenario that spreads them: new placements, new ids).
+SPREAD_METHOD = "kmeans-sampled-1"
+#: A patrol edge's route is searched up to this many times the straight line to the farthest target
+#: of its origin, plus the slack (m), before the whole network is searched.
+ROUTE_REACH = 3.0
+ROUTE_SLACK = 2000.0
 
 
 @dataclass(frozen=True)
@@ -294,7 +302,10 @@ def _build(
     g = nx.DiGraph()
     for i, (x, y) in enumerate(coords):
         g.add_node(i, pos=(float(x), float(y)), label=labels[i])
-    paths = _shortest_paths(model, vclass, [model.index[s.edge] for s in stops], sorted(pairs))
+    reach: dict[int, float] = {}
+    for a, b in pairs:
+        reach[a] = max(reach.get(a, 0.0), math.dist(coords[a], coords[b]))
+    paths = _shortest_paths(model, vclass, [model.index[s.edge] for s in stops], sorted(pairs), reach)
     routes: dict[tuple[int, int], tuple[str, ...]] = {}
     problems: list[Problem] = []
     length_of, speed_of = model.length, model.speed
@@ -373,13 +384,8 @@ def _snap(
             shapes[e] = model.edge_shape(e)
         return shapes[e]
 
-    for i, (x, y) in enumerate(coords):
+    for i, ((x, y), near) in enumerate(zip(coords, _near_boxes(boxes, coords, radius), strict=True)):
         # roads whose box is within the radius; the exact distance (sumolib's) decides among them
-        gap = np.hypot(
-            np.maximum(np.maximum(boxes[:, 0] - x, x - boxes[:, 2]), 0.0),
-            np.maximum(np.maximum(boxes[:, 1] - y, y - boxes[:, 3]), 0.0),
-        )
-        near = np.flatnonzero(gap < radius)
         found = [(float(distancePointToPolygon((x, y), shape(int(e)))), int(e)) for e in near]
         found = [(d, e) for d, e in found if d < radius]
         candidates = sorted(((d, model.ids[e]), e) for d, e in found if usable[e])
@@ -421,6 +427,19 @@ def _snap(
     return stops, snaps
 
 
+def _near_boxes(boxes: np.ndarray, coords: list[tuple[float, float]], radius: float) -> list[np.ndarray]:
+    """For each point, the rows of the boxes less than ``radius`` from it (a few dozen points at a time)."""
+    out: list[np.ndarray] = []
+    xy = np.asarray(coords, dtype=float).reshape(-1, 2)
+    for start in range(0, len(xy), 64):
+        x, y = xy[start : start + 64, :1], xy[start : start + 64, 1:]
+        gx = np.maximum(np.maximum(boxes[None, :, 0] - x, x - boxes[None, :, 2]), 0.0)
+        gy = np.maximum(np.maximum(boxes[None, :, 1] - y, y - boxes[None, :, 3]), 0.0)
+        within = gx * gx + gy * gy < radius * radius
+        out += [np.flatnonzero(row) for row in within]
+    return out
+
+
 def _why(
     found: list[tuple[float, int]],
     part: np.ndarray,
@@ -447,13 +466,17 @@ def spread_pois(
 ) -> tuple[list[str], list[tuple[float, float]]]:
     """``count`` POIs spread evenly over the usable roads: k-means centres moved onto distinct roads.
 
-    Points every 20 m along each usable road are clustered (k-means++ from the seed); each centre
-    becomes the nearest of those points on a road no other POI holds.
+    Points are sampled along every usable road (every :data:`SPREAD_SPACING` metres, sparser on a
+    large network so that there are about :data:`SPREAD_SAMPLES` per POI, and at least one per
+    road) and clustered by k-means: k-means++ from the seed, then Lloyd's iterations with each
+    point's nearest centre from a k-d tree. Each centre becomes the nearest sampled point on a road
+    no other POI holds. The work grows with the points times the POIs at most, never with the
+    square of the network.
 
     Raises:
         InputError: If the network has fewer usable roads than ``count``.
     """
-    from scipy.cluster.vq import kmeans2
+    from scipy.spatial import cKDTree
 
     rows = np.flatnonzero(usable)
     if len(rows) < count:
@@ -466,56 +489,146 @@ def spread_pois(
                 )
             ]
         )
-    points, owner = [], []
-    for e in rows:
-        shape = np.array(model.edge_shape(int(e), junctions=False))
-        seg = np.hypot(*np.diff(shape, axis=0).T) if len(shape) > 1 else np.zeros(0)
-        total = float(seg.sum())
-        offsets = (
-            np.arange(10.0, max(total - 5.0, 10.0 + 1e-9), 20.0) if total > 15 else np.array([total / 2])
-        )
-        cum = np.concatenate([[0.0], np.cumsum(seg)])
-        xs = np.interp(offsets, cum, shape[:, 0]) if len(shape) > 1 else np.full(len(offsets), shape[0, 0])
-        ys = np.interp(offsets, cum, shape[:, 1]) if len(shape) > 1 else np.full(len(offsets), shape[0, 1])
-        points.append(np.stack([xs, ys], axis=1))
-        owner.append(np.full(len(offsets), e))
-    pts, own = np.concatenate(points), np.concatenate(owner)
+    pts, own = _sample_along(model, rows, count)
     rng = np.random.default_rng(np.random.SeedSequence([seed, count]))
-    with warnings.catch_warnings():  # an empty cluster keeps its centre: still a point on a road
-        warnings.simplefilter("ignore")
-        centres, _ = kmeans2(pts, count, iter=20, minit="++", rng=rng)
+    centres = _kmeans(pts, count, rng)
+    tree = cKDTree(pts)
     taken: set[int] = set()
     chosen: list[tuple[float, float]] = []
-    for cx, cy in centres[np.lexsort((centres[:, 1], centres[:, 0]))]:
-        order = np.argsort(np.hypot(pts[:, 0] - cx, pts[:, 1] - cy), kind="stable")
-        k = next(int(j) for j in order if int(own[j]) not in taken)
-        taken.add(int(own[k]))
-        chosen.append((float(pts[k, 0]), float(pts[k, 1])))
+    for centre in centres[np.lexsort((centres[:, 1], centres[:, 0]))]:
+        k = 8
+        while True:  # the nearest sampled point whose road is free (more neighbours if all are taken)
+            _, near = tree.query(centre, k=min(k, len(pts)))
+            free = [int(j) for j in np.atleast_1d(near) if int(own[j]) not in taken]
+            if free or k >= len(pts):
+                break
+            k *= 4
+        j = free[0]
+        taken.add(int(own[j]))
+        chosen.append((float(pts[j, 0]), float(pts[j, 1])))
     return [f"poi{i}" for i in range(count)], chosen
 
 
+def _sample_along(model: RoadModel, rows: np.ndarray, count: int) -> tuple[np.ndarray, np.ndarray]:
+    """Points along each road of ``rows`` (its lane 0), and the road of each: about SPREAD_SAMPLES per POI.
+
+    A road gets a point every ``spacing`` metres from half a spacing in, or one at its middle if
+    it is shorter than one and a half spacings; all roads' shapes are walked at once.
+    """
+    lanes = model.lane_points
+    lane = lanes.first[rows]
+    sizes = lanes.count[lane]
+    take = np.repeat(lanes.start[lane], sizes) + (
+        np.arange(int(sizes.sum())) - np.repeat(np.cumsum(sizes) - sizes, sizes)
+    )
+    x, y, r = lanes.xy[take, 0], lanes.xy[take, 1], np.repeat(rows, sizes)
+    same = r[1:] == r[:-1]  # segments join consecutive points of one road
+    seg = np.where(same, np.hypot(np.diff(x), np.diff(y)), 0.0)
+    along = np.concatenate([[0.0], np.cumsum(seg)])  # distance along the concatenated shapes
+    first = np.flatnonzero(np.concatenate([[True], ~same]))  # each road's first point
+    last = np.concatenate([first[1:], [len(x)]]) - 1
+    start, total = along[first], along[last] - along[first]
+    spacing = max(SPREAD_SPACING, float(total.sum()) / (SPREAD_SAMPLES * count))
+    many = total > 1.5 * spacing
+    per_road = np.where(many, np.floor((total - spacing / 2) / spacing).astype(np.int64) + 1, 1)
+    owner = np.repeat(np.arange(len(first)), per_road)
+    k = np.arange(len(owner)) - np.repeat(np.cumsum(per_road) - per_road, per_road)
+    offset = np.where(many[owner], spacing / 2 + k * spacing, total[owner] / 2)
+    at = start[owner] + offset
+    # the segment of each point: the last shape point at or before it, within its own road
+    j = np.clip(
+        np.searchsorted(along, at, side="right") - 1, first[owner], np.maximum(last[owner] - 1, first[owner])
+    )
+    length = np.where(seg[np.minimum(j, len(seg) - 1)] > 0, seg[np.minimum(j, len(seg) - 1)], 1.0)
+    t = np.clip((at - along[j]) / length, 0.0, 1.0) if len(seg) else np.zeros(len(j))
+    nxt = np.minimum(j + 1, last[owner])
+    pts = np.stack([x[j] + t * (x[nxt] - x[j]), y[j] + t * (y[nxt] - y[j])], axis=1)
+    return pts, rows[owner]
+
+
+def _kmeans(points: np.ndarray, k: int, rng: np.random.Generator, iterations: int = 20) -> np.ndarray:
+    """k-means++ centres of ``points`` refined by Lloyd's iterations (an empty cluster keeps its centre)."""
+    from scipy.spatial import cKDTree
+
+    px, py = np.ascontiguousarray(points[:, 0]), np.ascontiguousarray(points[:, 1])
+    centres = np.empty((k, 2))
+    centres[0] = points[rng.integers(len(points))]
+    nearest = (px - centres[0, 0]) ** 2 + (py - centres[0, 1]) ** 2
+    dx, dy = np.empty_like(px), np.empty_like(py)
+    for i in range(1, k):  # each next centre drawn in proportion to the squared distance to the nearest
+        cumulative = np.cumsum(nearest)
+        total = cumulative[-1]
+        j = int(np.searchsorted(cumulative, rng.uniform() * total)) if total > 0 else 0
+        centres[i] = points[min(j, len(points) - 1)]
+        np.subtract(px, centres[i, 0], out=dx)
+        np.subtract(py, centres[i, 1], out=dy)
+        dx *= dx
+        dy *= dy
+        dx += dy
+        np.minimum(nearest, dx, out=nearest)
+    for _ in range(iterations):
+        _, label = cKDTree(centres).query(points)
+        counts = np.bincount(label, minlength=k)
+        moved = centres.copy()
+        filled = counts > 0
+        for axis in (0, 1):
+            moved[filled, axis] = (
+                np.bincount(label, weights=points[:, axis], minlength=k)[filled] / counts[filled]
+            )
+        if np.allclose(moved, centres):
+            break
+        centres = moved
+    return centres
+
+
 def _shortest_paths(
-    model: RoadModel, vclass: str, stop_edges: list[int], pairs: list[tuple[int, int]]
+    model: RoadModel,
+    vclass: str,
+    stop_edges: list[int],
+    pairs: list[tuple[int, int]],
+    reach: dict[int, float] | None = None,
 ) -> list[list[int] | None]:
     """The shortest road path (by length) of every pair of POIs, as sumolib finds it.
 
-    One Dijkstra per distinct origin over the whole road graph; each path is then walked back
-    from its target, taking at every road the predecessor sumolib's search settles first among
-    those on a shortest path (the lowest distance, then the lowest road id), so ties go the same way.
+    One Dijkstra per distinct origin, which stops at ``ROUTE_REACH`` times the straight-line
+    distance from the origin to its farthest target (plus ``ROUTE_SLACK``) and searches again
+    without a bound if a target lies beyond it; each path is then walked back from its target,
+    taking at every road the predecessor sumolib's search settles first among those on a
+    shortest path (the lowest distance, then the lowest road id), so ties go the same way. A
+    bounded search gives every road within its bound the exact distance, and a path's roads are
+    all within it.
+
+    Args:
+        model: The road network.
+        vclass: The patrol's vehicle class.
+        stop_edges: The road of each POI's stop.
+        pairs: The ``(origin POI, target POI)`` pairs to route.
+        reach: Per origin POI, the straight-line distance to its farthest target (m); without
+            it, every search covers the whole network.
     """
     from scipy.sparse.csgraph import dijkstra
 
     graph = model.successors(vclass)
-    origins = sorted({stop_edges[a] for a, _ in pairs})
-    row = {e: k for k, e in enumerate(origins)}
-    dist = dijkstra(graph, directed=True, indices=origins) if origins else np.zeros((0, len(model.ids)))
+    targets: dict[int, list[int]] = {}
+    for a, b in pairs:
+        targets.setdefault(a, []).append(b)
+    dist: dict[int, np.ndarray] = {}
+    for a, ends in targets.items():
+        src = stop_edges[a]
+        if src in dist:
+            continue
+        bound = ROUTE_REACH * reach[a] + ROUTE_SLACK if reach is not None else np.inf
+        d = dijkstra(graph, directed=True, indices=src, limit=bound)
+        if bound < np.inf and not all(math.isfinite(d[stop_edges[b]]) for b in ends):
+            d = dijkstra(graph, directed=True, indices=src)
+        dist[src] = d
     incoming = graph.tocsc()
     ids, length = model.ids, model.length
     preds: dict[int, list[int]] = {}
     out: list[list[int] | None] = []
     for a, b in pairs:
         src, dst = stop_edges[a], stop_edges[b]
-        d = dist[row[src]]
+        d = dist[src]
         if not math.isfinite(d[dst]):
             out.append(None)
             continue

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 from collections import OrderedDict
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -241,6 +242,29 @@ def summarise(rec: RunRecord, visits: pd.DataFrame) -> dict[str, Any]:
             else {"agents_lost": 0}
         ),
     }
+
+
+def patrol_warnings(summary: Mapping[str, Any]) -> list[str]:
+    """What a run's summary shows the patrol failed to do, one line each (none for a baseline run).
+
+    Args:
+        summary: A run's summary (``summary.json``).
+    """
+    if not summary["agents"]:
+        return []
+    n, duration = summary["vertices"], summary["duration"]
+    if not summary["trips"]:
+        return [
+            f"no trip finished in {duration:g} s: no POI was visited but the {summary['agents']} starts; "
+            "run longer, or check the patrol edges' times (patrol-sumo validate estimates them)"
+        ]
+    unvisited = summary["unvisited_vertices"]
+    if unvisited:
+        return [
+            f"{unvisited} of {n} POIs were never visited in {duration:g} s (their idleness is the whole "
+            "run): more agents, a longer run or fewer POIs"
+        ]
+    return []
 
 
 def run_manifest(

@@ -51,6 +51,7 @@ LATER_DEFAULTS: dict[tuple[str, ...], Any] = {
     ("graph", "seed"): 1,
     ("graph", "loops"): None,  # the random source's
     ("sumo", "config"): None,
+    ("sumo", "seed"): None,
     ("output", "fleet_figures"): None,
     ("dynamics", "volume"): None,  # the traffic source's
     ("dynamics", "volume_column"): "multiplier",
@@ -173,19 +174,20 @@ def sumo_options(
     fit, profile = plan.road_fit, plan.profile
     return SumoOptions(
         step_length=sc.sumo.step_length,
-        seed=seeds.sumo(),
+        seed=sc.sumo.seed if sc.sumo.seed is not None else seeds.sumo(),
         backend="traci" if gui is not None else backend,
         gui=gui is not None,
         view=gui,
         time_to_teleport=sc.sumo.time_to_teleport,
+        # a user's configuration deals with collisions as its author chose (SUMO's default or its own)
+        collision_action=None if sc.sumo.config is not None else "warn",
         extra_args=(*extra, *sc.sumo.extra_args),
         log_file=sumo_log,
         # files or arguments of the user's may bring vehicles of their own
         other_vehicles=plan.traffic or bool(extra or sc.sumo.extra_args),
         begin=sc.begin,
-        fleet_figures=sc.output.fleet_figures
-        if sc.output.fleet_figures is not None
-        else sc.vehicle.kind == "car",
+        fleet_figures=sc.team.size > 0
+        and (sc.output.fleet_figures if sc.output.fleet_figures is not None else sc.vehicle.kind == "car"),
         speed_headroom=max(
             1.0,
             float(fit.factors.max()) if fit is not None else 1.0,

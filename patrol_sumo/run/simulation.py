@@ -518,7 +518,7 @@ class Simulation:
             "file": str(sc.sumo.config),
             "values_from": dict(sc.origins),
             "options_passed": list(config.options),
-            "options_the_run_sets": sorted(set(config.dropped)),
+            "changes": [str(change) for change in sc.sumo_config_changes()],
         }
 
     def _poi_manifest(self) -> list[dict[str, Any]]:

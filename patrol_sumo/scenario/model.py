@@ -103,19 +103,25 @@ class SumoSettings:
 
     Attributes:
         step_length: Simulation step (s).
-        time_to_teleport: SUMO's jam teleport time (s); negative disables teleports.
+        time_to_teleport: SUMO's jam teleport time (s); negative disables teleports. With a
+            ``config``: the configuration's, else SUMO's default (300 s).
+        seed: SUMO's random seed (background traffic's speeds, dawdling, departures); unset:
+            with a ``config``, the configuration's, else SUMO's default; without one, derived
+            from ``scenario.seed``. The patrol's own draws always come from ``scenario.seed``.
         additional: Extra SUMO additional files (``-a``).
         route_files: Extra SUMO route files (``-r``), e.g. background traffic.
         extra_args: More SUMO command-line arguments (not the begin or end: ``scenario.begin`` and
             ``scenario.duration`` say when the run is).
         config: A SUMO configuration (``.sumocfg``) the run is built on: its network (for a
             ``sumo_net`` graph), route files, additional files, begin, end (the duration),
-            step length and teleport time fill the keys the scenario leaves out, and its other
-            simulation options go to SUMO as they are.
+            step length, teleport time and seed fill the keys the scenario leaves out, and its
+            other simulation options go to SUMO as they are (``validate`` lists what the run
+            changes, and why).
     """
 
     step_length: Annotated[float, Range(ge=0.001, le=10, what="a step between 0.001 and 10 s")] = 1.0
     time_to_teleport: Annotated[float, Range()] = -1.0
+    seed: Annotated[int, NON_NEGATIVE] | None = None
     additional: tuple[Path, ...] = ()
     route_files: tuple[Path, ...] = ()
     extra_args: Annotated[tuple[str, ...], Described("a list of strings")] = ()
@@ -136,11 +142,12 @@ class TeamSettings:
     """The patrol team.
 
     Attributes:
-        size: Number of agents.
+        size: Number of agents; 0 runs the scenario's traffic alone (a baseline: the same windows
+            and seeds without the fleet, to measure what the fleet costs the other vehicles).
         starts: Start vertex per agent, or ``None`` to draw distinct starts from the run seed.
     """
 
-    size: Annotated[int, Range(ge=1)] = 1
+    size: Annotated[int, Range(ge=0)] = 1
     starts: Annotated[tuple[int, ...] | None, Described("a list of vertex ids")] = None
 
     def __post_init__(self) -> None:
@@ -371,6 +378,13 @@ class Scenario:
                     "the graph world drives no other vehicles: leave them out or use scenario.world = 'sumo'"
                 )
                 problems.append(self.problem("sumo.route_files", why))
+        if self.team.size == 0:  # a baseline: what needs a patrol has none
+            if self.world == "graph":
+                why = "a baseline (team.size = 0) is the scenario's traffic alone: the graph world has none"
+                problems.append(self.problem("team.size", why))
+            if self.output.record_edges:
+                why = "a baseline (team.size = 0) has no agents whose beliefs to record"
+                problems.append(self.problem("output.record_edges", why))
         if self.world not in ("sumo", "graph"):
             problems.append(
                 Problem(where, "scenario.world", f"expected 'sumo' or 'graph', got {self.world!r}")
@@ -420,6 +434,31 @@ class Scenario:
     def patrol_graph(self) -> LoadedGraph:
         """The patrol graph (and its road-network binding) for this scenario's vehicle (memoised)."""
         return load_graph(self.graph, self.vehicle.max_speed, self.vehicle.vclass)
+
+    def sumo_config_changes(self) -> list[Any]:
+        """How the run differs from its ``sumo.config`` as the author set it (empty without one).
+
+        Returns:
+            One :class:`~patrol_sumo.scenario.sumocfg.ConfigChange` per option the run leaves out
+            or sets otherwise, each with its reason.
+        """
+        if self.sumo.config is None:
+            return []
+        from patrol_sumo.scenario.sumocfg import config_changes, read_sumo_config
+
+        used: dict[str, object] = {
+            "route-files": [*self.sumo.route_files, *getattr(self.dynamics, "route_files", ())],
+            "additional-files": list(self.sumo.additional),
+            "begin": self.begin,
+            "end": self.begin + self.duration,
+            "step-length": self.sumo.step_length,
+            "time-to-teleport": self.sumo.time_to_teleport,
+            "seed": self.sumo.seed,
+        }
+        net = getattr(self.graph, "net", None)
+        if net is not None:
+            used["net-file"] = net
+        return config_changes(read_sumo_config(self.sumo.config), used, self.origins)
 
     def problem(self, key: str, message: str) -> Problem:
         """A problem with this scenario's value at ``key``, named where that value came from.

@@ -42,10 +42,12 @@ from patrol_sumo.scenario.model import (
     VehicleSettings,
     fault_agent_problem,
 )
-from patrol_sumo.scenario.sumocfg import SumoConfig, read_sumo_config
+from patrol_sumo.scenario.sumocfg import SumoConfig, read_sumo_config, sumo_default
 from patrol_sumo.world.vehicles import VehicleSpec
 
 SCENARIO_FILE = "scenario.toml"
+#: Where a value came from when neither the scenario nor its configuration set it (``origins``).
+SUMO_DEFAULT = "SUMO's default"
 
 #: Strategy and belief classes by kind and name, e.g. ``{"strategy": {"cr": CrStrategy}}``: their
 #: ``Params`` and declared capabilities. The run layer builds it from the registries, so this
@@ -247,7 +249,14 @@ _FROM_CONFIG: dict[tuple[str, str], Callable[[SumoConfig], Any]] = {
     ("sumo", "additional"): lambda c: [str(p) for p in c.additional] or None,
     ("sumo", "step_length"): lambda c: c.step_length,
     ("sumo", "time_to_teleport"): lambda c: c.time_to_teleport,
+    ("sumo", "seed"): lambda c: c.seed,
     ("scenario", "begin"): lambda c: c.begin,
+}
+#: Keys whose value, where neither the scenario nor its configuration sets one, is SUMO's default
+#: (not the one a scenario without a configuration has): the configuration runs as SUMO runs it.
+_SUMO_DEFAULTS: dict[tuple[str, str], tuple[str, Callable[[str], Any]]] = {
+    ("sumo", "time_to_teleport"): ("time-to-teleport", float),
+    ("sumo", "seed"): ("seed", int),
 }
 
 
@@ -291,6 +300,10 @@ def _apply_sumo_config(
         if value is not None and not (table == "graph" and graph_raw.get("source") != "sumo_net"):
             tables[table][key] = value
             origins[f"{table}.{key}"] = path.name
+        elif value is None and (table, key) in _SUMO_DEFAULTS:
+            option, parse = _SUMO_DEFAULTS[(table, key)]
+            tables[table][key] = parse(sumo_default(option))
+            origins[f"{table}.{key}"] = SUMO_DEFAULT
     if "duration" in run_raw:
         origins["scenario.duration"] = Path(r.file).name
     elif config.end is not None:
@@ -368,13 +381,14 @@ def _check_demand_files(
     """The demand's roads against the network, and its departures against the run's time window."""
     files = [(f"sumo.route_files[{i}]", p) for i, p in enumerate(sumo.route_files)]
     files += [(f"dynamics.route_files[{i}]", p) for i, p in enumerate(getattr(dynamics, "route_files", ()))]
-    if not files:
+    additional = [(f"sumo.additional[{i}]", p) for i, p in enumerate(sumo.additional)]
+    if not files and not additional:
         return
     if loaded.road is not None:
         roads, network = loaded.road.road_ids, loaded.road.net_file.name
     else:  # the network is built from the patrol graph: a road per patrol edge
         roads, network = frozenset(edge_id(u, v) for u, v in loaded.graph.edges), "the patrol graph's network"
-    r.problems += check_demand(files, roads, network, begin, duration, r.file)
+    r.problems += check_demand(files, roads, network, begin, duration, r.file, additional)
 
 
 def _check_graph(

@@ -40,6 +40,7 @@ VTYPE = "patrol"
 _SUBSCRIBED = (
     tc.VAR_STOP_STARTING_VEHICLES_IDS,
     tc.VAR_TELEPORT_STARTING_VEHICLES_IDS,
+    tc.VAR_TELEPORT_ENDING_VEHICLES_IDS,
     tc.VAR_COLLIDING_VEHICLES_IDS,
     tc.VAR_ARRIVED_VEHICLES_IDS,
     tc.VAR_DEPARTED_VEHICLES_IDS,
@@ -71,6 +72,8 @@ class SumoOptions:
         backend: ``"libsumo"`` or ``"traci"``.
         gui: Run sumo-gui (needs traci).
         time_to_teleport: SUMO's jam teleport time (s); negative disables teleports.
+        collision_action: SUMO's ``--collision.action`` (``None``: leave it to SUMO, or to a
+            configuration among ``extra_args``).
         extra_args: More SUMO command-line arguments.
         log_file: Where SUMO writes its messages (none if ``None``).
         speed_headroom: Patrol vehicles may drive this many times their nominal maximum speed where
@@ -90,6 +93,7 @@ class SumoOptions:
     backend: str = "libsumo"
     gui: bool = False
     time_to_teleport: float = -1.0
+    collision_action: str | None = "warn"
     extra_args: tuple[str, ...] = ()
     log_file: Path | None = None
     speed_headroom: float = 1.0
@@ -242,6 +246,7 @@ class SumoWorld(World):
         self._settings_dir: tempfile.TemporaryDirectory[str] | None = None
         self._next_view = math.inf
         self._background: dict[str, float] = {}  # other vehicles on the road: id -> departure time
+        self._teleporting: set[str] = set()  # other vehicles in a teleport now
 
     # --- lifecycle -----------------------------------------------------------------------
     def command(self) -> list[str]:
@@ -258,8 +263,7 @@ class SumoWorld(World):
             str(o.seed),
             "--time-to-teleport",
             f"{o.time_to_teleport:g}",
-            "--collision.action",
-            "warn",
+            *(["--collision.action", o.collision_action] if o.collision_action is not None else []),
             "--no-step-log",
             "true",
             "--duration-log.disable",
@@ -288,10 +292,14 @@ class SumoWorld(World):
         if _TRIPINFO in extra:
             unfinished = "--tripinfo-output.write-unfinished"
             return [] if unfinished in extra else [unfinished, "true"]
-        return [
-            _TRIPINFO, str(self._tripinfo_file()), "--tripinfo-output.write-unfinished", "true",
-            "--device.tripinfo.probability", "0", "--device.emissions.probability", "0",
-        ]  # fmt: skip
+        # only the patrol's type carries the devices, unless the user's options equip others
+        devices = [
+            arg
+            for device in ("tripinfo", "emissions")
+            if f"--device.{device}.probability" not in extra
+            for arg in (f"--device.{device}.probability", "0")
+        ]
+        return [_TRIPINFO, str(self._tripinfo_file()), "--tripinfo-output.write-unfinished", "true", *devices]
 
     def _tripinfo_file(self) -> Path | None:
         """Where SUMO writes the patrol vehicles' trip records (the user's file, if they asked for one)."""
@@ -522,6 +530,8 @@ class SumoWorld(World):
             teleported = res[tc.VAR_TELEPORT_STARTING_VEHICLES_IDS]
             if teleported:
                 self._on_teleports(teleported)
+            if self._teleporting:
+                self._teleporting.difference_update(res[tc.VAR_TELEPORT_ENDING_VEHICLES_IDS])
             collided = res[tc.VAR_COLLIDING_VEHICLES_IDS]
             if collided:
                 self._stats.collisions += len(collided)
@@ -573,8 +583,11 @@ class SumoWorld(World):
             if vid in by_id:
                 patrol.append(vid)
             elif vid in background:
+                # a vehicle whose teleport ends past its route's end arrived a step before SUMO lists it
+                late = self.options.step_length if vid in self._teleporting else 0.0
+                self._teleporting.discard(vid)
                 self._stats.traffic_arrived += 1
-                self._stats.traffic_travel_time += self._time - background.pop(vid)
+                self._stats.traffic_travel_time += self._time - late - background.pop(vid)
         if patrol:
             self._on_left_network(patrol)
 
@@ -612,7 +625,9 @@ class SumoWorld(World):
     def _on_teleports(self, vids: Sequence[str]) -> None:
         self._stats.teleports += len(vids)
         for vid in vids:
-            if vid in self._by_id:
+            if vid in self._background:
+                self._teleporting.add(vid)
+            elif vid in self._by_id:
                 self._stats.patrol_teleports += 1
                 log.warning("patrol vehicle %s teleported at t=%.1f (jammed)", vid, self._time)
 
