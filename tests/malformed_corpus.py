@@ -147,6 +147,31 @@ def _road_net(allow: str) -> Callable[[Path], None]:
     return build
 
 
+def _red_light_net(d: Path) -> None:
+    """A prepare step: ``net.net.xml``, a street a-b-c whose light at b is red for ever (netconvert)."""
+    import re
+    import subprocess
+
+    from patrol_sumo.sumo_env import sumo_binary
+
+    (d / "n.nod.xml").write_text('<nodes><node id="a" x="0" y="0"/><node id="b" x="200" y="0" '
+                                 'type="traffic_light"/><node id="c" x="400" y="0"/></nodes>')  # fmt: skip
+    edges = "".join(f'<edge id="{u}{v}" from="{u}" to="{v}"/>' for u, v in ("ab", "ba", "bc", "cb"))
+    (d / "n.edg.xml").write_text(f"<edges>{edges}</edges>")
+    args = [str(sumo_binary("netconvert")), "-n", str(d / "n.nod.xml"), "-e", str(d / "n.edg.xml"),
+            "--no-turnarounds.geometry", "false", "--offset.disable-normalization", "true"]  # fmt: skip
+    subprocess.run([*args, "-o", str(d / "net.net.xml")], check=True, capture_output=True)
+    links = re.search(r'<phase duration="[^"]*" state="([^"]*)"', (d / "net.net.xml").read_text()).group(1)  # type: ignore[union-attr]
+    (d / "red.tll.xml").write_text(
+        f'<tlLogics><tlLogic id="b" type="static" programID="0" offset="0">'
+        f'<phase duration="99999" state="{"r" * len(links)}"/></tlLogic></tlLogics>'
+    )
+    subprocess.run([*args, "--tllogic-files", str(d / "red.tll.xml"), "-o", str(d / "net.net.xml")],
+                   check=True, capture_output=True)  # fmt: skip
+    for name in ("n.nod.xml", "n.edg.xml", "red.tll.xml"):
+        (d / name).unlink()
+
+
 ROAD_TOML = '[graph]\nsource = "sumo_net"\nnet = "net.net.xml"\npois = "pois.csv"\n[team]\nsize = 1\n'
 ROAD_POIS = "name,x,y\nA,100,3\nB,197,100\n"
 
@@ -704,6 +729,19 @@ CASES: list[Case] = [
         "dynamics.source=traffic",
         'dynamics.volume="volume.csv"',
         files={"volume.csv": "hhmm,multiplier\n07:00,1.2\n08:00,-1\n"},
+    ),
+    sumocfg(
+        "sumocfg-seed-text",
+        "x.sumocfg: seed: expected an integer >= 0, got 'lucky'",
+        '<configuration><input><net-file value="net.net.xml"/></input>'
+        '<random_number><seed value="lucky"/></random_number></configuration>\n',
+    ),
+    Case(
+        "driven-prior-undrivable",
+        ("run", "{dir}", "--duration", "20", "--no-progress", "--output", "{dir}/out"),
+        'belief.prior: "driven": 2 of 2 patrol edges could not be driven in SUMO with no other traffic',
+        {"scenario.toml": ROAD_TOML, "pois.csv": "name,x,y\nA,60,-3\nB,340,-3\n"},
+        prepare=_red_light_net,
     ),
     Case(
         "import-sumo-no-network",

@@ -4,6 +4,7 @@ a forbidden turn, a demand for a time window of the day and a .sumocfg; an OSM e
 from __future__ import annotations
 
 import json
+import os
 import textwrap
 from pathlib import Path
 
@@ -15,7 +16,7 @@ from conftest import REPO, write_scenario
 from patrol_sumo.cli.main import main
 from patrol_sumo.graph.road_model import read_road_model
 from patrol_sumo.graph.sumo_net import edge_id
-from patrol_sumo.run import Simulation, build_plan, run_scenario
+from patrol_sumo.run import Simulation, build_plan, run_scenario, write_run
 from patrol_sumo.scenario import load_scenario
 from real_world import BEGIN, END, FORBIDDEN_TURN, FRINGE, departures, feature_city
 
@@ -372,3 +373,82 @@ def test_a_loaded_road_network_is_cached_by_its_inputs_contents(city: Path, tmp_
     moved.write_text((city / "pois.csv").read_text().replace("75,3", "80,3"))
     other = load_road_network(city / "city.net.xml", moved, "delaunay", cache_dir=cache)
     assert len(list((cache / "roads").iterdir())) == 2 and other.stops[0].pos != first.stops[0].pos
+
+
+# POIs at corners and middles of the town's streets, none at the signal (whose red a few trips hit)
+TOWN_POIS = [(_LAT0 + _STEP * i, _LON0 + 1.6 * _STEP * j) for i, j in ((0, 0), (0, 4), (4, 0), (4, 4), (1, 3),
+                                                                       (3, 1), (2, 0), (0, 2))]  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def osm_town(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The small OSM town through import-osm, its POIs at OSM nodes: a sumo_net scenario, no traffic."""
+    folder = tmp_path_factory.mktemp("osm-town")
+    (folder / "town.osm").write_text(small_osm())
+    assert main(["import-osm", str(folder / "town.osm"), str(folder / "town.net.xml.gz")]) == 0
+    (folder / "pois.csv").write_text(
+        "name,lat,lon\n" + "".join(f"p{k},{lat:.6f},{lon:.6f}\n" for k, (lat, lon) in enumerate(TOWN_POIS))
+    )
+    return write_scenario(
+        folder,
+        """
+        [scenario]
+        duration = 3000.0
+        [graph]
+        source = "sumo_net"
+        net = "town.net.xml.gz"
+        pois = "pois.csv"
+        [team]
+        size = 3
+        [strategy]
+        name = "sebs"
+        """,
+    )
+
+
+def test_the_driven_prior_is_the_roads_as_sumo_drives_them(osm_town: Path) -> None:
+    assert (osm_town / "town.net.xml.gz").read_bytes()[:2] == b"\x1f\x8b"  # import-osm wrote it gzipped
+    sc = load_scenario(osm_town)
+    assert sc.prior.kind == "driven"  # a road network's default; the grid keeps free-flow
+    assert load_scenario(REPO / "scenarios" / "synthetic" / "grid").prior.kind == "free-flow"
+    driven = run_scenario(sc).summary
+    free = run_scenario(load_scenario(osm_town, {"belief.prior": "free-flow"})).summary
+    # lazy keeps its prior, so its trip bias is the prior's: the lights, turns and stops are in it
+    assert driven["prior"] == "driven" and abs(driven["belief_trip_bias"]) < 0.05, driven["belief_trip_bias"]
+    assert free["belief_trip_bias"] < -0.05 and driven["trips"] > 20
+    # measured once: a second run reads the cached measurement
+    cached = sorted((Path(os.environ["PATROL_SUMO_CACHE"]) / "calibration").glob("driven-*.json"))
+    stamps = [f.stat().st_mtime_ns for f in cached]
+    assert cached and run_scenario(sc).summary["belief_trip_bias"] == driven["belief_trip_bias"]
+    assert [f.stat().st_mtime_ns for f in cached] == stamps
+
+
+def test_a_map_draws_each_patrol_edge_along_the_roads_it_drives(osm_town: Path, tmp_path: Path) -> None:
+    from patrol_sumo.report.maps import agent_positions, load_run_map
+
+    sc = load_scenario(osm_town, {"scenario.duration": 400.0, "belief.prior": "free-flow"})
+    folder = write_run(run_scenario(sc), tmp_path)
+    m = load_run_map(folder)
+    road = sc.patrol_graph().road
+    assert road is not None and len(m.paths) == len(m.edges) and m.roads
+    for (u, v), path in zip(m.edges, m.paths, strict=True):
+        drawn = float(np.hypot(*np.diff(path, axis=0).T).sum())
+        crossings = (
+            len(road.routes[(u, v)]) - 1
+        )  # the routed length is the roads', the junctions' crossings aside
+        assert 0.98 * road.graph.length(u, v) < drawn < road.graph.length(u, v) + 25.0 * crossings + 1.0
+        for end, poi in ((path[0], u), (path[-1], v)):  # from one POI's stop to the other's
+            assert float(np.hypot(*(end - m.positions[poi]))) < road.snaps[poi].moved + 1.0
+    # an agent mid-trip is on its patrol edge's roads, not on the straight line between the POIs
+    visits = m.visits.sort_values("time")
+    trip = visits[(visits["agent"] == 0) & (visits["trip_time"] > 0)].iloc[0]
+    a, b = int(trip["from_vertex"]), int(trip["vertex"])
+    mid = float(trip["time"]) - float(trip["trip_time"]) / 2
+    at = agent_positions(m.visits, m.positions, mid, m.by_edge)[0]
+    from sumolib.geomhelper import distancePointToPolygon
+
+    path = m.by_edge[(a, b)]
+    assert distancePointToPolygon(tuple(at), [tuple(p) for p in path]) < 1e-6
+    line = (m.positions[a] + m.positions[b]) / 2  # the straight line's middle, where it used to be drawn
+    assert distancePointToPolygon(tuple(line), [tuple(p) for p in path]) > 1.0
+    assert main(["plot-map", str(folder), "-o", str(tmp_path / "map.png")]) == 0

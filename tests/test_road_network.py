@@ -134,3 +134,112 @@ def test_loading_and_running_on_a_road_network_warns_of_nothing(city: Path, tmp_
         warnings.simplefilter("error")
         load_road_network(city / "city.net.xml", city / "pois.csv", "delaunay", cache_dir=tmp_path)
         run_scenario(load_scenario(city, {"scenario.duration": 60.0}))
+
+
+@pytest.fixture(scope="module")
+def rand_city(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A netgenerate city with two lanes and a sidewalk each way, traffic lights and curved roads."""
+    import subprocess
+
+    from patrol_sumo.sumo_env import sumo_binary
+
+    net = tmp_path_factory.mktemp("rand-city") / "city.net.xml"
+    subprocess.run(
+        [str(sumo_binary("netgenerate")), "--rand", "--rand.iterations", "150", "--seed", "11",
+         "--default.lanenumber", "2", "--tls.guess", "true", "--sidewalks.guess", "true",
+         "--no-turnarounds.geometry", "false", "-o", str(net)],
+        check=True, capture_output=True,
+    )  # fmt: skip
+    return net
+
+
+def test_the_network_reader_reads_what_sumolib_reads(rand_city: Path, tmp_path: Path) -> None:
+    import gzip
+
+    import numpy as np
+    import sumolib
+
+    from patrol_sumo.graph.road_model import VEHICLE_CLASSES, read_road_model
+
+    text = rand_city.read_text(encoding="utf-8")
+    # what a hand-edited network may hold: a commented-out road, single quotes, an entity in a name
+    first = text.index("<edge id=", text.index("<location"))
+    text = text[:first] + '<!-- <edge id="ghost" from="a" to="b"> -->\n' + text[first:]
+    text = text.replace('<edge id="', "<edge name='A &amp; B' id=\"", 1)
+    edited = tmp_path / "edited.net.xml.gz"
+    edited.write_bytes(gzip.compress(text.encode()))
+    net = sumolib.net.readNet(str(rand_city), withInternal=False)
+    for file in (rand_city, edited):
+        model = read_road_model(file)
+        assert list(model.ids) == [e.getID() for e in net.getEdges()] and "ghost" not in model.index
+        for i, e in enumerate(net.getEdges()):
+            assert (model.from_node[i], model.to_node[i]) == (e.getFromNode().getID(), e.getToNode().getID())
+            assert model.length[i] == e.getLength() and model.speed[i] == e.getSpeed()
+            assert model.edge_shape(i) == [tuple(p) for p in e.getShape(True)]
+            assert [lane.allowed for lane in model.lanes[i]] == [
+                frozenset(c for c in VEHICLE_CLASSES if lane.allows(c)) for lane in e.getLanes()
+            ]
+            box = model.boxes[i]
+            points = np.array([p[:2] for lane in e.getLanes() for p in lane.getShape()])
+            assert (points >= box[:2] - 1e-9).all() and (points <= box[2:] + 1e-9).all()
+        graph = model.successors("passenger")
+        for i, e in enumerate(net.getEdges()):
+            mine = {model.ids[j] for j in graph[i].indices}
+            assert mine == {o.getID() for o in e.getAllowedOutgoing("passenger")}, e.getID()
+    cut = tmp_path / "cut.net.xml"
+    cut.write_text(text[: len(text) // 2], encoding="utf-8")
+    with pytest.raises(InputError, match="it ends before </net>"):
+        read_road_model(cut)
+
+
+def test_pois_spread_evenly_over_distinct_roads(rand_city: Path) -> None:
+    import numpy as np
+
+    from patrol_sumo.graph.road_model import read_road_model
+    from patrol_sumo.graph.road_net import MIN_STOP_ROAD, spread_pois
+
+    model = read_road_model(rand_city)
+    usable = model.largest_part("passenger") & (model.length > MIN_STOP_ROAD)
+    labels, coords = spread_pois(model, usable, 30, seed=4)
+    assert labels == [f"poi{i}" for i in range(30)] and spread_pois(model, usable, 30, seed=4)[1] == coords
+    assert spread_pois(model, usable, 30, seed=5)[1] != coords
+    xy = np.array(coords)
+    # each POI on a road of its own: its point lies on a usable road's lane 0 (one road each)
+    lanes = model.lane_points
+    owners = set()
+    for x, y in coords:
+        hit = np.flatnonzero(np.hypot(lanes.xy[:, 0] - x, lanes.xy[:, 1] - y) < 1e3)
+        assert len(hit)
+        owners.add(min(range(len(model.ids)), key=lambda e: _distance(model, e, x, y)))
+    assert len(owners) == 30 and all(usable[e] for e in owners)
+    # even: no road's middle is much further from its nearest POI than POIs are from each other
+    mids = np.array(
+        [np.mean(model.edge_shape(int(e), junctions=False), axis=0) for e in np.flatnonzero(usable)]
+    )
+    reach = np.sqrt(((mids[:, None, :] - xy[None]) ** 2).sum(-1)).min(axis=1).max()
+    apart = np.sort(np.sqrt(((xy[:, None, :] - xy[None]) ** 2).sum(-1)), axis=1)[:, 1]
+    assert reach < 2.0 * float(np.median(apart)), (reach, np.median(apart))
+
+
+def _distance(model: object, e: int, x: float, y: float) -> float:
+    from sumolib.geomhelper import distancePointToPolygon
+
+    return float(distancePointToPolygon((x, y), model.edge_shape(e, junctions=False)))  # type: ignore[attr-defined]
+
+
+def test_a_bounded_route_search_finds_what_a_whole_search_finds(rand_city: Path) -> None:
+    from patrol_sumo.graph.road_model import read_road_model
+    from patrol_sumo.graph.road_net import _shortest_paths
+
+    model = read_road_model(rand_city)
+    part = [int(e) for e in model.largest_part("passenger").nonzero()[0]]
+    stops = part[::7][:12]
+    pairs = [(a, b) for a in range(len(stops)) for b in range(len(stops)) if a != b]
+    whole = _shortest_paths(model, "passenger", stops, pairs)
+    assert _shortest_paths(model, "passenger", stops, pairs, {a: 1e6 for a in range(len(stops))}) == whole
+    # a bound too short for every target: searched again without one, the same routes
+    assert _shortest_paths(model, "passenger", stops, pairs, {a: 0.0 for a in range(len(stops))}) == whole
+    assert all(
+        p is not None and p[0] == stops[a] and p[-1] == stops[b]
+        for (a, b), p in zip(pairs, whole, strict=True)
+    )

@@ -23,7 +23,8 @@ def cmd_validate(args: argparse.Namespace) -> int:
     from patrol_sumo.plugins import import_plugins
 
     import_plugins(args.plugin)
-    sc = _load(args.scenario, dict(parse_setting(item) for item in args.set))
+    overrides = dict(parse_setting(item) for item in args.set)
+    sc = _load(args.scenario, overrides, {key: ("--set", key) for key in overrides})
     for line in scenario_notes(sc):
         print(f"note: {line}")
     for line in coverage_warnings(sc):

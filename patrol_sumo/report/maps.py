@@ -1,10 +1,11 @@
 """Maps of a finished run: the road network, the patrol graph, vertices coloured by idleness, agents.
 
-Works headless (matplotlib's Agg). Idleness at a time ``T`` is ``T`` minus the vertex's last visit
+Works headless (matplotlib's Agg). On a road network each patrol edge is drawn along the roads it
+drives, over the network. Idleness at a time ``T`` is ``T`` minus the vertex's last visit
 at or before ``T`` (``T`` itself if it was never visited); over the run, the time-mean and the
-longest gap. An agent's position at ``T`` is on the straight line between the vertex it last
-reached and the one it reached next, by the fraction of that trip's time gone (the road it drove
-is not recorded).
+longest gap. An agent's position at ``T`` is between the vertex it last reached and the one it
+reached next, by the fraction of that trip's time gone: along the patrol edge's roads where the map
+has them (by length: the trip's own speeds are not recorded), else on the straight line.
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
@@ -22,6 +23,10 @@ from numpy.typing import NDArray
 
 from patrol_sumo.atomic import atomic_path
 from patrol_sumo.monitor import IdlenessMonitor
+
+if TYPE_CHECKING:
+    from patrol_sumo.graph.road_model import RoadModel
+    from patrol_sumo.graph.road_net import RoadNetwork
 
 #: The live view's scale: green at 0, yellow at half the scale, red at the scale.
 COLOURS = ("#00aa00", "#ffd200", "#dc0000")
@@ -39,6 +44,9 @@ class RunMap:
         visits: The run's visits (``time, agent, vertex, from_vertex``).
         duration: The run's length (s).
         roads: Road polylines of the SUMO network (may be empty).
+        paths: Per patrol edge (in ``edges`` order), the polyline along the roads it drives, from
+            one POI's stop to the other's; empty where the patrol graph is its own network (each
+            patrol edge is then one straight road).
     """
 
     name: str
@@ -48,14 +56,54 @@ class RunMap:
     visits: pd.DataFrame
     duration: float
     roads: tuple[NDArray[np.float64], ...] = ()
+    paths: tuple[NDArray[np.float64], ...] = ()
+
+    @property
+    def by_edge(self) -> dict[tuple[int, int], NDArray[np.float64]]:
+        """Each patrol edge's road path (none where the map has no paths)."""
+        return dict(zip(self.edges, self.paths, strict=True)) if self.paths else {}
 
 
-def road_shapes(net_file: Path) -> tuple[NDArray[np.float64], ...]:
+def road_shapes(model: RoadModel) -> tuple[NDArray[np.float64], ...]:
     """Every road's centre line (no junction-internal lanes) of a SUMO network."""
-    import sumolib
+    return tuple(np.asarray(model.edge_shape(e, junctions=False), dtype=float) for e in range(len(model.ids)))
 
-    net = sumolib.net.readNet(str(net_file), withInternal=False)
-    return tuple(np.asarray(e.getShape(), dtype=float) for e in net.getEdges())
+
+def patrol_paths(road: RoadNetwork, model: RoadModel) -> tuple[NDArray[np.float64], ...]:
+    """Each patrol edge's route over the roads as a polyline, from the origin's stop to the target's.
+
+    Args:
+        road: The patrol graph on its road network (stops and routes).
+        model: That network's roads (their shapes).
+    """
+    out = []
+    for u, v in road.graph.edges:
+        route = road.routes[(u, v)]
+        start, end = road.stops[u], road.stops[v]
+        pieces = []
+        for k, rid in enumerate(route):
+            e = model.index[rid]
+            shape = np.asarray(model.edge_shape(e, junctions=False), dtype=float)
+            length = float(model.length[e]) or 1.0
+            lo = start.pos / length if k == 0 else 0.0
+            hi = end.pos / length if k == len(route) - 1 else 1.0
+            pieces.append(_part(shape, lo, min(max(hi, lo), 1.0)))
+        out.append(np.concatenate(pieces))
+    return tuple(out)
+
+
+def _part(shape: NDArray[np.float64], lo: float, hi: float) -> NDArray[np.float64]:
+    """The stretch of a polyline between two fractions of its drawn length."""
+    seg = np.hypot(*np.diff(shape, axis=0).T) if len(shape) > 1 else np.zeros(0)
+    cum = np.concatenate([[0.0], np.cumsum(seg)])
+    total = float(cum[-1])
+    if total <= 0:
+        return shape[:1]
+    a, b = lo * total, hi * total
+    inner = shape[(cum > a) & (cum < b)]
+    ends = [np.interp(x, cum, shape[:, 0]) for x in (a, b)], [np.interp(x, cum, shape[:, 1]) for x in (a, b)]
+    first, last = np.array([ends[0][0], ends[1][0]]), np.array([ends[0][1], ends[1][1]])
+    return np.vstack([first, inner, last])
 
 
 def _monitor(visits: pd.DataFrame, n: int) -> IdlenessMonitor:
@@ -80,8 +128,17 @@ def idleness_over_run(
     return _monitor(visits, n).per_vertex(horizon)
 
 
-def agent_positions(visits: pd.DataFrame, positions: NDArray[np.float64], t: float) -> NDArray[np.float64]:
-    """Where every agent is at ``t``: between its last vertex and its next, by the trip's elapsed share."""
+def agent_positions(
+    visits: pd.DataFrame,
+    positions: NDArray[np.float64],
+    t: float,
+    paths: dict[tuple[int, int], NDArray[np.float64]] | None = None,
+) -> NDArray[np.float64]:
+    """Where every agent is at ``t``: between its last vertex and its next, by the trip's elapsed share.
+
+    Along the trip's patrol edge's road path where ``paths`` has it (by the share of its length),
+    else on the straight line between the two vertices.
+    """
     out = []
     for _, own in visits.sort_values("time").groupby("agent"):
         times, verts = own["time"].to_numpy(), own["vertex"].to_numpy(dtype=int)
@@ -92,7 +149,11 @@ def agent_positions(visits: pd.DataFrame, positions: NDArray[np.float64], t: flo
             out.append(positions[verts[k]])
         else:
             w = (t - times[k]) / (times[k + 1] - times[k])
-            out.append((1 - w) * positions[verts[k]] + w * positions[verts[k + 1]])
+            path = (paths or {}).get((int(verts[k]), int(verts[k + 1])))
+            if path is not None:
+                out.append(_part(path, w, w)[0])
+            else:
+                out.append((1 - w) * positions[verts[k]] + w * positions[verts[k + 1]])
     return np.array(out).reshape(-1, 2)
 
 
@@ -106,7 +167,8 @@ def _draw(
     if m.roads:
         ax.add_collection(LineCollection(m.roads, colors="0.75", linewidths=0.8, zorder=1))
     p = m.positions
-    ax.add_collection(LineCollection([(p[u], p[v]) for u, v in m.edges], colors="#4a6fa5", linewidths=0.8,
+    lines = list(m.paths) if m.paths else [(p[u], p[v]) for u, v in m.edges]  # along the roads, if any
+    ax.add_collection(LineCollection(lines, colors="#4a6fa5", linewidths=1.0 if m.paths else 0.8,
                                      alpha=0.6, zorder=2))  # fmt: skip
     extent = float(np.ptp(p, axis=0).max()) or 1.0
     size = min(max(3000.0 / max(len(p), 1), 18.0), 90.0)  # many vertices: smaller dots
@@ -141,7 +203,8 @@ def plot_run_map(m: RunMap, output: Path, times: Sequence[float] = (), scale: fl
     monitor = _monitor(m.visits, len(m.positions))
     panels: list[tuple[NDArray[np.float64], str, NDArray[np.float64] | None]]
     if times:
-        panels = [(monitor.idleness_at(t), f"t = {t:g} s", agent_positions(m.visits, m.positions, t))
+        along = m.by_edge
+        panels = [(monitor.idleness_at(t), f"t = {t:g} s", agent_positions(m.visits, m.positions, t, along))
                   for t in times]  # fmt: skip
     else:
         mean, worst = monitor.per_vertex(m.duration)
@@ -201,7 +264,7 @@ def animate_run_map(m: RunMap, output: Path, frames: int = 40, scale: float | No
         ax.clear()
         t = float(times[i])
         values = monitor.idleness_at(t)
-        _draw(ax, m, values, top, agent_positions(m.visits, m.positions, t))
+        _draw(ax, m, values, top, agent_positions(m.visits, m.positions, t, m.by_edge))
         ax.set_title(
             f"{m.name}\nt = {t:.0f} s   mean idleness {values.mean():.1f} s (red = {top:.0f} s)", fontsize=9
         )
@@ -245,9 +308,20 @@ def load_run_map(run_dir: Path, net_file: Path | None = None) -> RunMap:
     if not visits_file.is_file():
         raise InputError([Problem(str(run_dir), "", "expected a finished run holding visits.parquet")])
     visits = pd.read_parquet(visits_file)
-    graph = sc.patrol_graph().graph
+    loaded = sc.patrol_graph()
+    graph = loaded.graph
     net = net_file or run_net(run_dir)
     agents = int(visits["agent"].nunique()) if len(visits) else 0
+    paths: tuple[NDArray[np.float64], ...] = ()
+    roads: tuple[NDArray[np.float64], ...] = ()
+    if net is not None:
+        from patrol_sumo.graph.road_model import read_road_model
+
+        model = read_road_model(net)
+        roads = road_shapes(model)
+        road = loaded.road
+        if road is not None and all(r in model.index for route in road.routes.values() for r in route):
+            paths = patrol_paths(road, model)
     return RunMap(
         name=f"{sc.name}: {sc.strategy.name}/{sc.belief.name}, {agents} agents, {sc.duration:g} s",
         positions=graph.positions,
@@ -255,5 +329,6 @@ def load_run_map(run_dir: Path, net_file: Path | None = None) -> RunMap:
         edges=graph.edges,
         visits=visits,
         duration=sc.duration,
-        roads=road_shapes(net) if net is not None else (),
+        roads=roads,
+        paths=paths,
     )

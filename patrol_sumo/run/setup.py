@@ -25,6 +25,7 @@ from patrol_sumo.comms import CommsBus
 from patrol_sumo.dynamics import BuildContext, DynamicsPlan
 from patrol_sumo.errors import InputError, PatrolSumoError, Problem, SimulationError
 from patrol_sumo.graph.patrol_graph import PatrolGraph
+from patrol_sumo.graph.road_net import SPREAD_METHOD
 from patrol_sumo.graph.sumo_net import RoadStyle, build_sumo_net
 from patrol_sumo.run.seeds import RunSeeds
 from patrol_sumo.scenario import Scenario
@@ -76,6 +77,9 @@ def run_id(scenario: Scenario) -> str:
             table = table.get(p, {})
         if last in table and table[last] == default:
             del table[last]
+    graph = config.get("graph", {})
+    if isinstance(graph.get("pois"), int) and not isinstance(graph.get("pois"), bool):
+        graph["pois_spread"] = SPREAD_METHOD  # POIs spread by another method are other POIs
     params = config.get("strategy", {}).get("params", {})
     if params.get("weights") in SHIPPED:  # a shipped weight set by name: its contents, not its name
         params["weights"] = str(shipped_file(params["weights"]))
@@ -206,11 +210,28 @@ def sumo_config_options(scenario: Scenario) -> tuple[str, ...]:
 
 
 def starting_prior(
-    scenario: Scenario, free_flow: NDArray[np.float64], graph: PatrolGraph, seeds: RunSeeds
+    scenario: Scenario,
+    free_flow: NDArray[np.float64],
+    graph: PatrolGraph,
+    seeds: RunSeeds,
+    driven: NDArray[np.float64] | None = None,
 ) -> tuple[NDArray[np.float64], float | None]:
-    """The belief every agent starts from (read-only), and the fraction of noisy multipliers clipped."""
+    """The belief every agent starts from (read-only), and the fraction of noisy multipliers clipped.
+
+    Args:
+        scenario: The scenario (its ``prior``).
+        free_flow: Every edge's free-flow time, ``n × n``.
+        graph: The patrol graph.
+        seeds: The run's seeds (a noisy prior's draws).
+        driven: Every edge's time as SUMO drives it, ``n × n`` (needed for ``prior = "driven"``).
+    """
     p = scenario.prior
-    prior = free_flow if p.kind == "free-flow" else graph.nominal_matrix()
+    if p.kind == "driven":
+        if driven is None:
+            raise ValueError('prior = "driven" needs the times SUMO drove')
+        prior = driven
+    else:
+        prior = free_flow if p.kind == "free-flow" else graph.nominal_matrix()
     clipped = None
     if p.noise > 0:
         noisy = noisy_prior(prior, p.noise, seeds.prior(), p.noise_floor, p.noise_redraw)

@@ -183,6 +183,7 @@ class Simulation:
             planned = sc.replace(dynamics=dataclasses.replace(sc.dynamics, fit="patrol-edges"))  # type: ignore[call-arg]
         plan = build_plan(planned, layout, self._cache_dir)
         self._base_profile, self._road_fit = plan.profile, plan.road_fit
+        driven = self._driven(layout) if sc.prior.kind == "driven" else None
         self._options = sumo_options(sc, plan, seeds, self._backend, self._gui, self._sumo_log)
         world = self._world_factory(layout, sc.vehicle, self._options)
         self._world = world
@@ -190,7 +191,7 @@ class Simulation:
             self.graph = graph
             step = sc.sumo.step_length
             free_flow = edge_matrix(graph, layout.free_flow_times(sc.vehicle, step))
-            prior, self._noise_clipped = starting_prior(sc, free_flow, graph, seeds)
+            prior, self._noise_clipped = starting_prior(sc, free_flow, graph, seeds, driven)
             self._truth = TrueWeights(
                 layout,
                 sc.vehicle,
@@ -261,6 +262,23 @@ class Simulation:
         except BaseException:
             self.close()
             raise
+
+    def _driven(self, layout: Layout) -> NDArray[np.float64]:
+        """Every edge's time as the run's world drives it with no traffic, ``n × n`` (the driven prior).
+
+        SUMO's is measured (once per network, POIs and vehicle; cached); any other world drives
+        the layout's free-flow times exactly.
+        """
+        sc = self.scenario
+        step = sc.sumo.step_length
+        if self._world_factory is SumoWorld:
+            from patrol_sumo.run.calibration import driven_times
+
+            where = str(sc.folder / "scenario.toml")
+            times = driven_times(layout, sc.vehicle, step, self._cache_dir, where)
+        else:
+            times = layout.free_flow_times(sc.vehicle, step)
+        return edge_matrix(layout.graph, times)
 
     def close(self) -> None:
         """End the simulation (SUMO closes); safe to call twice."""

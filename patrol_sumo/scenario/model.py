@@ -179,8 +179,11 @@ class PriorSettings:
     """The belief every agent starts from (and the lazy belief keeps).
 
     Attributes:
-        kind: ``"free-flow"``: the stop-to-stop trip time SUMO gives each edge with no dynamics
-            (acceleration and braking included, whole steps); ``"nominal"``: length / speed (the
+        kind: ``"free-flow"``: each edge's routed time with one acceleration and one braking, in
+            whole steps (junctions, lights and turns left out); ``"driven"``: each edge's time as
+            SUMO drives it with no other traffic, the stop at the POI, junctions, traffic lights,
+            turns and lane changes included (measured once per network and vehicle, and cached;
+            the default on a ``sumo_net`` road network); ``"nominal"``: length / speed (the
             paper's L, lower than any trip SUMO measures).
         noise: σ of a fixed multiplicative noise ``1 + σZ`` per undirected edge, shared by the team
             (the paper's noise test); 0 for none.
@@ -188,7 +191,7 @@ class PriorSettings:
         noise_redraw: Draw a multiplier again instead of raising it to the floor.
     """
 
-    kind: Literal["free-flow", "nominal"] = "free-flow"
+    kind: Literal["free-flow", "nominal", "driven"] = "free-flow"
     noise: Annotated[float, NON_NEGATIVE] = 0.0
     noise_floor: Annotated[float, POSITIVE] = 0.05
     noise_redraw: bool = False
@@ -458,7 +461,8 @@ class Scenario:
         net = getattr(self.graph, "net", None)
         if net is not None:
             used["net-file"] = net
-        return config_changes(read_sumo_config(self.sumo.config), used, self.origins)
+        origins = {k: self.given[k][0] if k in self.given else v for k, v in self.origins.items()}
+        return config_changes(read_sumo_config(self.sumo.config), used, origins)
 
     def problem(self, key: str, message: str) -> Problem:
         """A problem with this scenario's value at ``key``, named where that value came from.

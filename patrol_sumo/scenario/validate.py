@@ -69,6 +69,8 @@ SECTIONS = (
 )
 #: ``[belief]`` keys that describe the prior, not the belief's own parameters.
 PRIOR_KEYS = {"prior": "kind", "noise": "noise", "noise_floor": "noise_floor", "noise_redraw": "noise_redraw"}
+#: The prior of a scenario on a SUMO road network (``graph.source = "sumo_net"``) that names none.
+ROAD_PRIOR = "driven"
 #: Default component names (the TOML tables may leave ``name`` out).
 DEFAULT_COMPONENTS = {"strategy": "cr", "belief": "lazy"}
 
@@ -177,9 +179,12 @@ def scenario_from_dict(
     strategy = r.component(r.table("strategy"), "strategy", catalog, set())
     belief_raw = r.table("belief")
     belief = r.component(belief_raw, "belief", catalog, set(PRIOR_KEYS))
+    prior_raw = {k: v for k, v in belief_raw.items() if k in PRIOR_KEYS}
+    if isinstance(graph, SumoNetSource):  # on real roads the prior is the roads as SUMO drives them
+        prior_raw.setdefault("prior", ROAD_PRIOR)
     prior = r.section(
         PriorSettings,
-        {k: v for k, v in belief_raw.items() if k in PRIOR_KEYS},
+        prior_raw,
         "belief",
         aliases={"prior": "kind"},
         extra_keys=frozenset({"name", "params"}),

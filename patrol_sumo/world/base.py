@@ -61,6 +61,7 @@ class WorldStats:
     Attributes:
         teleports: Teleports of any vehicle.
         patrol_teleports: Teleports of patrol vehicles (each is also logged as a warning).
+        agent_teleports: Per agent, how often its vehicle teleported.
         collisions: Vehicles involved in collisions (a collision of two vehicles counts 2).
         patrol_reinserted: Patrol vehicles that left the network and were put back.
         lost: Agents whose vehicle left the network and could not be put back, with the time.
@@ -78,6 +79,7 @@ class WorldStats:
 
     teleports: int = 0
     patrol_teleports: int = 0
+    agent_teleports: dict[int, int] = field(default_factory=dict)
     collisions: int = 0
     patrol_reinserted: int = 0
     steps: int = 0

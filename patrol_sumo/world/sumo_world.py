@@ -628,7 +628,9 @@ class SumoWorld(World):
             if vid in self._background:
                 self._teleporting.add(vid)
             elif vid in self._by_id:
+                agent = self._by_id[vid]
                 self._stats.patrol_teleports += 1
+                self._stats.agent_teleports[agent] = self._stats.agent_teleports.get(agent, 0) + 1
                 log.warning("patrol vehicle %s teleported at t=%.1f (jammed)", vid, self._time)
 
     def _on_left_network(self, vids: Sequence[str]) -> None:
