@@ -156,7 +156,8 @@ def sumo_alone(config: Path, begin: float, end: float, out: Path) -> dict[str, f
     stats, trips = out / "statistics.xml", out / "alone.tripinfo.xml"
     subprocess.run(
         [str(sumo_binary("sumo")), "-c", str(config), "--begin", f"{begin:g}", "--end", f"{end:g}",
-         "--statistic-output", str(stats), "--tripinfo-output", str(trips), "--no-warnings", "true"],
+         "--output-prefix", "", "--statistic-output", str(stats), "--tripinfo-output", str(trips),
+         "--no-warnings", "true"],
         check=True, capture_output=True, cwd=out,
     )  # fmt: skip
     root = ET.parse(stats).getroot()

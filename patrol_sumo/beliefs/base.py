@@ -68,6 +68,8 @@ class Belief(ABC):
     shares_observations: ClassVar[bool] = True
     #: Whether it reads ``context.future`` (validation then refuses dynamics with no known future).
     needs_future: ClassVar[bool] = False
+    #: Whether it reads ``context.truth`` at its decisions (with traffic: every road's time in SUMO).
+    reads_truth: ClassVar[bool] = False
 
     def __init__(self, params: Any, context: BeliefContext) -> None:
         self.params = params

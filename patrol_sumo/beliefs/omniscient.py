@@ -35,6 +35,7 @@ class OmniscientBelief(Belief):
     Params = OmniscientParams
     summary = "the true current travel time of every edge (from the profile or SUMO); a bound"
     shares_observations = False
+    reads_truth = True
 
     def __init__(self, params: OmniscientParams, context: BeliefContext) -> None:
         super().__init__(params, context)

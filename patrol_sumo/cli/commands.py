@@ -117,7 +117,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         last[0] = min(t, sc.duration)
 
     try:
-        backend = "libsumo" if args.backend == "graph" else args.backend  # the world is in the scenario
+        backend = "auto" if args.backend == "graph" else args.backend  # the world is in the scenario
         result = run_scenario(sc, backend=backend, gui=gui, progress=progress)
     finally:
         bar.close()

@@ -171,9 +171,10 @@ def cmd_import_sumo(args: argparse.Namespace) -> int:
         sections["sumo"]["route_files"] = []
         sections["dynamics"] = {"source": "traffic", "route_files": [rel(p) for p in config.route_files]}
     comment = (
-        f"Imported from {src.name} by patrol-sumo import-sumo.\n# Its network, demand, additional files,"
-        " begin, end and step length are used (a key set here overrides\n# the configuration's); the"
-        " demand runs as background traffic ([dynamics]), so beliefs may read SUMO's traffic."
+        f"Imported from {src.name} by patrol-sumo import-sumo: it runs as its author set it.\n# Its network,"
+        " demand, additional files, time window, step, teleport time, seed and other options are used\n# (a"
+        " key set here overrides the configuration's; patrol-sumo validate lists what the run changes);\n#"
+        " the demand runs as background traffic ([dynamics]), so beliefs may read SUMO's traffic."
     )
     with atomic_directory(out) as tmp:
         (tmp / "pois.csv").write_text(road.pois_csv(), encoding="utf-8")

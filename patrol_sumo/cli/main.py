@@ -147,9 +147,11 @@ def _parser() -> argparse.ArgumentParser:
     )
     r.add_argument(
         "--backend",
-        choices=("libsumo", "traci", "graph"),
-        default="libsumo",
-        help="SUMO's API (default libsumo), or graph: the graph world, no SUMO (scenario.world = graph)",
+        choices=("auto", "libsumo", "traci", "graph"),
+        default="auto",
+        help="SUMO's API: auto (default: traci, the sumo binary, where other traffic drives and the run "
+        "makes few calls; libsumo otherwise), libsumo or traci, the same simulation each; or graph: the "
+        "graph world, no SUMO (scenario.world = graph)",
     )
     r.add_argument("--gui", action="store_true", help="watch it in sumo-gui (uses traci; same results)")
     _add_view_options(r)

@@ -407,14 +407,17 @@ def read_road_model(path: Path) -> RoadModel:
             [Problem(str(path), "", "not a whole SUMO network: it ends before </net> (cut short?)")]
         )
     index = {e: i for i, e in enumerate(ids)}
-    links = [
-        (index[f], index[t], fl, tl, allowed)
-        for f, t, fl, tl, allowed in reader.connections
-        if f in index and t in index and fl < len(lanes[index[f]]) and tl < len(lanes[index[t]])
-    ]
-    columns: list[tuple[Any, ...]] = list(zip(*links, strict=True)) if links else [(), (), (), (), ()]
-    frm, to, frm_lane, to_lane = (np.array(column, dtype=np.int64) for column in columns[:4])
-    connections = Connections(frm, to, frm_lane, to_lane, tuple(columns[4]))
+    # the links between normal roads of the network (one naming a road or a lane it lacks is left out)
+    raw = reader.connections
+    frm, to = (np.array([index.get(e, -1) for e in column], dtype=np.int64) for column in raw[:2])
+    frm_lane, to_lane = (np.array(column, dtype=np.int64) for column in raw[2:4])
+    sizes = np.array([len(road) for road in lanes], dtype=np.int64)
+    known = (frm >= 0) & (to >= 0)
+    known[known] &= (frm_lane[known] < sizes[frm[known]]) & (to_lane[known] < sizes[to[known]])
+    kept = np.flatnonzero(known)
+    connections = Connections(
+        frm[kept], to[kept], frm_lane[kept], to_lane[kept], tuple(raw[4][k] for k in kept)
+    )
     location = reader.location
     offset = tuple(float(v) for v in location.get("netOffset", "0,0").split(","))
     box = tuple(float(v) for v in location.get("convBoundary", "0,0,0,0").split(","))
@@ -445,6 +448,8 @@ _TAG = re.compile(
 )
 _ATTR = re.compile(r"""([^\s=/]+)\s*=\s*(?:"([^"]*)"|'([^']*)')""")
 _ATTR_DOUBLE = re.compile(r'([^\s=/]+)\s*=\s*"([^"]*)"')  # netconvert quotes every value so
+#: A connection's first four attributes as netconvert writes them.
+_LINK = re.compile(r'\s*from="([^"]*)"\s+to="([^"]*)"\s+fromLane="(\d+)"\s+toLane="(\d+)"')
 #: What the start tags may not be read inside of: comments and character data (opening, closing).
 _SKIPPED = (("<!--", "-->"), ("<![CDATA[", "]]>"))
 
@@ -477,7 +482,14 @@ class _NetReader:
         self.from_node: list[str] = []
         self.to_node: list[str] = []
         self.lanes: list[list[Lane]] = []
-        self.connections: list[tuple[str, str, int, int, frozenset[str]]] = []
+        #: The links between roads read: their origin, destination, lanes and permissions, by column.
+        self.connections: tuple[list[str], list[str], list[int], list[int], list[frozenset[str]]] = (
+            [],
+            [],
+            [],
+            [],
+            [],
+        )
         self.nodes: dict[str, Point3] = {}
         self.location: dict[str, str] = {}
         self.seen_net = False
@@ -487,17 +499,22 @@ class _NetReader:
 
     def read(self, text: str) -> None:
         pos = 0
+        ahead = {opening: text.find(opening) for opening, _ in _SKIPPED}  # the next of each kind
         while pos < len(text):
-            skipped = [(text.find(a, pos), a, b) for a, b in _SKIPPED]
-            skipped = [x for x in skipped if x[0] >= 0]
-            at, _, close = min(skipped) if skipped else (len(text), "", "")
-            self._scan(text, pos, at)
-            if not skipped:
+            for opening, _ in _SKIPPED:
+                if 0 <= ahead[opening] < pos:  # inside what was just passed over: look further on
+                    ahead[opening] = text.find(opening, pos)
+            found = [(at, opening, closing) for opening, closing in _SKIPPED if (at := ahead[opening]) >= 0]
+            if not found:
+                self._scan(text, pos, len(text))
                 break
-            after = text.find(close, at)
+            at, opening, closing = min(found)
+            self._scan(text, pos, at)
+            after = text.find(closing, at + len(opening))
             if after < 0:
                 raise ValueError("a comment or character data section is not closed")
-            pos = after + len(close)
+            pos = after + len(closing)
+            ahead[opening] = text.find(opening, pos)
         self.closed = text.rfind("</net>") > 0
 
     def _allowed(self, a: dict[str, str]) -> frozenset[str]:
@@ -509,7 +526,8 @@ class _NetReader:
 
     def _scan(self, text: str, start: int, end: int) -> None:
         in_road = self._in_road
-        lanes, connections = self.lanes, self.connections
+        lanes = self.lanes
+        link_from, link_to, link_from_lane, link_to_lane, link_allowed = self.connections
         for m in _TAG.finditer(text, start, end):
             tag, body = m.groups()
             if tag == "lane":
@@ -519,10 +537,24 @@ class _NetReader:
                         Lane(float(a["speed"]), float(a["length"]), self._allowed(a), a.get("shape", ""))
                     )
             elif tag == "connection":
+                plain = _LINK.match(body)  # netconvert's order, no permissions of its own: no dict to build
+                if plain is not None and "allow=" not in body and "&" not in body:
+                    frm, to, frm_lane, to_lane = plain.groups()
+                    if to[:1] != ":":
+                        link_from.append(frm)
+                        link_to.append(to)
+                        link_from_lane.append(int(frm_lane))
+                        link_to_lane.append(int(to_lane))
+                        link_allowed.append(VEHICLE_CLASSES)
+                    continue
                 a = _attributes(body)
                 frm, to = a["from"], a["to"]
                 if frm[:1] != ":" and to[:1] != ":":
-                    connections.append((frm, to, int(a["fromLane"]), int(a["toLane"]), self._allowed(a)))
+                    link_from.append(frm)
+                    link_to.append(to)
+                    link_from_lane.append(int(a["fromLane"]))
+                    link_to_lane.append(int(a["toLane"]))
+                    link_allowed.append(self._allowed(a))
             elif tag == "edge":
                 a = _attributes(body)
                 in_road = a.get("function") in (None, "") and a["id"][:1] != ":"

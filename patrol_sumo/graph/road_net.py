@@ -518,6 +518,7 @@ def _sample_along(model: RoadModel, rows: np.ndarray, count: int) -> tuple[np.nd
     lanes = model.lane_points
     lane = lanes.first[rows]
     sizes = lanes.count[lane]
+    # the shape points of every road's lane 0, road after road: row k of lane l is start[l] + k
     take = np.repeat(lanes.start[lane], sizes) + (
         np.arange(int(sizes.sum())) - np.repeat(np.cumsum(sizes) - sizes, sizes)
     )
@@ -531,6 +532,7 @@ def _sample_along(model: RoadModel, rows: np.ndarray, count: int) -> tuple[np.nd
     spacing = max(SPREAD_SPACING, float(total.sum()) / (SPREAD_SAMPLES * count))
     many = total > 1.5 * spacing
     per_road = np.where(many, np.floor((total - spacing / 2) / spacing).astype(np.int64) + 1, 1)
+    # sample k of a road lies k spacings (from half a spacing in) along it, or at its middle
     owner = np.repeat(np.arange(len(first)), per_road)
     k = np.arange(len(owner)) - np.repeat(np.cumsum(per_road) - per_road, per_road)
     offset = np.where(many[owner], spacing / 2 + k * spacing, total[owner] / 2)

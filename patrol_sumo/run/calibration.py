@@ -19,6 +19,7 @@ import hashlib
 import json
 import logging
 from collections.abc import Iterator
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -87,6 +88,32 @@ def measure_free_flow(
     return out
 
 
+#: SUMO options that name demand (route files): a calibration leaves them out.
+_DEMAND = ("-r", "--route-files", "--routes")
+
+
+def without_demand(args: tuple[str, ...]) -> tuple[str, ...]:
+    """SUMO arguments less the route files they name (``-r a,b`` and its synonyms)."""
+    out: list[str] = []
+    skip = False
+    for arg in args:
+        if skip:
+            skip = False
+        elif arg in _DEMAND:
+            skip = True
+        elif not arg.startswith(tuple(f"{d}=" for d in _DEMAND)):
+            out.append(arg)
+    return tuple(out)
+
+
+def _digested(arg: str) -> str:
+    """An argument with every existing file it names (comma-separated lists too) as its content digest."""
+    parts = arg.split(",")
+    if not all(part and Path(part).is_file() for part in parts):
+        return arg
+    return ",".join(hashlib.sha256(Path(part).read_bytes()).hexdigest()[:16] for part in parts)
+
+
 @contextlib.contextmanager
 def _quiet(logger: logging.Logger) -> Iterator[None]:
     """``logger``'s warnings held back: a calibration car's teleport is no news to the user."""
@@ -109,19 +136,26 @@ DRIVEN_METHOD = 1
 
 
 def driven_times(
-    layout: Layout, vehicle: VehicleSpec, step: float = 1.0, cache_dir: Path | None = None, where: str = ""
+    layout: Layout,
+    vehicle: VehicleSpec,
+    options: SumoOptions | None = None,
+    cache_dir: Path | None = None,
+    where: str = "",
 ) -> NDArray[np.float64]:
     """Every patrol edge's stop-to-stop trip time as SUMO drives it with no other traffic (s).
 
     One SUMO run: a car at every POI drives to each of its neighbours and back, :data:`DRIVEN_LAPS`
     times over; every trip along one patrol edge from a stop is a sample (the first trip after a
-    car's insertion is not), and an edge's time is the mean of its samples. Cached by the
-    network's and the POIs' contents, the vehicle and the step.
+    car's insertion is not), and an edge's time is the mean of its samples. SUMO runs with the
+    run's own options (its signal programs and driving models in additional files and
+    configuration options included), less its demand: no route files, every other vehicle scaled
+    away (``--scale 0``). Cached by the contents of the network, the POIs' stops and routes, the
+    options' files, the vehicle and the step.
 
     Args:
         layout: The patrol graph on its network.
         vehicle: The patrol vehicle.
-        step: SUMO's step length (s).
+        options: The run's SUMO options (default: SUMO's, a 1 s step).
         cache_dir: Where measurements are cached (default: the patrol-sumo cache).
         where: The scenario file, for the problem of an edge that cannot be driven.
 
@@ -132,6 +166,19 @@ def driven_times(
         InputError: If some patrol edge's trip never finished in the calibration run.
     """
     graph = layout.graph
+    given = options or SumoOptions()
+    # the run's options less its demand, teleports on: a calibration never waits for ever in a jam
+    options = replace(
+        given,
+        backend="libsumo",
+        gui=False,
+        view=None,
+        log_file=None,
+        fleet_figures=False,
+        time_to_teleport=DRIVEN_TELEPORT,
+        extra_args=(*without_demand(given.extra_args), "--scale", "0"),
+    )
+    step = options.step_length
     key_doc = json.dumps(
         [
             "driven",
@@ -141,7 +188,8 @@ def driven_times(
             [(s.edge, s.pos, s.lane) for s in layout.road.stops] if isinstance(layout, RoadLayout) else None,
             sorted(f"{u},{v}:{','.join(layout.sumo_edges(u, v))}" for u, v in graph.edges),
             vehicle.__dict__,
-            step,
+            [step, options.begin, options.seed, options.collision_action, options.speed_headroom],
+            [_digested(arg) for arg in options.extra_args],
             sumo_version(),
         ],
         sort_keys=True,
@@ -170,7 +218,6 @@ def driven_times(
     limit += DRIVEN_STAGGER * len(cars)
     # teleports as SUMO's default: cars that lock each other in a junction are freed (and their
     # trips left out), where with teleports off they would wait for ever
-    options = SumoOptions(step_length=step, time_to_teleport=DRIVEN_TELEPORT)
     with _quiet(logging.getLogger("patrol_sumo.world.sumo")), SumoWorld(layout, vehicle, options) as world:
         world.start(cars)
         first = [True] * len(cars)

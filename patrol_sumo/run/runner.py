@@ -17,7 +17,7 @@ __all__ = ["LANE_WIDTH", "RunResult", "build_layout", "build_plan", "run_id", "r
 def run_scenario(
     scenario: Scenario,
     *,
-    backend: str = "libsumo",
+    backend: str = "auto",
     gui: bool | GuiOptions = False,
     progress: Callable[[float], None] | None = None,
     cache_dir: Path | None = None,
@@ -27,7 +27,8 @@ def run_scenario(
 
     Args:
         scenario: The validated scenario.
-        backend: ``"libsumo"`` or ``"traci"`` (``gui`` forces traci).
+        backend: ``"auto"`` (the cheaper for the run), ``"libsumo"`` or ``"traci"`` (``gui``
+            forces traci); every one gives the same simulation.
         gui: Show sumo-gui (``True``, or the view's :class:`GuiOptions`).
         progress: Called with the simulation time as the run advances.
         cache_dir: Where built networks are cached.

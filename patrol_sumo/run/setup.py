@@ -176,10 +176,12 @@ def sumo_options(
     if route_files:
         extra += ["-r", ",".join(str(p) for p in route_files)]
     fit, profile = plan.road_fit, plan.profile
+    # files or arguments of the user's may bring vehicles of their own
+    others = plan.traffic or bool(extra or sc.sumo.extra_args)
     return SumoOptions(
         step_length=sc.sumo.step_length,
         seed=sc.sumo.seed if sc.sumo.seed is not None else seeds.sumo(),
-        backend="traci" if gui is not None else backend,
+        backend="traci" if gui is not None else chosen_backend(backend, others, calls_often(sc, plan)),
         gui=gui is not None,
         view=gui,
         time_to_teleport=sc.sumo.time_to_teleport,
@@ -187,8 +189,7 @@ def sumo_options(
         collision_action=None if sc.sumo.config is not None else "warn",
         extra_args=(*extra, *sc.sumo.extra_args),
         log_file=sumo_log,
-        # files or arguments of the user's may bring vehicles of their own
-        other_vehicles=plan.traffic or bool(extra or sc.sumo.extra_args),
+        other_vehicles=others,
         begin=sc.begin,
         fleet_figures=sc.team.size > 0
         and (sc.output.fleet_figures if sc.output.fleet_figures is not None else sc.vehicle.kind == "car"),
@@ -198,6 +199,40 @@ def sumo_options(
             float(profile.factors.max()) if profile is not None else 1.0,
         ),
     )
+
+
+#: The backends a run can ask for: ``auto`` chooses one of the others for the scenario.
+BACKENDS = ("auto", "libsumo", "traci")
+
+
+def calls_often(scenario: Scenario, plan: DynamicsPlan) -> bool:
+    """Whether a run calls SUMO many times a step or a decision: speed edits, or reading its edge times."""
+    reads_truth = BELIEFS.get(scenario.belief.name).reads_truth and plan.traffic
+    return (
+        plan.profile is not None
+        or plan.road_fit is not None
+        or reads_truth
+        or bool(scenario.output.record_edges)
+    )
+
+
+def chosen_backend(backend: str, other_vehicles: bool, many_calls: bool) -> str:
+    """The API a run reaches SUMO through: ``backend``, or for ``"auto"`` the cheaper one for the run.
+
+    Both give the same simulation. libsumo's calls cost almost nothing, but its simulation steps
+    run slower than the ``sumo`` binary's (about 10-20 % in a dense city); traci's calls cost a
+    round trip to the binary each. Where other vehicles drive and the run makes few calls (no
+    speed edits, no reading of every road's travel time), SUMO's own steps are nearly all of the
+    run: traci, the binary. Otherwise libsumo.
+
+    Raises:
+        ValueError: If ``backend`` is not one of :data:`BACKENDS`.
+    """
+    if backend not in BACKENDS:
+        raise ValueError(f"backend must be one of {', '.join(BACKENDS)}, got {backend!r}")
+    if backend != "auto":
+        return backend
+    return "traci" if other_vehicles and not many_calls else "libsumo"
 
 
 def sumo_config_options(scenario: Scenario) -> tuple[str, ...]:

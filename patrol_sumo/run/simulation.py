@@ -103,8 +103,10 @@ class Simulation:
 
     Args:
         scenario: The validated scenario.
-        backend: ``"libsumo"`` or ``"traci"`` (``gui`` forces traci), the API to SUMO; or
-            ``"graph"``: the graph world instead of SUMO (the scenario's ``world = "graph"``).
+        backend: The API to SUMO: ``"auto"`` (traci where other traffic makes SUMO's own steps
+            most of the run, libsumo otherwise: see :func:`~patrol_sumo.run.setup.chosen_backend`),
+            ``"libsumo"`` or ``"traci"`` (``gui`` forces traci), all giving the same simulation;
+            or ``"graph"``: the graph world instead of SUMO (the scenario's ``world = "graph"``).
         gui: Show sumo-gui: ``True``, or :class:`~patrol_sumo.world.gui.GuiOptions` for the delay,
             the colour scale, screenshots. The view never changes the results.
         progress: Called with the simulation time after every step.
@@ -121,7 +123,7 @@ class Simulation:
         self,
         scenario: Scenario,
         *,
-        backend: str = "libsumo",
+        backend: str = "auto",
         gui: bool | GuiOptions = False,
         progress: Callable[[float], None] | None = None,
         cache_dir: Path | None = None,
@@ -183,8 +185,8 @@ class Simulation:
             planned = sc.replace(dynamics=dataclasses.replace(sc.dynamics, fit="patrol-edges"))  # type: ignore[call-arg]
         plan = build_plan(planned, layout, self._cache_dir)
         self._base_profile, self._road_fit = plan.profile, plan.road_fit
-        driven = self._driven(layout) if sc.prior.kind == "driven" else None
         self._options = sumo_options(sc, plan, seeds, self._backend, self._gui, self._sumo_log)
+        driven = self._driven(layout, self._options) if sc.prior.kind == "driven" else None
         world = self._world_factory(layout, sc.vehicle, self._options)
         self._world = world
         try:
@@ -263,21 +265,21 @@ class Simulation:
             self.close()
             raise
 
-    def _driven(self, layout: Layout) -> NDArray[np.float64]:
+    def _driven(self, layout: Layout, options: SumoOptions) -> NDArray[np.float64]:
         """Every edge's time as the run's world drives it with no traffic, ``n × n`` (the driven prior).
 
-        SUMO's is measured (once per network, POIs and vehicle; cached); any other world drives
-        the layout's free-flow times exactly.
+        SUMO's is measured with the run's own options, its demand left out (once per network,
+        POIs, vehicle and options; cached); any other world drives the layout's free-flow times
+        exactly.
         """
         sc = self.scenario
-        step = sc.sumo.step_length
         if self._world_factory is SumoWorld:
             from patrol_sumo.run.calibration import driven_times
 
             where = str(sc.folder / "scenario.toml")
-            times = driven_times(layout, sc.vehicle, step, self._cache_dir, where)
+            times = driven_times(layout, sc.vehicle, options, self._cache_dir, where)
         else:
-            times = layout.free_flow_times(sc.vehicle, step)
+            times = layout.free_flow_times(sc.vehicle, sc.sumo.step_length)
         return edge_matrix(layout.graph, times)
 
     def close(self) -> None:

@@ -12,7 +12,6 @@ scenario key overrides.
 
 from __future__ import annotations
 
-import logging
 import math
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping
@@ -22,8 +21,6 @@ from pathlib import Path
 from patrol_sumo.clock import format_clock, parse_clock
 from patrol_sumo.errors import InputError, Problem, read_text
 from patrol_sumo.sumo_env import SumoOption, sumo_options
-
-log = logging.getLogger("patrol_sumo.scenario")
 
 #: Options a configuration gives that are the scenario's own keys (SUMO's option -> the key).
 TAKEN = {

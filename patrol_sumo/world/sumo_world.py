@@ -38,6 +38,7 @@ log = logging.getLogger("patrol_sumo.world.sumo")
 
 VTYPE = "patrol"
 _SUBSCRIBED = (
+    tc.VAR_TIME,  # with the step's reply: under traci, no round trip of its own
     tc.VAR_STOP_STARTING_VEHICLES_IDS,
     tc.VAR_TELEPORT_STARTING_VEHICLES_IDS,
     tc.VAR_TELEPORT_ENDING_VEHICLES_IDS,
@@ -518,8 +519,8 @@ class SumoWorld(World):
         while self._time < until - eps:
             try:
                 step()
-                now = float(sim.getTime())
                 res = sim.getSubscriptionResults()
+                now = float(res[tc.VAR_TIME])
             except Exception as exc:  # SUMO died or refused to go on (libsumo/traci raise their own)
                 said = self._conn.said() if self._conn is not None else ""
                 more = f" (SUMO said: {said})" if said else ""
