@@ -93,13 +93,15 @@ class SumoConnection:
 
     def said(self) -> str:
         """What the SUMO process wrote to its standard error (traci), its last line first; "" if nothing."""
-        if self._stderr is None:
+        lines = [ln.strip() for ln in self.stderr_text().splitlines() if ln.strip()]
+        return " ".join(reversed(lines[-2:]))
+
+    def stderr_text(self) -> str:
+        """Everything the SUMO process wrote to its standard error so far (traci); "" under libsumo."""
+        if self._stderr is None or self._stderr.closed:
             return ""
         self._stderr.seek(0)
-        lines = [
-            ln.strip() for ln in self._stderr.read().decode("utf-8", "replace").splitlines() if ln.strip()
-        ]
-        return " ".join(reversed(lines[-2:]))
+        return str(self._stderr.read().decode("utf-8", "replace"))
 
     @classmethod
     def open(cls, cmd: list[str], backend: str) -> SumoConnection:

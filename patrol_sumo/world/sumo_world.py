@@ -29,7 +29,7 @@ from numpy.typing import NDArray
 from patrol_sumo.errors import SimulationError
 from patrol_sumo.sumo_env import sumo_binary
 from patrol_sumo.world.base import Arrival, PatrolFigures, World, WorldStats
-from patrol_sumo.world.connection import SumoConnection
+from patrol_sumo.world.connection import SumoConnection, SumoStartError
 from patrol_sumo.world.gui import GuiOptions, GuiView, default_scale, slowed_roads, view_settings
 from patrol_sumo.world.layout import Layout, Trip
 from patrol_sumo.world.vehicles import VehicleSpec
@@ -332,9 +332,9 @@ class SumoWorld(World):
         for v in starts:
             if not 0 <= v < self.layout.graph.n:
                 raise ValueError(f"start vertex {v} is not in the graph")
-        self._conn = SumoConnection.open(self.command(), self.options.backend)
+        conn = self._conn = SumoConnection.open(self.command(), self.options.backend)
         try:
-            api = self._conn.api
+            api = conn.api
             self._define_vtype(api)
             api.simulation.subscribe(list(_SUBSCRIBED))
             self._vehicles = [_Vehicle(f"patrol{i}", at=v) for i, v in enumerate(starts)]
@@ -342,6 +342,12 @@ class SumoWorld(World):
             self._time = float(api.simulation.getTime()) - self.options.begin
             if self.options.gui:
                 self._open_view(api, len(starts))
+        except conn.gone as exc:
+            # traci connects before SUMO has read its route files; a file it then rejects ends
+            # the process at the first command, which is SUMO refusing to start as libsumo reports it
+            said = conn.stderr_text()
+            self.close()
+            raise SumoStartError(str(exc), said) from None
         except Exception:
             self.close()
             raise
