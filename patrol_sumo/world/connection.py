@@ -91,6 +91,15 @@ class SumoConnection:
         #: The exceptions that mean SUMO is gone (crashed, killed, its window closed).
         self.gone: tuple[type[BaseException], ...] = (_fatal(backend),)
 
+    @property
+    def constants(self) -> Any:
+        """The backend's module of TraCI constants (``VAR_TIME``, …): libsumo's or traci's."""
+        if self.backend == "libsumo":
+            from libsumo import constants
+        else:
+            import traci.constants as constants
+        return constants
+
     def said(self) -> str:
         """What the SUMO process wrote to its standard error (traci), its last line first; "" if nothing."""
         lines = [ln.strip() for ln in self.stderr_text().splitlines() if ln.strip()]

@@ -20,10 +20,6 @@ from typing import Any
 
 import numpy as np
 
-try:  # the same constants; libsumo's come without importing the whole traci client (~50 ms)
-    from libsumo import constants as tc
-except ImportError:  # pragma: no cover - a platform without the libsumo wheel
-    import traci.constants as tc
 from numpy.typing import NDArray
 
 from patrol_sumo.errors import SimulationError
@@ -37,14 +33,16 @@ from patrol_sumo.world.vehicles import VehicleSpec
 log = logging.getLogger("patrol_sumo.world.sumo")
 
 VTYPE = "patrol"
+#: The simulation's variables read each step, by their names in the backend's constants (libsumo's
+#: or traci's: the same values; a traci run need not load libsumo). In this order in ``_Step``.
 _SUBSCRIBED = (
-    tc.VAR_TIME,  # with the step's reply: under traci, no round trip of its own
-    tc.VAR_STOP_STARTING_VEHICLES_IDS,
-    tc.VAR_TELEPORT_STARTING_VEHICLES_IDS,
-    tc.VAR_TELEPORT_ENDING_VEHICLES_IDS,
-    tc.VAR_COLLIDING_VEHICLES_IDS,
-    tc.VAR_ARRIVED_VEHICLES_IDS,
-    tc.VAR_DEPARTED_VEHICLES_IDS,
+    "VAR_TIME",  # with the step's reply: under traci, no round trip of its own
+    "VAR_STOP_STARTING_VEHICLES_IDS",
+    "VAR_TELEPORT_STARTING_VEHICLES_IDS",
+    "VAR_TELEPORT_ENDING_VEHICLES_IDS",
+    "VAR_COLLIDING_VEHICLES_IDS",
+    "VAR_ARRIVED_VEHICLES_IDS",
+    "VAR_DEPARTED_VEHICLES_IDS",
 )
 #: SUMO options that say where trip records go; a user who sets them gets our patrol figures from them.
 _TRIPINFO = "--tripinfo-output"
@@ -226,6 +224,7 @@ class SumoWorld(World):
         self.vehicle = vehicle
         self.options = options
         self._conn: SumoConnection | None = None
+        self._vars: tuple[int, ...] = ()  # the subscribed variables' ids (the backend's constants)
         self._vehicles: list[_Vehicle] = []
         self._by_id: dict[str, int] = {}
         self._stats = WorldStats()
@@ -336,7 +335,8 @@ class SumoWorld(World):
         try:
             api = conn.api
             self._define_vtype(api)
-            api.simulation.subscribe(list(_SUBSCRIBED))
+            self._vars = tuple(getattr(conn.constants, name) for name in _SUBSCRIBED)
+            api.simulation.subscribe(list(self._vars))
             self._vehicles = [_Vehicle(f"patrol{i}", at=v) for i, v in enumerate(starts)]
             self._by_id = {veh.vid: i for i, veh in enumerate(self._vehicles)}
             self._time = float(api.simulation.getTime()) - self.options.begin
@@ -522,30 +522,31 @@ class SumoWorld(World):
         by_id = self._by_id
         eps = self.options.step_length * 1e-3
         begin = self.options.begin
+        time_, stops, teleport_starts, teleport_ends, collisions, arrived, departed_ = self._vars
         while self._time < until - eps:
             try:
                 step()
                 res = sim.getSubscriptionResults()
-                now = float(res[tc.VAR_TIME])
+                now = float(res[time_])
             except Exception as exc:  # SUMO died or refused to go on (libsumo/traci raise their own)
                 said = self._conn.said() if self._conn is not None else ""
                 more = f" (SUMO said: {said})" if said else ""
                 raise SimulationError(f"SUMO stopped at t = {self._time:g} s: {exc}{more}") from None
             self._stats.steps += 1
             self._time = now - begin
-            stopped = res[tc.VAR_STOP_STARTING_VEHICLES_IDS]
-            teleported = res[tc.VAR_TELEPORT_STARTING_VEHICLES_IDS]
+            stopped = res[stops]
+            teleported = res[teleport_starts]
             if teleported:
                 self._on_teleports(teleported)
             if self._teleporting:
-                self._teleporting.difference_update(res[tc.VAR_TELEPORT_ENDING_VEHICLES_IDS])
-            collided = res[tc.VAR_COLLIDING_VEHICLES_IDS]
+                self._teleporting.difference_update(res[teleport_ends])
+            collided = res[collisions]
             if collided:
                 self._stats.collisions += len(collided)
-            departed = res[tc.VAR_DEPARTED_VEHICLES_IDS]
+            departed = res[departed_]
             if departed:
                 self._on_departed(departed)
-            gone = res[tc.VAR_ARRIVED_VEHICLES_IDS]
+            gone = res[arrived]
             if gone:
                 self._on_arrived(gone)
             if self._pending:

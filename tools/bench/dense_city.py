@@ -18,7 +18,7 @@ CPU is user + system time of the process and the processes it waited for (SUMO u
 the operating system; for a patrol run it is also split into the patrol-sumo process's own (the
 controller: Python, imports, start-up) and its SUMO's (traci: the binary as a child process). The
 patrol's start-up caches (its road network, the driven prior) are warm: one untimed run of each
-case comes first. Prints medians and the median ratio of each pair.
+case comes first, and so do Python's compiled modules. Prints medians and the median ratio of each pair.
 
     .venv/bin/python tools/bench/dense_city.py [--repeats 5] [--config CFG] [--cases 4:12,16:200]
 """
@@ -103,6 +103,16 @@ def cpu(cmd: list[str], cwd: Path, env: dict[str, str]) -> tuple[float, float]:
         return total, float(mine) if mine else total
 
 
+def installed_like(folder: Path) -> dict[str, str]:
+    """The environment with Python's compiled modules kept (in ``folder``), as a pip install has them.
+
+    Under ``PYTHONDONTWRITEBYTECODE`` every run would compile patrol-sumo's modules afresh (0.3 s
+    of CPU that no installed copy spends); the warm-up run writes them, the timed runs read them.
+    """
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    return env | {"PYTHONPYCACHEPREFIX": str(folder / "pycache")}
+
+
 def main() -> int:
     """Print the CPU figures and ratios."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -129,7 +139,7 @@ def main() -> int:
             config = folder / "user" / args.config.name
         read = read_sumo_config(config)
         window = ["--begin", f"{read.begin or 0:g}", "--end", f"{read.end:g}"] if read.end else []
-        env = os.environ | {"PATROL_SUMO_CACHE": str(folder / "cache")}
+        env = installed_like(folder) | {"PATROL_SUMO_CACHE": str(folder / "cache")}
         cases = [tuple(int(x) for x in c.split(":")) for c in args.cases.split(",")]
         out = str(folder / "out")
         runs = {f"{a} agents, {p} POIs, {b}": [str(PATROL), "run", str(scenario(folder, config, a, p)),

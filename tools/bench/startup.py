@@ -17,7 +17,6 @@ Prints the medians (wall seconds) and the median ratio of the pairs.
 from __future__ import annotations
 
 import argparse
-import os
 import statistics
 import subprocess
 import sys
@@ -27,6 +26,7 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 PATROL = REPO / ".venv" / "bin" / "patrol-sumo"
 
 
@@ -59,6 +59,8 @@ def main() -> int:
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--net", type=Path, help="a network of your own (default: build the 20,000-road city)")
     args = ap.parse_args()
+    from dense_city import installed_like
+
     from patrol_sumo.graph.road_model import read_road_model
     from patrol_sumo.sumo_env import sumo_binary
 
@@ -69,6 +71,8 @@ def main() -> int:
         print(f"{net.name}: {roads:,} roads, {net.stat().st_size / 1e6:.0f} MB; {args.repeats} repeats, wall")
         quiet = ["--no-step-log", "true", "--no-warnings", "true"]
         load = [str(sumo_binary("sumo")), "-n", str(net), "--end", "0", *quiet]
+        compiled = [sys.executable, "-m", "compileall", "-q", str(REPO / "patrol_sumo")]
+        subprocess.run(compiled, check=True, env=installed_like(folder))  # as a pip install has them
         for pois in (int(p) for p in args.pois.split(",")):
             scenario = folder / f"s{pois}"
             scenario.mkdir()
@@ -78,7 +82,8 @@ def main() -> int:
             )
             ours, sumo = [], []
             for k in range(args.repeats):
-                env = os.environ | {"PATROL_SUMO_CACHE": str(folder / f"cache-{pois}-{k}")}  # empty each time
+                # patrol-sumo's caches empty each time; Python's compiled modules kept, as installed
+                env = installed_like(folder) | {"PATROL_SUMO_CACHE": str(folder / f"cache-{pois}-{k}")}
                 ours.append(wall([str(PATROL), "validate", str(scenario)], env))
                 sumo.append(wall(load, env))
             ratios = [a / b for a, b in zip(ours, sumo, strict=True)]
