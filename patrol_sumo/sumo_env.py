@@ -66,6 +66,15 @@ def sumo_version() -> str:
         return first.rsplit(" ", 1)[-1] if first else "unknown"
 
 
+def default_cache_dir() -> Path:
+    """``$PATROL_SUMO_CACHE`` or ``$XDG_CACHE_HOME/patrol-sumo`` (``~/.cache/patrol-sumo``)."""
+    env = os.environ.get("PATROL_SUMO_CACHE")
+    if env:
+        return Path(env)
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "patrol-sumo"
+
+
 @dataclass(frozen=True)
 class SumoOption:
     """One option of the ``sumo`` binary, as its configuration template declares it.
@@ -87,31 +96,37 @@ class SumoOption:
 def sumo_options() -> dict[str, SumoOption]:
     """Every option of the ``sumo`` binary by name and by each of its synonyms (``n`` for ``net-file``).
 
-    Read once per process from ``sumo --save-template`` (a few tens of milliseconds).
+    Read from ``sumo --save-template`` once per SUMO binary (the template is cached beside the
+    built networks, keyed by the binary's path, size and time) and once per process.
 
     Raises:
         PatrolSumoError: If SUMO cannot write its template.
     """
+    import hashlib
     import subprocess
-    import tempfile
     import xml.etree.ElementTree as ET
 
-    with tempfile.TemporaryDirectory(prefix="patrol-sumo-") as folder:
-        template = Path(folder) / "template.xml"
-        try:
-            proc = subprocess.run(
-                [str(sumo_binary("sumo")), "--save-template", str(template)],
-                capture_output=True,
-                text=True,
-                check=False,
-            )
-        except OSError as exc:
-            raise PatrolSumoError(f"sumo --save-template failed: {exc}") from None
-        try:
-            root = ET.parse(template).getroot()
-        except (OSError, ET.ParseError):
-            said = proc.stderr.strip() or f"exit status {proc.returncode}"
-            raise PatrolSumoError(f"sumo --save-template failed: {said}") from None
+    from patrol_sumo.atomic import atomic_path
+
+    binary = sumo_binary("sumo")
+    st = binary.stat()
+    key = hashlib.sha256(f"{binary.resolve()}|{st.st_size}|{st.st_mtime_ns}".encode()).hexdigest()[:16]
+    template = default_cache_dir() / "sumo" / f"template-{key}.xml"
+    try:
+        root = ET.parse(template).getroot()
+    except (OSError, ET.ParseError):  # not cached yet (or unreadable): SUMO writes it
+        template.parent.mkdir(parents=True, exist_ok=True)
+        with atomic_path(template) as partial:
+            try:
+                command = [str(binary), "--save-template", str(partial)]
+                proc = subprocess.run(command, capture_output=True, text=True, check=False)
+            except OSError as exc:
+                raise PatrolSumoError(f"sumo --save-template failed: {exc}") from None
+            try:
+                root = ET.parse(partial).getroot()
+            except (OSError, ET.ParseError):
+                said = proc.stderr.strip() or f"exit status {proc.returncode}"
+                raise PatrolSumoError(f"sumo --save-template failed: {said}") from None
     options: dict[str, SumoOption] = {}
     for section in root:
         for el in section:

@@ -15,7 +15,8 @@ import pytest
 from conftest import REPO, write_scenario
 from patrol_sumo.cli.main import main
 from patrol_sumo.graph.coverage import coverage
-from patrol_sumo.graph.generators import ring_graph
+from patrol_sumo.graph.generators import random_planar_graph, ring_graph
+from patrol_sumo.graph.patrol_graph import PatrolGraph
 from patrol_sumo.run import Simulation, patrol_warnings
 from patrol_sumo.scenario import load_scenario
 from patrol_sumo.scenario.demand import Flow, describe_demand, scan_demand
@@ -166,6 +167,30 @@ def test_the_coverage_bounds_of_a_ring() -> None:
     assert two.warnings(30.0, ring)[0].startswith("2 agents cannot visit all 6 POIs in 30 s")
     assert two.warnings(60.0, ring)[0].startswith("2 agents may not visit all 6 POIs in 60 s")
     assert coverage(ring, 0).warnings(1.0, ring) == []  # a baseline patrols nothing
+
+
+def test_the_coverage_bounds_take_each_pair_s_quicker_direction() -> None:
+    import numpy as np
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import minimum_spanning_tree
+
+    base = random_planar_graph(40, 800.0, 600.0, seed=5, speed=10.0).graph.copy()
+    rng = np.random.default_rng(2)
+    for u, v, data in base.edges(data=True):  # one direction slower, by a random factor
+        data["nominal_time"] *= 1.0 + (rng.random() if u > v else 0.0)
+    graph = PatrolGraph(base)
+    times = np.asarray(graph.edge_nominal_times)
+    quicker = np.full((graph.n, graph.n), np.inf)
+    for (x, y), t in zip(graph.edges, times, strict=True):
+        a, b = min(x, y), max(x, y)
+        quicker[a, b] = min(quicker[a, b], t)
+    rows, cols = np.nonzero(np.isfinite(quicker))
+    weights = coo_matrix((quicker[rows, cols], (rows, cols)), shape=quicker.shape)
+    tree = np.sort(minimum_spanning_tree(weights).data)  # the reference
+    three = coverage(graph, 3)
+    assert len(tree) == graph.n - 1
+    assert three.at_best == pytest.approx(tree[:-2].sum() / 3)
+    assert three.by_tour == pytest.approx(2 * tree.sum() / 3)
 
 
 def test_a_run_that_does_not_patrol_says_so(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -46,7 +46,7 @@ def cmd_fetch_routes(args: argparse.Namespace) -> int:
     import os
 
     from patrol_sumo.graph.poi_graph import poi_edges
-    from patrol_sumo.graph.sumo_net import default_cache_dir
+    from patrol_sumo.sumo_env import default_cache_dir
     from patrol_sumo.travel.google_routes import URL, FetchSettings, RoutesFetcher, plan
 
     try:

@@ -21,9 +21,8 @@ from numpy.typing import NDArray
 from patrol_sumo.clock import parse_clock
 from patrol_sumo.dynamics.base import DYNAMICS, BuildContext, DynamicsPlan, DynamicsSource
 from patrol_sumo.errors import InputError, Problem, SimulationError, read_text
-from patrol_sumo.graph.sumo_net import default_cache_dir
 from patrol_sumo.params import NON_NEGATIVE, POSITIVE
-from patrol_sumo.sumo_env import sumo_home, sumo_version
+from patrol_sumo.sumo_env import default_cache_dir, sumo_home, sumo_version
 
 log = logging.getLogger("patrol_sumo.dynamics.traffic")
 

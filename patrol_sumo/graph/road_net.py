@@ -230,7 +230,7 @@ def load_road_network(
         InputError: If a POI cannot be snapped, two POIs share a road, the network has no road for
             ``vclass``, or an edge has no route.
     """
-    from patrol_sumo.graph.sumo_net import default_cache_dir
+    from patrol_sumo.sumo_env import default_cache_dir
 
     radius = SNAP_RADIUS if snap_radius is None else snap_radius
     if vclass not in VEHICLE_CLASSES:

@@ -19,7 +19,7 @@ from xml.sax.saxutils import quoteattr
 
 from patrol_sumo.errors import SimulationError
 from patrol_sumo.graph.patrol_graph import PatrolGraph
-from patrol_sumo.sumo_env import sumo_binary, sumo_version
+from patrol_sumo.sumo_env import default_cache_dir, sumo_binary, sumo_version
 
 log = logging.getLogger("patrol_sumo.graph.sumo_net")
 
@@ -74,15 +74,6 @@ def plain_xml(graph: PatrolGraph, style: RoadStyle) -> tuple[str, str]:
         )
     edges.append("</edges>\n")
     return "\n".join(nodes), "\n".join(edges)
-
-
-def default_cache_dir() -> Path:
-    """``$PATROL_SUMO_CACHE`` or ``$XDG_CACHE_HOME/patrol-sumo`` (``~/.cache/patrol-sumo``)."""
-    env = os.environ.get("PATROL_SUMO_CACHE")
-    if env:
-        return Path(env)
-    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return Path(base) / "patrol-sumo"
 
 
 def netconvert_cached(

@@ -27,8 +27,7 @@ from numpy.typing import NDArray
 
 from patrol_sumo.atomic import write_text_atomic
 from patrol_sumo.errors import InputError, Problem
-from patrol_sumo.graph.sumo_net import default_cache_dir
-from patrol_sumo.sumo_env import sumo_version
+from patrol_sumo.sumo_env import default_cache_dir, sumo_version
 from patrol_sumo.world.layout import Layout, RoadLayout
 from patrol_sumo.world.sumo_world import SumoOptions, SumoWorld
 from patrol_sumo.world.vehicles import VehicleSpec

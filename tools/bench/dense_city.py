@@ -20,6 +20,10 @@ controller: Python, imports, start-up) and its SUMO's (traci: the binary as a ch
 patrol's start-up caches (its road network, the driven prior) are warm: one untimed run of each
 case comes first, and so do Python's compiled modules. Prints medians and the median ratio of each pair.
 
+With ``--together`` each patrol run and a SUMO alone run go at the same time, one per core (a
+traci patrol's controller and SUMO take turns, so it keeps to one core): a shared host's slow
+minutes then slow both sides of a pair, where in turn they shift the ratio by up to ±0.3.
+
     .venv/bin/python tools/bench/dense_city.py [--repeats 5] [--config CFG] [--cases 4:12,16:200]
 """
 
@@ -32,15 +36,19 @@ import statistics
 import subprocess
 import sys
 import tempfile
+from collections.abc import Callable
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 PATROL = REPO / ".venv" / "bin" / "patrol-sumo"
 
 
 def build(folder: Path, period: float, duration: float) -> Path:
     """The city, its routed demand and its ``.sumocfg`` in ``folder``; returns the configuration."""
+    from real_city import city_config
+
     from patrol_sumo.sumo_env import sumo_binary, sumo_home
 
     net = folder / "city.net.xml"
@@ -58,14 +66,7 @@ def build(folder: Path, period: float, duration: float) -> Path:
          "-o", str(folder / "demand.trips.xml"), "-r", str(folder / "demand.rou.xml")],
         check=True, capture_output=True, cwd=folder,
     )  # fmt: skip
-    config = folder / "city.sumocfg"
-    config.write_text(
-        "<configuration>\n"
-        '  <input><net-file value="city.net.xml"/><route-files value="demand.rou.xml"/></input>\n'
-        f'  <time><begin value="0"/><end value="{duration:g}"/></time>\n'
-        "</configuration>\n"
-    )
-    return config
+    return city_config(folder, 0.0, duration)
 
 
 def scenario(folder: Path, config: Path, agents: int, pois: int) -> Path:
@@ -79,28 +80,42 @@ def scenario(folder: Path, config: Path, agents: int, pois: int) -> Path:
     return out
 
 
+def started(cmd: list[str], cwd: Path, env: dict[str, str]) -> Callable[[], tuple[float, float]]:
+    """Start ``cmd``; the returned call waits for it and gives its CPU seconds (see :func:`cpu`)."""
+    said = tempfile.TemporaryFile()  # noqa: SIM115 (closed by the returned call)
+    own = tempfile.NamedTemporaryFile(suffix=".cpu", delete=False)  # noqa: SIM115
+    own.close()
+    if cmd[0] == str(PATROL):  # the same command, run so that it reports its own usage
+        code = (
+            "import atexit, resource, sys; from patrol_sumo.cli.main import main; "
+            "atexit.register(lambda: open(sys.argv[1], 'w').write(str(sum(resource.getrusage("
+            "resource.RUSAGE_SELF)[:2])))); sys.exit(main(sys.argv[2:]))"
+        )
+        cmd = [sys.executable, "-c", code, own.name, *cmd[1:]]
+    proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.DEVNULL, stderr=said)  # never a pipe
+
+    def finished() -> tuple[float, float]:
+        _, status, usage = os.wait4(proc.pid, 0)
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        mine = Path(own.name).read_text()
+        Path(own.name).unlink()
+        said.seek(0)
+        complaint = said.read().decode()[-400:]
+        said.close()
+        if proc.returncode != 0:
+            raise SystemExit(f"{cmd[0]} failed ({proc.returncode}): {complaint}")
+        total = usage.ru_utime + usage.ru_stime
+        return total, float(mine) if mine else total
+
+    return finished
+
+
 def cpu(cmd: list[str], cwd: Path, env: dict[str, str]) -> tuple[float, float]:
     """User + system seconds of ``cmd`` with every process it waited for, and of ``cmd`` alone.
 
     A patrol-sumo process writes its own figure (``resource``'s self usage at exit) to a file.
     """
-    with tempfile.TemporaryFile() as said, tempfile.NamedTemporaryFile(suffix=".cpu") as own:
-        if cmd[0] == str(PATROL):  # the same command, run so that it reports its own usage
-            code = (
-                "import atexit, resource, sys; from patrol_sumo.cli.main import main; "
-                "atexit.register(lambda: open(sys.argv[1], 'w').write(str(sum(resource.getrusage("
-                "resource.RUSAGE_SELF)[:2])))); sys.exit(main(sys.argv[2:]))"
-            )
-            cmd = [sys.executable, "-c", code, own.name, *cmd[1:]]
-        proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.DEVNULL, stderr=said)  # never a pipe
-        _, status, usage = os.wait4(proc.pid, 0)
-        proc.returncode = os.waitstatus_to_exitcode(status)
-        if proc.returncode != 0:
-            said.seek(0)
-            raise SystemExit(f"{cmd[0]} failed ({proc.returncode}): {said.read().decode()[-400:]}")
-        total = usage.ru_utime + usage.ru_stime
-        mine = Path(own.name).read_text()
-        return total, float(mine) if mine else total
+    return started(cmd, cwd, env)()
 
 
 def installed_like(folder: Path) -> dict[str, str]:
@@ -125,6 +140,11 @@ def main() -> int:
     ap.add_argument("--duration", type=float, default=3600.0, help="the built city's hour")
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--floor", action="store_true", help="also libsumo stepping the configuration alone")
+    ap.add_argument(
+        "--together",
+        action="store_true",
+        help="each pair at once (one per core), not in turn",
+    )
     args = ap.parse_args()
     from patrol_sumo.scenario.demand import describe_demand
     from patrol_sumo.scenario.sumocfg import read_sumo_config
@@ -150,28 +170,39 @@ def main() -> int:
                  "libsumo.simulationStep(float(sys.argv[-1])); libsumo.close()", *alone]  # fmt: skip
         for cmd in runs.values():  # warm the patrol's caches: road network, driven prior
             cpu(cmd, folder, env)
-        times: dict[str, list[tuple[float, float]]] = {"SUMO alone": [], **{k: [] for k in runs}}
+        # per case: (its CPU, its own process's, SUMO alone's of the same pair)
+        times: dict[str, list[tuple[float, float, float]]] = {k: [] for k in runs}
         if args.floor:
             times["libsumo alone"] = []
+        alone_times: list[float] = []
         for _ in range(args.repeats):
-            times["SUMO alone"].append(cpu(alone, config.parent, env))
+            if args.together:  # each pair at once, one per core: the host's ups and downs hit both
+                for name, cmd in [*runs.items(), *([("libsumo alone", floor)] if args.floor else [])]:
+                    base, mine = started(alone, config.parent, env), started(cmd, folder, env)
+                    (b, _), (t, o) = base(), mine()
+                    alone_times.append(b)
+                    times[name].append((t, o, b))
+                continue
+            b, _ = cpu(alone, config.parent, env)
+            alone_times.append(b)
             for name, cmd in runs.items():
-                times[name].append(cpu(cmd, folder, env))
+                times[name].append((*cpu(cmd, folder, env), b))
             if args.floor:
-                times["libsumo alone"].append(cpu(floor, config.parent, env))
-        base = [total for total, _ in times["SUMO alone"]]
+                times["libsumo alone"].append((*cpu(floor, config.parent, env), b))
         demand = describe_demand(
             [*read.route_files, *read.additional], read.begin or 0.0, read.end or 86400.0
         )
         print(f"{config.name}: {demand}")
+        how = "each pair at once" if args.together else "alternating"
         print(
-            f"{args.repeats} repeats: CPU s (median), ratio to SUMO alone (median of the pairs, range); "
-            "patrol-sumo's own process and its SUMO's"
+            f"{args.repeats} repeats, {how}: CPU s (median), ratio to SUMO alone (median of the pairs, "
+            "range); patrol-sumo's own process and its SUMO's"
         )
+        print(f"  {'SUMO alone':<30} {statistics.median(alone_times):7.2f} s")
         for name, values in times.items():
-            totals = [total for total, _ in values]
-            ratios = [v / b for v, b in zip(totals, base, strict=True)]
-            own = statistics.median(mine for _, mine in values)
+            totals = [total for total, _, _ in values]
+            ratios = [total / b for total, _, b in values]
+            own = statistics.median(mine for _, mine, _ in values)
             split = (
                 f"   own {own:6.2f} s, SUMO {statistics.median(totals) - own:7.2f} s"
                 if own < min(totals)

@@ -38,19 +38,41 @@ from city import bare  # noqa: E402
 BEGIN = 25200  # 07:00
 
 
-def build(folder: Path, pois: int, duration: float) -> Path:
-    """The city, its demand, its ``.sumocfg`` and a POI list; returns the configuration."""
-    from patrol_sumo.graph.road_model import read_road_model
-    from patrol_sumo.sumo_env import sumo_binary, sumo_home
+def random_city(folder: Path, iterations: int) -> Path:
+    """``folder/city.net.xml``: a netgenerate random city of ``iterations`` junctions (about 3 roads
+    each) with two lanes each way, a sidewalk as lane 0 and traffic lights at the busy junctions."""
+    from patrol_sumo.sumo_env import sumo_binary
 
     net = folder / "city.net.xml"
     subprocess.run(
-        [str(sumo_binary("netgenerate")), "--rand", "--rand.iterations", "2200", "--rand.max-distance", "250",
-         "--rand.min-distance", "100", "--rand.connectivity", "0.95", "--seed", "7",
-         "--default.lanenumber", "2", "--default.speed", "13.89", "--tls.guess", "true",
+        [str(sumo_binary("netgenerate")), "--rand", "--rand.iterations", str(iterations),
+         "--rand.max-distance", "250", "--rand.min-distance", "100", "--rand.connectivity", "0.95",
+         "--seed", "7", "--default.lanenumber", "2", "--default.speed", "13.89", "--tls.guess", "true",
          "--sidewalks.guess", "true", "--no-turnarounds.geometry", "false", "-o", str(net)],
         check=True, capture_output=True,
     )  # fmt: skip
+    return net
+
+
+def city_config(folder: Path, begin: float, end: float, processing: str = "") -> Path:
+    """``folder/city.sumocfg`` naming ``city.net.xml`` and ``demand.rou.xml`` over ``[begin, end)``."""
+    config = folder / "city.sumocfg"
+    config.write_text(
+        "<configuration>\n"
+        '  <input><net-file value="city.net.xml"/><route-files value="demand.rou.xml"/></input>\n'
+        f'  <time><begin value="{begin:g}"/><end value="{end:g}"/></time>\n'
+        + (f"  <processing>{processing}</processing>\n" if processing else "")
+        + "</configuration>\n"
+    )
+    return config
+
+
+def build(folder: Path, pois: int, duration: float) -> Path:
+    """The city, its demand, its ``.sumocfg`` and a POI list; returns the configuration."""
+    from patrol_sumo.graph.road_model import read_road_model
+    from patrol_sumo.sumo_env import sumo_home
+
+    net = random_city(folder, 2200)
     subprocess.run(
         [sys.executable, str(sumo_home() / "tools" / "randomTrips.py"), "-n", str(net), "-b", str(BEGIN),
          "-e", f"{BEGIN + duration:g}", "-p", "1.5", "--seed", "3", "--prefix", "bg",
@@ -59,14 +81,8 @@ def build(folder: Path, pois: int, duration: float) -> Path:
          "-o", str(folder / "demand.trips.xml"), "-r", str(folder / "demand.rou.xml")],
         check=True, capture_output=True, cwd=folder,
     )  # fmt: skip
-    config = folder / "city.sumocfg"
-    config.write_text(
-        "<configuration>\n"
-        '  <input><net-file value="city.net.xml"/><route-files value="demand.rou.xml"/></input>\n'
-        f'  <time><begin value="{BEGIN}"/><end value="{BEGIN + duration:g}"/></time>\n'
-        '  <processing><ignore-route-errors value="true"/><time-to-teleport value="300"/></processing>\n'
-        "</configuration>\n"
-    )
+    processing = '<ignore-route-errors value="true"/><time-to-teleport value="300"/>'
+    config = city_config(folder, BEGIN, BEGIN + duration, processing)
     # POIs a few metres off random roads of the drivable part
     model = read_road_model(net)
     rows = np.flatnonzero(model.largest_part("passenger") & (model.length > 30))

@@ -32,17 +32,9 @@ PATROL = REPO / ".venv" / "bin" / "patrol-sumo"
 
 def build(folder: Path) -> Path:
     """The netgenerate city of about 20,000 roads."""
-    from patrol_sumo.sumo_env import sumo_binary
+    from real_city import random_city
 
-    net = folder / "city.net.xml"
-    subprocess.run(
-        [str(sumo_binary("netgenerate")), "--rand", "--rand.iterations", "6700", "--rand.max-distance", "250",
-         "--rand.min-distance", "100", "--rand.connectivity", "0.95", "--seed", "7",
-         "--default.lanenumber", "2", "--default.speed", "13.89", "--tls.guess", "true",
-         "--sidewalks.guess", "true", "--no-turnarounds.geometry", "false", "-o", str(net)],
-        check=True, capture_output=True,
-    )  # fmt: skip
-    return net
+    return random_city(folder, 6700)
 
 
 def wall(cmd: list[str], env: dict[str, str]) -> float:
