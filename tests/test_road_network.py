@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -166,6 +167,13 @@ def test_the_network_reader_reads_what_sumolib_reads(rand_city: Path, tmp_path: 
     first = text.index("<edge id=", text.index("<location"))
     text = text[:first] + '<!-- <edge id="ghost" from="a" to="b"> -->\n' + text[first:]
     text = text.replace('<edge id="', "<edge name='A &amp; B' id=\"", 1)
+    # every other lane with its index last (not netconvert's order: read attribute by attribute)
+    lanes = iter(range(10**9))
+    text = re.sub(
+        r'(<lane id="[^":]*") (index="\d+")([^>]*?)(/?>)',
+        lambda m: m.group(0) if next(lanes) % 2 else f"{m.group(1)}{m.group(3)} {m.group(2)}{m.group(4)}",
+        text,
+    )
     edited = tmp_path / "edited.net.xml.gz"
     edited.write_bytes(gzip.compress(text.encode()))
     net = sumolib.net.readNet(str(rand_city), withInternal=False)

@@ -450,6 +450,14 @@ _ATTR = re.compile(r"""([^\s=/]+)\s*=\s*(?:"([^"]*)"|'([^']*)')""")
 _ATTR_DOUBLE = re.compile(r'([^\s=/]+)\s*=\s*"([^"]*)"')  # netconvert quotes every value so
 #: A connection's first four attributes as netconvert writes them.
 _LINK = re.compile(r'\s*from="([^"]*)"\s+to="([^"]*)"\s+fromLane="(\d+)"\s+toLane="(\d+)"')
+#: A lane's attributes as netconvert writes them: its permission (one of the two, or neither), speed,
+#: length, then what a reader of roads needs not (width, acceleration, …) up to its shape.
+_LANE = re.compile(
+    r'\s*id="[^"]*"\s+index="\d+"(?:\s+(allow|disallow)="([^"]*)")?\s+speed="([^"]*)"\s+length="([^"]*)"'
+    r'(?:\s+(?:width|endOffset|acceleration|friction|type)="[^"]*")*\s+shape="([^"]*)"'
+)
+#: A road's first three attributes as netconvert writes them.
+_ROAD = re.compile(r'\s*id="([^"]*)"\s+from="([^"]*)"\s+to="([^"]*)"')
 #: What the start tags may not be read inside of: comments and character data (opening, closing).
 _SKIPPED = (("<!--", "-->"), ("<![CDATA[", "]]>"))
 
@@ -518,7 +526,9 @@ class _NetReader:
         self.closed = text.rfind("</net>") > 0
 
     def _allowed(self, a: dict[str, str]) -> frozenset[str]:
-        key = (a.get("allow"), a.get("disallow"))
+        return self._allowed_by((a.get("allow"), a.get("disallow")))
+
+    def _allowed_by(self, key: tuple[str | None, str | None]) -> frozenset[str]:
         allowed = self._perms.get(key)
         if allowed is None:
             allowed = self._perms[key] = permissions(*key)
@@ -532,6 +542,12 @@ class _NetReader:
             tag, body = m.groups()
             if tag == "lane":
                 if in_road:
+                    plain = _LANE.match(body) if "&" not in body else None  # netconvert's order: no dict
+                    if plain is not None:
+                        which, allowing, speed, length, shape = plain.groups()
+                        key = (allowing, None) if which == "allow" else (None, allowing)
+                        lanes[-1].append(Lane(float(speed), float(length), self._allowed_by(key), shape))
+                        continue
                     a = _attributes(body)
                     lanes[-1].append(
                         Lane(float(a["speed"]), float(a["length"]), self._allowed(a), a.get("shape", ""))
@@ -556,12 +572,18 @@ class _NetReader:
                     link_to_lane.append(int(a["toLane"]))
                     link_allowed.append(self._allowed(a))
             elif tag == "edge":
-                a = _attributes(body)
-                in_road = a.get("function") in (None, "") and a["id"][:1] != ":"
+                plain = _ROAD.match(body) if "&" not in body and "function=" not in body else None
+                if plain is not None:  # a normal road in netconvert's order
+                    road, frm, to = plain.groups()
+                    in_road = True
+                else:
+                    a = _attributes(body)
+                    in_road = a.get("function") in (None, "") and a["id"][:1] != ":"
+                    road, frm, to = (a["id"], a["from"], a["to"]) if in_road else ("", "", "")
                 if in_road:
-                    self.ids.append(a["id"])
-                    self.from_node.append(a["from"])
-                    self.to_node.append(a["to"])
+                    self.ids.append(road)
+                    self.from_node.append(frm)
+                    self.to_node.append(to)
                     lanes.append([])
             elif tag == "junction":
                 a = _attributes(body)
