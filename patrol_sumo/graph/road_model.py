@@ -278,9 +278,9 @@ class RoadModel:
                 & lane_ok[starts[c.from_edge] + c.from_lane]
                 & lane_ok[starts[c.to_edge] + c.to_lane]
             )
-            links = np.unique(np.stack([c.from_edge[usable], c.to_edge[usable]], axis=1), axis=0)
-            rows, cols = links[:, 0], links[:, 1]
             n = len(self.ids)
+            links = np.unique(c.from_edge[usable] * n + c.to_edge[usable])  # each pair once, as one number
+            rows, cols = links // n, links % n
             made = self._successors[vclass] = csr_matrix((self.length[cols], (rows, cols)), shape=(n, n))
         return made
 
