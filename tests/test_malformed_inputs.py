@@ -19,7 +19,8 @@ def test_the_corpus_is_large_and_names_are_unique() -> None:
 
 
 def every_file(folder: Path) -> set[Path]:
-    return {p for p in folder.rglob("*")}
+    """What a command may not leave behind: every path but Python's bytecode of a plug-in it imported."""
+    return {p for p in folder.rglob("*") if "__pycache__" not in p.parts}
 
 
 @pytest.mark.parametrize("case", CASES, ids=lambda c: c.name)
