@@ -232,6 +232,7 @@ def test_plot_profile_shows_the_profile_the_run_applies(
     assert f"digest {run.summary['profile_digest']}" in printed
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("folder", [GRID, REPO / "scenarios" / "bristol" / "roads"])
 def test_speeds_written_only_for_used_roads_give_the_same_run(folder: Path) -> None:
     from patrol_sumo.run.simulation import Simulation

@@ -171,6 +171,7 @@ def test_the_readmes_messaging_strategy_runs_as_written(tmp_path: Path) -> None:
     assert summary["unvisited_vertices"] == 0
 
 
+@pytest.mark.slow
 def test_the_training_example_learns_a_policy_that_beats_random() -> None:
     proc = subprocess.run(
         [sys.executable, str(EXAMPLES / "train_patrol_policy.py"), "--iterations", "8", "--episodes", "2",

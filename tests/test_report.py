@@ -62,6 +62,7 @@ def test_wilcoxon_on_matched_ratios() -> None:
     assert tests.loc["omniscient vs lazy", "mean_a"] == pytest.approx(0.7)
 
 
+@pytest.mark.slow
 def test_tiny_study_end_to_end(tmp_path: Path) -> None:
     spec = load_sweep(TINY)
     out = run_sweep(spec, LocalExecutor(2, spec.timeout), output=tmp_path)

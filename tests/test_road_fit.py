@@ -52,6 +52,7 @@ def test_bristol_arterial_network_routes_every_patrol_edge() -> None:
     assert fit.residuals.mean() < 0.15
 
 
+@pytest.mark.slow
 def test_replay_on_the_road_network_matches_the_profile_within_tolerance() -> None:
     from patrol_sumo.dynamics.tables import SyntheticCitySource
     from patrol_sumo.run import run_scenario

@@ -150,6 +150,7 @@ class Hang(Strategy):
 """
 
 
+@pytest.mark.slow
 def test_crashes_and_timeouts_are_recorded_and_the_sweep_goes_on(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
@@ -231,6 +232,7 @@ KILL_SWEEP = """
 """
 
 
+@pytest.mark.slow
 def test_resume_after_sigkill_gives_exactly_the_uninterrupted_results(tmp_path: Path) -> None:
     folder = make_sweep(tmp_path / "k", KILL_SWEEP)
     cmd = [sys.executable, "-m", "patrol_sumo.cli.main", "sweep", str(folder), "--jobs", "2", "--no-progress"]
@@ -262,6 +264,7 @@ def test_resume_after_sigkill_gives_exactly_the_uninterrupted_results(tmp_path: 
     assert leftovers == [] and all((p / "summary.json").exists() for p in runs_dir.iterdir())
 
 
+@pytest.mark.slow
 def test_ray_executor_gives_the_local_rows(tmp_path: Path) -> None:
     pytest.importorskip("ray", reason="the ray extra is not installed")
     from patrol_sumo.sweep import RayExecutor

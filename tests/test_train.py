@@ -98,6 +98,7 @@ def test_corridor_maps_are_a_shortest_spanning_tree_plus_the_loops_asked_for() -
             assert sum(g.length(u, v) for u, v in edges) == pytest.approx(shortest_tree)
 
 
+@pytest.mark.slow
 def test_training_is_deterministic_improves_on_its_set_and_the_weights_run(
     training_dir: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -140,6 +141,7 @@ def test_training_is_deterministic_improves_on_its_set_and_the_weights_run(
     assert summary["strategy"] == "mns" and summary["unvisited_vertices"] == 0
 
 
+@pytest.mark.slow
 def test_a_killed_training_resumes_to_the_same_weights(training_dir: Path, tmp_path: Path) -> None:
     args = ["--budget", "24", "--population", "4", "--seed", "2", "--no-progress"]
     assert _train(training_dir, tmp_path / "whole.json", *args[:-1]) == 0
@@ -166,6 +168,7 @@ def test_a_killed_training_resumes_to_the_same_weights(training_dir: Path, tmp_p
     assert cut["_about"]["evaluations"] == whole["_about"]["evaluations"] == 24
 
 
+@pytest.mark.slow
 def test_suns_trains_too(training_dir: Path, tmp_path: Path) -> None:
     args = ("--strategy", "suns", "--budget", "4", "--population", "4", "--sigma", "0.1")
     assert _train(training_dir / "a", tmp_path / "suns.json", *args) == 0
@@ -187,6 +190,7 @@ def test_bad_training_inputs_are_one_line(tmp_path: Path, capsys: pytest.Capture
     assert "bad.json: mns.hidden: expected one [w_idleness, w_distance] row per hidden unit" in err
 
 
+@pytest.mark.slow
 def test_mns_weights_of_any_unit_count_train(tmp_path: Path) -> None:
     start = tmp_path / "five.json"
     w = MnsWeights(np.array([[1.0, -0.5]] * 5) * np.arange(1, 6)[:, None], np.full(5, 0.1))

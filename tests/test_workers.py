@@ -87,6 +87,7 @@ def _rows(results: Path) -> pd.DataFrame:
     return df.sort_values("run_id")[METRICS].reset_index(drop=True)
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not hasattr(os, "sched_setaffinity"), reason="needs CPU affinity (Linux)")
 def test_local_workers_default_to_the_cpus_this_process_may_use(tmp_path: Path) -> None:
     assert LocalExecutor().jobs == len(os.sched_getaffinity(0)) == available_cpus()
