@@ -545,32 +545,31 @@ class _NetReader:
                     plain = _LANE.match(body) if "&" not in body else None  # netconvert's order: no dict
                     if plain is not None:
                         which, allowing, speed, length, shape = plain.groups()
-                        key = (allowing, None) if which == "allow" else (None, allowing)
-                        lanes[-1].append(Lane(float(speed), float(length), self._allowed_by(key), shape))
-                        continue
-                    a = _attributes(body)
-                    lanes[-1].append(
-                        Lane(float(a["speed"]), float(a["length"]), self._allowed(a), a.get("shape", ""))
-                    )
+                        allowed = self._allowed_by((allowing, None) if which == "allow" else (None, allowing))
+                    else:
+                        a = _attributes(body)
+                        speed, length, shape, allowed = (
+                            a["speed"],
+                            a["length"],
+                            a.get("shape", ""),
+                            self._allowed(a),
+                        )
+                    lanes[-1].append(Lane(float(speed), float(length), allowed, shape))
             elif tag == "connection":
                 plain = _LINK.match(body)  # netconvert's order, no permissions of its own: no dict to build
                 if plain is not None and "allow=" not in body and "&" not in body:
                     frm, to, frm_lane, to_lane = plain.groups()
-                    if to[:1] != ":":
-                        link_from.append(frm)
-                        link_to.append(to)
-                        link_from_lane.append(int(frm_lane))
-                        link_to_lane.append(int(to_lane))
-                        link_allowed.append(VEHICLE_CLASSES)
-                    continue
-                a = _attributes(body)
-                frm, to = a["from"], a["to"]
+                    allowed = VEHICLE_CLASSES
+                else:
+                    a = _attributes(body)
+                    frm, to, frm_lane, to_lane = a["from"], a["to"], a["fromLane"], a["toLane"]
+                    allowed = self._allowed(a)
                 if frm[:1] != ":" and to[:1] != ":":
                     link_from.append(frm)
                     link_to.append(to)
-                    link_from_lane.append(int(a["fromLane"]))
-                    link_to_lane.append(int(a["toLane"]))
-                    link_allowed.append(self._allowed(a))
+                    link_from_lane.append(int(frm_lane))
+                    link_to_lane.append(int(to_lane))
+                    link_allowed.append(allowed)
             elif tag == "edge":
                 plain = _ROAD.match(body) if "&" not in body and "function=" not in body else None
                 if plain is not None:  # a normal road in netconvert's order

@@ -89,6 +89,7 @@ def measure_free_flow(
 
 #: SUMO options that name demand (route files): a calibration leaves them out.
 _DEMAND = ("-r", "--route-files", "--routes")
+_DEMAND_WITH_VALUE = tuple(f"{option}=" for option in _DEMAND)  # ``--route-files=a.rou.xml``
 
 
 def without_demand(args: tuple[str, ...]) -> tuple[str, ...]:
@@ -100,7 +101,7 @@ def without_demand(args: tuple[str, ...]) -> tuple[str, ...]:
             skip = False
         elif arg in _DEMAND:
             skip = True
-        elif not arg.startswith(tuple(f"{d}=" for d in _DEMAND)):
+        elif not arg.startswith(_DEMAND_WITH_VALUE):
             out.append(arg)
     return tuple(out)
 

@@ -33,7 +33,7 @@ log = logging.getLogger("patrol_sumo.world.sumo")
 
 VTYPE = "patrol"
 #: The simulation's variables read each step, by their names in the backend's constants (libsumo's
-#: or traci's: the same values; a traci run need not load libsumo). In this order in ``_Step``.
+#: or traci's: the same values; a traci run need not load libsumo), in the order ``advance`` unpacks them.
 _SUBSCRIBED = (
     "VAR_TIME",  # with the step's reply: under traci, no round trip of its own
     "VAR_STOP_STARTING_VEHICLES_IDS",
