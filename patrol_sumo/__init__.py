@@ -22,10 +22,12 @@ def _version() -> str:
 _PUBLIC = {
     "AgentView": "patrol_sumo.run.simulation",
     "InputError": "patrol_sumo.errors",
+    "PlanResult": "patrol_sumo.planning.runner",
     "RunResult": "patrol_sumo.run.results",
     "Scenario": "patrol_sumo.scenario.model",
     "Simulation": "patrol_sumo.run.simulation",
     "load_scenario": "patrol_sumo.scenario.loader",
+    "plan": "patrol_sumo.planning.runner",
     "run_scenario": "patrol_sumo.run.runner",
     "write_run": "patrol_sumo.run.results",
 }
@@ -33,6 +35,7 @@ _PUBLIC = {
 if TYPE_CHECKING:
     __version__: str
     from patrol_sumo.errors import InputError
+    from patrol_sumo.planning.runner import PlanResult, plan
     from patrol_sumo.run.results import RunResult, write_run
     from patrol_sumo.run.runner import run_scenario
     from patrol_sumo.run.simulation import AgentView, Simulation
@@ -55,11 +58,13 @@ def __getattr__(name: str) -> Any:
 __all__ = [
     "AgentView",
     "InputError",
+    "PlanResult",
     "RunResult",
     "Scenario",
     "Simulation",
     "__version__",
     "load_scenario",
+    "plan",
     "run_scenario",
     "write_run",
 ]

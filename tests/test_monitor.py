@@ -59,3 +59,21 @@ def test_sampled_mean_matches_integral_for_fine_samples() -> None:
     T = t + 3
     times, values = m.series(T, 0.001)
     assert values.mean() == pytest.approx(m.summary(T).mean_idleness, rel=1e-3)
+
+
+def test_p95_vertex_interval_is_the_95th_percentile_of_each_vertexs_longest_gap() -> None:
+    m = IdlenessMonitor(3)
+    m.visit(0, 10.0, agent=0)  # vertex 0: gaps 10 (from the start), 30 (to the end) -> 30
+    m.visit(1, 20.0, agent=0)  # vertex 1: gaps 20, 20 -> 20
+    m.visit(2, 5.0, agent=0)  # vertex 2: gaps 5, 30, 5 -> 30
+    m.visit(2, 35.0, agent=0)
+    assert list(m.longest_gaps(40.0)) == [30.0, 20.0, 30.0]
+    s = m.summary(40.0)
+    # sorted 20, 30, 30: the 95th percentile sits at 1.9 of the way, between 30 and 30
+    assert s.p95_vertex_interval == pytest.approx(30.0)
+    assert s.max_idleness == pytest.approx(30.0)
+    m2 = IdlenessMonitor(3)
+    m2.visit(0, 10.0, agent=0)
+    m2.visit(1, 20.0, agent=0)
+    # longest gaps 30 (0: 10 then 30), 20 (1), 40 (2, never visited): sorted 20, 30, 40 -> 30 + 0.9 * 10
+    assert m2.summary(40.0).p95_vertex_interval == pytest.approx(39.0)

@@ -224,6 +224,31 @@ def _parser() -> argparse.ArgumentParser:
     )
     sw.add_argument("--no-progress", action="store_true", help="no progress bar")
 
+    pl = sub.add_parser(
+        "plan", help="the smallest team meeting a target (e.g. p95_vertex_interval<=900), per strategy"
+    )
+    pl.add_argument("folder", type=Path, help="a scenario folder, or a sweep folder (its other factors held)")
+    pl.add_argument(
+        "--target", required=True, metavar="METRIC<=VALUE",
+        help="e.g. p95_vertex_interval<=900, mean_idleness<=300, share_within:900>=0.95 (see docs)",
+    )  # fmt: skip
+    pl.add_argument("--teams", metavar="LO..HI", help="team sizes to search (default 1..the POI count)")
+    pl.add_argument("--strategies", metavar="A,B", help="strategies side by side (default: the scenario's)")
+    pl.add_argument(
+        "--replications", type=_positive_int, default=5, metavar="R",
+        help="replications of a decided size: seeds (a sweep's start sets), paired across sizes (default 5)",
+    )  # fmt: skip
+    pl.add_argument(
+        "--confidence", type=float, default=0.95, metavar="C", help="one-sided confidence (default 0.95)"
+    )
+    pl.add_argument(
+        "--output", type=Path, metavar="OUT", help="the plan's folder (default results/<name>-plan)"
+    )
+    pl.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="as for run, every run")
+    _add_executor_options(pl)
+    _add_plugin_option(pl)
+    pl.add_argument("--no-progress", action="store_true", help="no progress bar")
+
     tr = sub.add_parser("train", help="train MNS's or SUNS's weights (CMA-ES) on a folder's runs (resumable)")
     tr.add_argument(
         "folder", type=Path, metavar="TRAINING_DIR", help="a sweep folder, a scenario, or scenario folders"

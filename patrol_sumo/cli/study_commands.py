@@ -74,6 +74,58 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_plan(args: argparse.Namespace) -> int:
+    """``plan DIR --target``: the smallest team meeting the target; exit 2 if no size in the range does."""
+    from tqdm import tqdm
+
+    from patrol_sumo.cli.main import parse_setting
+    from patrol_sumo.errors import InputError, Problem
+    from patrol_sumo.planning import plan
+
+    bar: Any = None
+
+    def on_round(total: int, todo: int, workers: str) -> None:
+        nonlocal bar
+        if bar is not None:
+            bar.close()
+        bar = tqdm(
+            total=todo, unit="run", disable=True if args.no_progress or not todo else None, leave=False
+        )
+        bar.set_description(f"{todo} runs on {workers}")
+
+    def progress(ok: int, failed: int, total: int) -> None:
+        bar.update(1)
+
+    def line(text: str) -> None:
+        (bar.write if bar is not None else print)(text)
+
+    try:
+        result = plan(
+            args.folder, args.target, teams=args.teams, strategies=args.strategies,
+            replications=args.replications, confidence=args.confidence, output=args.output,
+            executor=_executor(args, None, tuple(args.plugin)), plugins=tuple(args.plugin),
+            overrides=dict(parse_setting(item) for item in args.set),
+            on_line=line, progress=progress, on_round=on_round,
+            command="patrol-sumo " + " ".join(sys.argv[1:]),
+        )  # fmt: skip
+    finally:
+        if bar is not None:
+            bar.close()
+    for sentence in result.sentences.values():
+        print(sentence + ".")
+    if result.comparison:
+        print(result.comparison)
+    print(
+        f"runs: {result.runs} for the search, {result.baseline_runs} without the fleet "
+        f"({result.runs_now} run now; every size would take {result.brute_force_runs})"
+    )
+    print(f"plan: {result.folder / 'plan.md'}  {result.folder / 'plan.csv'}  {result.folder / 'plan.png'}")
+    if not result.met:  # the target is out of reach in the range: say the best bound each strategy reached
+        why = "; ".join(result.sentences.values())
+        raise InputError([Problem("--target", args.target, why)])
+    return 0
+
+
 def _executor(args: argparse.Namespace, timeout: float | None, plugins: tuple[str, ...]) -> Any:
     """The executor ``--executor``, ``--jobs`` and ``--address`` ask for."""
     from patrol_sumo.sweep import EXECUTORS, RayExecutor

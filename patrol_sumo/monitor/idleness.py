@@ -10,6 +10,7 @@ since a per-second sawtooth sums to Δ(Δ−1)/2).
 from __future__ import annotations
 
 import bisect
+from collections.abc import Iterable
 from dataclasses import asdict, dataclass
 from typing import NamedTuple
 
@@ -56,6 +57,9 @@ class IdlenessSummary:
         global_interval_max: Longest interval.
         complete_cycles: Fewest intervals of any vertex (patrolling_sim complete patrol cycles).
         unvisited_vertices: Vertices never visited.
+        p95_vertex_interval: The 95th percentile over vertices of each vertex's longest gap: its
+            longest idle stretch over the run, from the start to its first visit and from its last
+            visit to the end included (numpy's linear interpolation; the 100th is ``max_idleness``).
     """
 
     duration: float
@@ -73,6 +77,7 @@ class IdlenessSummary:
     global_interval_max: float | None
     complete_cycles: int
     unvisited_vertices: int
+    p95_vertex_interval: float
 
     def as_dict(self) -> dict[str, float | int | None]:
         """The summary as a plain dict."""
@@ -92,6 +97,14 @@ class IdlenessMonitor:
         self.t0 = t0
         self.visits: list[Visit] = []
         self._times: list[list[float]] = [[] for _ in range(n_vertices)]
+
+    @classmethod
+    def from_visits(cls, n_vertices: int, visits: Iterable[tuple[float, int, int]]) -> IdlenessMonitor:
+        """A run's monitor again, from its visits' ``(time, vertex, agent)`` (``visits.parquet``'s rows)."""
+        monitor = cls(n_vertices)
+        for t, vertex, agent in sorted(visits, key=lambda row: row[0]):  # stable: ties keep their order
+            monitor.visit(int(vertex), float(t), int(agent))
+        return monitor
 
     def visit(
         self, vertex: int, t: float, agent: int, from_vertex: int | None = None, trip_time: float = 0.0
@@ -117,6 +130,10 @@ class IdlenessMonitor:
         gaps = [self._gaps(v, horizon) for v in range(self.n)]
         mean = np.array([sum(g * g for g in gs) / (2 * span) if span > 0 else 0.0 for gs in gaps])
         return mean, np.array([max(gs) for gs in gaps])
+
+    def longest_gaps(self, horizon: float) -> NDArray[np.float64]:
+        """Each vertex's longest idle stretch over ``[t0, horizon]`` (the whole span if never visited)."""
+        return np.array([max(self._gaps(v, horizon)) for v in range(self.n)], dtype=float)
 
     def _gaps(self, v: int, horizon: float) -> list[float]:
         """Lengths of the idle stretches of ``v`` over ``[t0, horizon]``."""
@@ -151,11 +168,11 @@ class IdlenessMonitor:
         if span <= 0:
             raise ValueError("horizon must be after the start")
         integral = 0.0
-        max_idle = 0.0
+        longest = np.empty(self.n)
         for v in range(self.n):
             gaps = self._gaps(v, horizon)
             integral += sum(g * g for g in gaps) / 2
-            max_idle = max(max_idle, max(gaps))
+            longest[v] = max(gaps)
         per_vertex = [self.intervals(v) for v in range(self.n)]
         means = [float(np.mean(iv)) for iv in per_vertex if iv]
         pooled = [x for iv in per_vertex for x in iv]
@@ -168,7 +185,7 @@ class IdlenessMonitor:
         return IdlenessSummary(
             duration=span,
             mean_idleness=integral / (span * self.n),
-            max_idleness=max_idle,
+            max_idleness=float(longest.max()) if self.n else 0.0,
             visits=len(self.visits),
             interval_count=len(pooled),
             avg_interval_idleness=stat(means, "mean"),
@@ -181,4 +198,5 @@ class IdlenessMonitor:
             global_interval_max=stat(pooled, "max"),
             complete_cycles=min(len(iv) for iv in per_vertex),
             unvisited_vertices=sum(1 for v in range(self.n) if not self._times[v]),
+            p95_vertex_interval=float(np.percentile(longest, 95)) if self.n else 0.0,
         )

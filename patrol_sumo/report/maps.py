@@ -108,12 +108,7 @@ def _part(shape: NDArray[np.float64], lo: float, hi: float) -> NDArray[np.float6
 
 def _monitor(visits: pd.DataFrame, n: int) -> IdlenessMonitor:
     """The run's ground-truth monitor again, from its visits."""
-    monitor = IdlenessMonitor(n)
-    for t, vertex, agent in visits.sort_values("time", kind="stable")[["time", "vertex", "agent"]].itertuples(
-        index=False
-    ):
-        monitor.visit(int(vertex), float(t), int(agent))
-    return monitor
+    return IdlenessMonitor.from_visits(n, visits[["time", "vertex", "agent"]].itertuples(index=False))
 
 
 def idleness_at(visits: pd.DataFrame, n: int, t: float) -> NDArray[np.float64]:

@@ -85,17 +85,19 @@ class Executor(ABC):
         """
 
     def __enter__(self) -> Executor:
-        self._keep = True
+        # contexts nest: a plan holds its workers over the sweeps it runs, each of which enters too
+        self._depth = getattr(self, "_depth", 0) + 1
         return self
 
     def __exit__(self, *exc: object) -> None:
-        self._keep = False
-        self.close()
+        self._depth -= 1
+        if not self._depth:
+            self.close()
 
     @property
     def keeps_workers(self) -> bool:
         """Whether workers outlive :meth:`run` (inside ``with executor:``)."""
-        return getattr(self, "_keep", False)
+        return getattr(self, "_depth", 0) > 0
 
     def close(self) -> None:  # noqa: B027 (executors that keep nothing have nothing to close)
         """Stop the workers kept between calls."""

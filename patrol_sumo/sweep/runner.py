@@ -75,6 +75,7 @@ def run_sweep(
     progress: Callable[[int, int, int], None] | None = None,
     command: str = "",
     on_start: Callable[[int, int, str], None] | None = None,
+    runs: list[PreparedRun] | None = None,
 ) -> SweepOutcome:
     """Run every unfinished run of ``spec`` and rebuild the sweep's dataset.
 
@@ -86,6 +87,8 @@ def run_sweep(
         command: The command line, for the manifest.
         on_start: Called once the runs are known, before any starts: with the runs in the sweep,
             the runs to do and where they go (``"8 local workers"``, ``"24 Ray actors on 3 nodes"``).
+        runs: The sweep's runs, prepared already (:func:`~patrol_sumo.sweep.work.prepare`); default:
+            prepared here.
 
     Returns:
         Counts and wall time of this invocation.
@@ -94,7 +97,7 @@ def run_sweep(
     started = datetime.now(UTC)
     folder = sweep_folder(spec, output)
     runs_dir, fail_dir = folder / "runs", folder / "failures"
-    runs = prepare(spec)
+    runs = prepare(spec) if runs is None else runs
     _clean_partial(runs_dir)
     todo = [r for r in runs if not (results_folder(runs_dir, r) / "summary.json").exists()]
     skipped = len(runs) - len(todo)

@@ -52,11 +52,30 @@ def prepare(spec: SweepSpec) -> list[PreparedRun]:
     Raises:
         InputError: Every problem of every run, each prefixed with its factor values.
     """
-    import_plugins(spec.plugins)
-    cat = default_catalog()  # once for every run
     runs: dict[str, PreparedRun] = {}
+    for pr in identify(expand(spec), spec.plugins):
+        if pr.key in runs:
+            log.info(
+                "runs %s and %s are the same configuration; kept once",
+                runs[pr.key].task.factors,
+                pr.task.factors,
+            )
+            continue
+        runs[pr.key] = pr
+    return list(runs.values())
+
+
+def identify(tasks: list[Task], plugins: tuple[str, ...] = ()) -> list[PreparedRun]:
+    """Validate each task against its scenario and give it its run id (one per task, duplicates too).
+
+    Raises:
+        InputError: Every problem of every task, each prefixed with its factor values.
+    """
+    import_plugins(plugins)
+    cat = default_catalog()  # once for every run
+    out: list[PreparedRun] = []
     problems: list[Problem] = []
-    for task in expand(spec):
+    for task in tasks:
         try:
             task = _with_starts(task, cat)
             sc = load_scenario(task.folder, task.overrides, origins=task.origins, catalog=cat)
@@ -64,18 +83,10 @@ def prepare(spec: SweepSpec) -> list[PreparedRun]:
             where = ", ".join(f"{k}={v}" for k, v in task.factors.items())
             problems += [Problem(p.file, p.key, f"{p.message} (in the run {where})") for p in exc.problems]
             continue
-        pr = PreparedRun(task, task.overrides, sc.name, run_id(sc))
-        if pr.key in runs:
-            log.info(
-                "runs %s and %s are the same configuration; kept once",
-                runs[pr.key].task.factors,
-                task.factors,
-            )
-            continue
-        runs[pr.key] = pr
+        out.append(PreparedRun(task, task.overrides, sc.name, run_id(sc)))
     if problems:
         raise InputError(grouped_problems(problems))
-    return list(runs.values())
+    return out
 
 
 #: How many problems a sweep's refusal lists before it says how many more there are.
