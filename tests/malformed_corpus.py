@@ -103,6 +103,11 @@ def pois(name: str, expect: str, text: str | bytes) -> Case:
     return Case(name, ("validate", "{dir}"), expect, {"scenario.toml": body, "pois.csv": text})
 
 
+def plan(name: str, expect: str, target: str, *extra: str) -> Case:
+    """A ``plan`` case on the grid with ``--target`` and more options."""
+    return Case(name, ("plan", "{dir}", "--target", target, "--no-progress", *extra), expect)
+
+
 def sweep(name: str, expect: str, body: str, *extra: str) -> Case:
     return Case(name, ("sweep", "{dir}", "--dry-run", *extra), expect, {"sweep.toml": body})
 
@@ -856,5 +861,56 @@ CASES: list[Case] = [
         ("report", "{dir}"),
         "runs.parquet: not a readable runs table",
         {"runs.parquet": "junk"},
+    ),
+    plan(
+        "plan-unknown-metric",
+        "--target: idleness<=300: unknown metric 'idleness': expected one of",
+        "idleness<=300",
+    ),
+    plan("plan-share-as-a-ceiling", "a share of vertices is better higher", "share_within:60<=0.9"),
+    plan("plan-teams-malformed", "--teams: 1-8: expected LO..HI", "mean_idleness<=30", "--teams", "1-8"),
+    plan(
+        "plan-teams-empty",
+        "--teams: 5..2: an empty range: HI 2 is below LO 5",
+        "mean_idleness<=30",
+        "--teams",
+        "5..2",
+    ),
+    plan("plan-teams-zero", "--teams: 0..4: expected LO >= 1", "mean_idleness<=30", "--teams", "0..4"),
+    plan(
+        "plan-confidence-one",
+        "--confidence: 1.0: expected a confidence in (0, 1)",
+        "mean_idleness<=30",
+        "--confidence",
+        "1",
+    ),
+    plan(
+        "plan-one-replication",
+        "--replications: 1: expected 2 or more",
+        "mean_idleness<=30",
+        "--replications",
+        "1",
+    ),
+    plan(
+        "plan-unknown-strategy",
+        "--strategies: strategy.name: unknown strategy 'sebz'",
+        "mean_idleness<=30",
+        "--strategies",
+        "sebs,sebz",
+    ),
+    # a target out of reach: the plan runs, then says the best bound reached (its outputs go beside the case)
+    plan(
+        "plan-out-of-reach",
+        "no team of 1..2 cars (cr) keeps mean_idleness <= 0.5 s with 95 % confidence: the "
+        "best upper bound reached is ",
+        "mean_idleness<=0.5",
+        "--teams",
+        "1..2",
+        "--replications",
+        "2",
+        "--jobs",
+        "1",
+        "--output",
+        "{dir}-plan",
     ),
 ]

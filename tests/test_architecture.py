@@ -20,7 +20,7 @@ def pkgs(*names: str) -> tuple[str, ...]:
 
 # What each package may never import, following the data flow (scenario -> world -> agents ->
 # monitor -> run -> sweep/report -> cli); every package of patrol_sumo must be listed.
-ABOVE_RUN = pkgs("run", "sweep", "report", "cli")
+ABOVE_RUN = pkgs("run", "sweep", "report", "planning", "cli")
 FORBIDDEN = {
     "comms": (*SUMO, *pkgs("world", "strategies", "beliefs", "agents", "scenario", "dynamics"), *ABOVE_RUN),
     "strategies": (*SUMO, *pkgs("world", "beliefs", "agents", "scenario", "dynamics", "graph"), *ABOVE_RUN),
@@ -42,12 +42,14 @@ FORBIDDEN = {
         *pkgs("world.sumo_world", "world.connection", "world.layout", "strategies", "beliefs", "agents"),
         *ABOVE_RUN,
     ),
-    "run": pkgs("sweep", "cli"),
-    "env": pkgs("sweep", "report", "cli"),
-    "sweep": pkgs("cli", "report", "train"),
+    "run": pkgs("sweep", "planning", "cli"),
+    "env": pkgs("sweep", "report", "planning", "cli"),
+    "sweep": pkgs("cli", "report", "planning", "train"),
     # training runs candidates through the sweep's executors; the CLI draws its curve
-    "train": (*DRIVES_SUMO, *pkgs("report", "cli", "env")),
-    "report": (*DRIVES_SUMO, *pkgs("world", "strategies", "beliefs", "agents", "sweep", "cli")),
+    "train": (*DRIVES_SUMO, *pkgs("report", "planning", "cli", "env")),
+    "report": (*DRIVES_SUMO, *pkgs("world", "strategies", "beliefs", "agents", "sweep", "planning", "cli")),
+    # a plan is sweeps on top of runs: it reads their results, never a simulator or an agent
+    "planning": (*DRIVES_SUMO, *pkgs("world", "strategies", "beliefs", "agents", "train", "env", "cli")),
     "cli": (),
 }
 MODULES = {

@@ -97,7 +97,10 @@ def cmd_plan(args: argparse.Namespace) -> int:
         bar.update(1)
 
     def line(text: str) -> None:
-        (bar.write if bar is not None else print)(text)
+        if bar is not None and not bar.disable:
+            bar.write(text)
+        else:
+            print(text, flush=True)  # as it goes, also into a pipe or a log file
 
     try:
         result = plan(
