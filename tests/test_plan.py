@@ -310,3 +310,27 @@ def test_the_cost_to_traffic_is_paired_with_runs_without_the_fleet(tmp_path: Pat
     assert "traffic +s" in md and "2 without the fleet" in md
     summary = json.loads(next((tmp_path / "p" / "runs").rglob("summary.json")).read_text(encoding="utf-8"))
     assert "p95_vertex_interval" in summary
+
+
+def test_a_sweep_folder_is_planned_at_each_level_of_its_other_factors(tmp_path: Path) -> None:
+    (tmp_path / "grid").mkdir()
+    (tmp_path / "grid" / "scenario.toml").write_text(GRID, encoding="utf-8")
+    (tmp_path / "study").mkdir()
+    (tmp_path / "study" / "sweep.toml").write_text(
+        '[sweep]\nname = "study"\nscenarios = ["../grid"]\n[factors]\n"belief.name" = ["lazy", "simple"]\n'
+        '"team.size" = [4]\nstart_set = [1, 2, 3, 4, 5]\n[fixed]\n"scenario.duration" = 600.0\n',
+        encoding="utf-8",
+    )
+    result = patrol_sumo.plan(
+        tmp_path / "study", "mean_idleness<=1000", teams="1..2", replications=2, output=tmp_path / "p",
+        executor=LocalExecutor(2),
+    )  # fmt: skip
+    # one answer per belief; the team size is the plan's, the start sets are its replications
+    assert result.answers == {"cr, belief=lazy": 1, "cr, belief=simple": 1}
+    runs = pd.read_parquet(tmp_path / "p" / "runs.parquet")
+    assert set(runs["belief"]) == {"lazy", "simple"} and set(runs["start_set"]) == {1, 2}
+    assert set(runs["agents"]) == {1} and (runs["duration"] == 600.0).all()
+    from patrol_sumo.run.start_sets import magesim_start_set
+
+    for row in runs.itertuples():
+        assert row.starts == ",".join(str(v) for v in magesim_start_set("grid", 16, 1, row.start_set))

@@ -26,7 +26,7 @@ from patrol_sumo.planning.target import Target, check_confidence, parse_target, 
 from patrol_sumo.scenario import load_scenario
 from patrol_sumo.sweep.executors import Executor, LocalExecutor
 from patrol_sumo.sweep.runner import grouped_errors, run_sweep
-from patrol_sumo.sweep.spec import Part, SweepSpec, expand, load_sweep
+from patrol_sumo.sweep.spec import Part, SweepSpec, column_of, expand, load_sweep
 from patrol_sumo.sweep.work import PreparedRun, identify, results_folder
 
 log = logging.getLogger("patrol_sumo.planning")
@@ -152,10 +152,8 @@ class _Source:
 
 
 def _label(strategy: str, factors: dict[str, Any], varied: set[str]) -> str:
-    rest = [
-        f"{k.rsplit('.', 1)[-1] if k != 'scenario' else k}={v}" for k, v in factors.items() if k in varied
-    ]
-    return ", ".join([strategy, *rest])
+    """``sebs``, or ``sebs, belief=decay`` where a sweep varies more than the strategy."""
+    return ", ".join([strategy, *(f"{column_of(k)}={v}" for k, v in factors.items() if k in varied)])
 
 
 def _source(
@@ -497,7 +495,8 @@ class _Rounds:
 
 
 def _identity(task: Any) -> str:
-    return json.dumps([task.scenario, task.overrides], sort_keys=True, default=str)
+    # the factors too: a start set is one (it becomes the starts only when the run is identified)
+    return json.dumps([task.scenario, task.overrides, task.factors], sort_keys=True, default=str)
 
 
 def finite(x: float) -> float | None:
