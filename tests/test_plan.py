@@ -217,6 +217,7 @@ def planned(brute: dict[str, object]) -> patrol_sumo.PlanResult:
     )
 
 
+@pytest.mark.slow
 def test_a_plan_answers_as_a_sweep_of_every_size_with_fewer_runs(
     brute: dict[str, object], planned: patrol_sumo.PlanResult
 ) -> None:
@@ -276,6 +277,7 @@ def test_a_killed_plan_resumes_to_the_same_answer_running_nothing_twice(
     pd.testing.assert_frame_equal(resumed, pd.read_csv(planned.folder / "plan.csv"))
 
 
+@pytest.mark.slow
 def test_the_cost_to_traffic_is_paired_with_runs_without_the_fleet(tmp_path: Path) -> None:
     sys.path.insert(0, str(Path(__file__).parent))
     from user_scenarios import seeded_config
