@@ -297,6 +297,13 @@ def plan(
         )
     folder = Path(output) if output is not None else Path("results") / f"{src.name}-plan"
     searches = {c.label: TeamSearch(tgt, lo, hi, replications, conf, first) for c in src.curves}
+    header = (
+        f"plan {src.name}: {tgt.describe()} with {100 * conf:g} % confidence over {replications} "
+        f"replications, teams {lo}..{hi}, {', '.join(searches)} -> {folder}"
+    )
+    log.info("%s", header)
+    if on_line is not None:
+        on_line(header)
     runner = _Rounds(src, folder, tgt, executor or LocalExecutor(None, src.timeout, src.plugins), command)
     with runner.executor:
         while True:

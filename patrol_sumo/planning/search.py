@@ -75,8 +75,14 @@ class TeamSearch:
         self.values[size] = list(values)
 
     def bound(self, size: int) -> Bound:
-        """The bound of ``size``'s replications so far."""
-        return bound(self.values[size], self.confidence)
+        """The bound of ``size``'s replications so far, within the metric's range.
+
+        Every metric is at least 0 and a share at most 1, so a bound past that is clipped to it
+        (the true mean is inside: the clipped bound covers it as often).
+        """
+        b = bound(self.values[size], self.confidence)
+        top = 1.0 if self.target.higher_is_better else b.high
+        return Bound(b.n, b.mean, min(max(b.low, 0.0), top), min(b.high, top))
 
     def judged_by(self, b: Bound) -> float:
         """The side of a bound the target is judged by (upper for a ceiling, lower for a floor)."""
