@@ -171,7 +171,9 @@ def _source(
     set_origins = {k: ("--set", k) for k in overrides}
     if (folder / "scenario.toml").is_file():
         scenarios = {folder.resolve().name: folder.resolve()}
-        bases: list[tuple[dict[str, Any], dict[str, Any], str]] = [({}, dict(overrides), "scenario.seed")]
+        bases: list[tuple[dict[str, Any], dict[str, Any], str, str]] = [
+            ({}, dict(overrides), "scenario.seed", "")
+        ]
         name, timeout = load_scenario(folder, overrides, origins=set_origins).name, None
         sweep_plugins: tuple[str, ...] = ()
     elif (folder / "sweep.toml").is_file():
@@ -187,29 +189,29 @@ def _source(
                 for k, v in task.factors.items()
                 if k not in PLAN_KEYS and not (strategies and k == "strategy.name")
             }
-            base = (
-                kept,
-                parts[task.part].fixed | overrides,
-                "start_set" if by_start_set else "scenario.seed",
-            )
-            if base not in bases:
-                bases.append(base)
+            fixed = parts[task.part].fixed | overrides
+            if not any(b[0] == kept and b[1] == fixed for b in bases):
+                bases.append((kept, fixed, "start_set" if by_start_set else "scenario.seed", task.part))
     else:
         raise InputError(
             [Problem(str(folder), "", "expected a scenario folder (scenario.toml) or a sweep folder")]
         )
     first_scenario = next(iter(scenarios.values()))
     varied = {
-        k for b in bases for k in b[0] if len({json.dumps(x[0].get(k), default=str) for x in bases}) > 1
+        k
+        for b in bases
+        for k in b[0]
+        if k != "strategy.name" and len({json.dumps(x[0].get(k), default=str) for x in bases}) > 1
     }
     curves: list[Curve] = []
     vertices = 0
-    for factors, fixed, replicate in bases:
+    for factors, fixed, replicate, part in bases:
         where = scenarios[factors["scenario"]] if "scenario" in factors else first_scenario
-        overrides = {k: v for k, v in (fixed | factors).items() if k != "scenario"}
+        keys = {k: v for k, v in (fixed | factors).items() if k != "scenario"}
         named_strategies: list[str | None] = list(strategies) if strategies else [None]
         for strategy in named_strategies:
-            keys = overrides | ({"strategy.name": strategy} if strategy else {})
+            if strategy:
+                keys["strategy.name"] = strategy
             origins = set_origins | ({"strategy.name": ("--strategies", "strategy.name")} if strategy else {})
             sc = load_scenario(where, keys | {"team.starts": None}, origins=origins)
             vertices = max(vertices, sc.patrol_graph().graph.n)
@@ -218,6 +220,8 @@ def _source(
             if replicate == "scenario.seed":
                 levels = tuple(sc.seed + i for i in range(replications))
             label = _label(sc.strategy.name, factors, varied)
+            if any(c.label == label for c in curves):  # parts that differ in their fixed keys only
+                label += f", part={part}"
             curves.append(Curve(label, sc.strategy.name, named, dict(fixed), replicate, levels))
     return _Source(
         folder.resolve(), name, scenarios, curves, vertices, tuple(plugins) + sweep_plugins, timeout
