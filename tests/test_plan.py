@@ -55,7 +55,8 @@ def test_targets_parse_with_their_direction() -> None:
     assert (t.metric, t.value, t.higher_is_better) == ("p95_vertex_interval", 900.0, False)
     assert t.met_by(900.0) and not t.met_by(900.5)
     s = parse_target("share_within:900 >= 95%")
-    assert (s.metric, s.within, s.value, s.name) == ("share_within", 900.0, pytest.approx(0.95), "share_within_900")
+    assert (s.metric, s.within, s.name) == ("share_within", 900.0, "share_within_900")
+    assert s.value == pytest.approx(0.95)
     assert s.met_by(0.96) and not s.met_by(0.94)
     assert parse_teams("2..16") == (2, 16) and parse_teams("5") == (5, 5)
 
@@ -149,7 +150,8 @@ def test_a_flip_on_the_last_replications_moves_the_answer() -> None:
 
     search = TeamSearch(target, 1, 8, replications=6, confidence=0.95)
     _drive(search, metric)
-    assert search.verdict(5) is Verdict.NOT_MET and search.answer == 6 == _brute(metric, target, 1, 8, 6, 0.95)
+    assert search.verdict(5) is Verdict.NOT_MET
+    assert search.answer == 6 == _brute(metric, target, 1, 8, 6, 0.95)
 
 
 def test_a_target_no_size_meets_says_the_best_bound() -> None:
@@ -182,7 +184,7 @@ def brute(tmp_path_factory: pytest.TempPathFactory) -> dict[str, object]:
     sweep.mkdir()
     (sweep / "sweep.toml").write_text(
         '[sweep]\nname = "brute"\nscenarios = ["../grid"]\n'
-        "[factors]\n\"team.size\" = [1, 2, 3, 4, 5, 6]\n\"scenario.seed\" = [1, 2, 3, 4]\n",
+        '[factors]\n"team.size" = [1, 2, 3, 4, 5, 6]\n"scenario.seed" = [1, 2, 3, 4]\n',
         encoding="utf-8",
     )
     outcome = run_sweep(load_sweep(sweep), LocalExecutor(2), output=root / "results")
@@ -302,7 +304,8 @@ def test_the_cost_to_traffic_is_paired_with_runs_without_the_fleet(tmp_path: Pat
     row = result.table.set_index("team_size").loc[1]
     added = (fleet["traffic_mean_travel_time"] - base["traffic_mean_travel_time"]).mean()
     assert row["added_travel_time_s"] == pytest.approx(added)
-    assert row["added_travel_time_pct"] == pytest.approx(100 * added / base["traffic_mean_travel_time"].mean())
+    pct = 100 * added / base["traffic_mean_travel_time"].mean()
+    assert row["added_travel_time_pct"] == pytest.approx(pct)
     assert row["traffic_teleports"] == pytest.approx(fleet["traffic_teleports"].mean())
     hours = fleet["duration"] / 3600
     assert row["fleet_km_per_h"] == pytest.approx((fleet["patrol_distance"] / 1000 / hours).mean())
