@@ -244,6 +244,8 @@ def test_a_plan_answers_as_a_sweep_of_every_size_with_fewer_runs(
     assert planned.sentences["cr"].startswith("3 cars (cr) keep mean_idleness <= ")
     assert "; 2 cars do not: upper bound" in planned.sentences["cr"]
     assert (planned.folder / "plan.png").stat().st_size > 10_000
+    per_run = pd.read_csv(planned.folder / "plan_runs.csv")
+    assert len(per_run) == planned.runs and set(per_run["run_id"]) == set(plan_runs["run_id"])
     assert "3 cars (cr) keep" in (planned.folder / "plan.md").read_text(encoding="utf-8")
 
 

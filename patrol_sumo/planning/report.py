@@ -105,6 +105,31 @@ def plan_table(curves: list[Curve], searches: dict[str, TeamSearch], rounds: _Ro
     return pd.DataFrame(rows)
 
 
+def replications_table(curves: list[Curve], searches: dict[str, TeamSearch], rounds: _Rounds) -> pd.DataFrame:
+    """One row per run of the search: its curve, size and replication, the metric, and its costs."""
+    rows = []
+    for c in curves:
+        search = searches[c.label]
+        for size in sorted(search.values):
+            values = search.values[size]
+            summaries = rounds.summaries(c.label, size, len(values))
+            baselines = rounds.baseline_summaries(c.label, len(values))
+            for i, (value, summary) in enumerate(zip(values, summaries, strict=True)):
+                rows.append(
+                    {
+                        "strategy": c.strategy,
+                        "curve": c.label,
+                        "team_size": size,
+                        "replication": i + 1,
+                        c.replicate.rsplit(".", 1)[-1]: c.levels[i],
+                        "run_id": summary["run_id"],
+                        search.target.name: _finite(value),
+                        **costs([summary], None if baselines is None else [baselines[i]]),
+                    }
+                )
+    return pd.DataFrame(rows)
+
+
 def _cars(n: int) -> str:
     return f"{n} car{'s' * (n != 1)}"
 
@@ -289,7 +314,7 @@ def plot_plan(result: PlanResult, path: Any) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    table, tgt = result.table, result.target
+    table, tgt, per_run = result.table, result.target, result.runs_table
     share = tgt.higher_is_better
     scale = 100.0 if share else 1.0
     has_traffic = bool(len(table)) and table["added_travel_time_s"].notna().any()
@@ -302,11 +327,23 @@ def plot_plan(result: PlanResult, path: Any) -> None:
         low = rows["ci_low"].to_numpy(dtype=float) * scale
         high = rows["ci_high"].to_numpy(dtype=float) * scale
         ax.plot(x, mean, "o-", color=colour, label=label)
+        runs = per_run[per_run["curve"] == label] if len(per_run) else per_run
+        if len(runs):  # each replication, so a spread (or one run's outlier) shows
+            ax.scatter(runs["team_size"], runs[tgt.name] * scale, s=9, color=colour, alpha=0.35, linewidths=0)
         ax.fill_between(x, low, high, color=colour, alpha=0.18, linewidth=0)
         for size in rows.loc[rows["answer"], "team_size"]:
             ax.axvline(size, color=colour, linestyle=":", linewidth=1)
         if has_traffic:
             cost.plot(x, rows["added_travel_time_pct"].to_numpy(dtype=float), "o-", color=colour, label=label)
+            if len(runs):
+                cost.scatter(
+                    runs["team_size"],
+                    runs["added_travel_time_pct"],
+                    s=9,
+                    color=colour,
+                    alpha=0.35,
+                    linewidths=0,
+                )
         else:
             cost.plot(x, rows["fleet_km_per_h"].to_numpy(dtype=float), "o-", color=colour, label=label)
     ax.axhline(
@@ -315,13 +352,13 @@ def plot_plan(result: PlanResult, path: Any) -> None:
     unit = "%" if share else ("vertices" if tgt.metric == "unvisited_vertices" else "s")
     ax.set_xlabel("team size (cars)")
     ax.set_ylabel(f"{tgt.name} ({unit})")
-    ax.set_title(f"{tgt.name}: mean and one-sided {100 * result.confidence:g} % bounds")
+    ax.set_title(f"{tgt.name}: mean, one-sided {100 * result.confidence:g} % bounds, each run")
     ax.legend(fontsize=8)
     cost.set_xlabel("team size (cars)")
     if has_traffic:
         cost.axhline(0, color="grey", linewidth=0.8)
         cost.set_ylabel("other vehicles' mean travel time (+%)")
-        cost.set_title("cost to traffic (against no fleet, paired)")
+        cost.set_title("cost to traffic (mean; dots: each replication against no fleet)")
     else:
         cost.set_ylabel("fleet distance (km per hour)")
         cost.set_title("cost: the fleet's distance (no background traffic)")
@@ -345,11 +382,13 @@ def plot_plan(result: PlanResult, path: Any) -> None:
 
 
 def write_plan(result: PlanResult, src: _Source) -> None:
-    """``plan.csv``, ``plan.md`` and ``plan.png`` in the plan's folder (each written atomically)."""
+    """``plan.csv``, ``plan_runs.csv``, ``plan.md`` and ``plan.png`` in the plan folder, each atomically."""
     folder = result.folder
     folder.mkdir(parents=True, exist_ok=True)
     with atomic_path(folder / "plan.csv") as tmp:
         result.table.to_csv(tmp, index=False)
+    with atomic_path(folder / "plan_runs.csv") as tmp:
+        result.runs_table.to_csv(tmp, index=False)
     write_text_atomic(folder / "plan.md", _markdown(result, src))
     with atomic_path(folder / "plan.png") as tmp:
         plot_plan(result, tmp)

@@ -101,6 +101,8 @@ class PlanResult:
         replications: Replications of a decided size.
         teams: The range of team sizes searched.
         table: One row per strategy and team size tried (``plan.csv``).
+        runs_table: One row per run of the search: its replication, seed (or start set), run id,
+            metric and costs (``plan_runs.csv``).
         answers: The answer per curve (strategy): the smallest size meeting the target, or ``None``.
         sentences: The answer per curve in one sentence.
         comparison: Which curve needs the fewest cars (paired at a tie); ``None`` for one curve.
@@ -116,6 +118,7 @@ class PlanResult:
     replications: int
     teams: tuple[int, int]
     table: pd.DataFrame
+    runs_table: pd.DataFrame
     answers: dict[str, int | None]
     sentences: dict[str, str]
     comparison: str | None
@@ -326,7 +329,7 @@ def plan(
                 log.info("%s", line)
                 if on_line is not None:
                     on_line(line)
-    from patrol_sumo.planning.report import answer_sentences, plan_table, write_plan
+    from patrol_sumo.planning.report import answer_sentences, plan_table, replications_table, write_plan
 
     table = plan_table(src.curves, searches, runner)
     sentences, comparison = answer_sentences(src.curves, searches, tgt, conf, (lo, hi))
@@ -337,6 +340,7 @@ def plan(
         replications=replications,
         teams=(lo, hi),
         table=table,
+        runs_table=replications_table(src.curves, searches, runner),
         answers={label: s.answer for label, s in searches.items()},
         sentences=sentences,
         comparison=comparison,
