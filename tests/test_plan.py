@@ -341,3 +341,17 @@ def test_a_sweep_folder_is_planned_at_each_level_of_its_other_factors(tmp_path: 
 
     for row in runs.itertuples():
         assert row.starts == ",".join(str(v) for v in magesim_start_set("grid", 16, 1, row.start_set))
+
+
+def test_a_size_that_does_worse_than_a_smaller_one_does_not_end_the_search() -> None:
+    # 8 cars do worse than 4 (a gridlock in their runs, say): the sizes between 4 and 8 are searched
+    target = Target("mean_idleness", 700.0)
+
+    def metric(size: int, r: int) -> float:
+        return 2000.0 + 10 * r if size == 8 else _noisy(size, r) / 5 * 4 + 100
+
+    search = TeamSearch(target, 1, 16, replications=5, confidence=0.95)
+    _drive(search, metric)
+    brute = _brute(metric, target, 1, 16, 5, 0.95)
+    assert brute is not None and brute < 8 and search.answer == brute
+    assert search.runs < 16 * 5

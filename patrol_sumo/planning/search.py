@@ -4,7 +4,9 @@ The search is pure bookkeeping: it asks for ``(size, replications)`` and is told
 so it can be read, and tested, without SUMO. A size is first run with a few replications; where
 that already decides it (its bound clearly passes, or even its optimistic bound fails) it is not
 run further. The answer and the size below it always get every replication, so the answer's
-figures are over all of them.
+figures are over all of them. The metric is noisy and need not fall with the team everywhere: a
+failing size that did worse than a smaller one does not rule out the sizes below it, so the
+bisection searches them too.
 """
 
 from __future__ import annotations
@@ -115,13 +117,23 @@ class TeamSearch:
             top = max(failed)
             return None if top >= self.hi else (min(2 * top, self.hi), self.first)
         best = met[0]
-        below = max((s for s in failed if s < best), default=self.lo - 1)
-        if best - below > 1:
-            return (below + best) // 2, self.first
+        below = max((s for s in failed if s < best and self._falling_to(s)), default=self.lo - 1)
+        untried = [s for s in range(below + 1, best) if s not in self.values]
+        if untried:  # bisect: the untried size nearest the middle
+            middle = (below + best) / 2
+            return min(untried, key=lambda s: (abs(s - middle), s)), self.first
         for s in (best, below):  # the answer and its neighbour below, with every replication
             if s >= self.lo and len(self.values[s]) < self.replications:
                 return s, self.replications
         return None
+
+    def _falling_to(self, size: int) -> bool:
+        """Whether no smaller size tried did better than ``size``: only then does its failing bound
+        the sizes below it (a size that does worse than a smaller one is noise or a real rise, and the
+        sizes between them are searched too)."""
+        sign = -1.0 if self.target.higher_is_better else 1.0
+        mean = sign * self.bound(size).mean
+        return not any(sign * self.bound(s).mean < mean for s in self.values if s < size)
 
     @property
     def answer(self) -> int | None:
