@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import json
 import logging
-import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -512,8 +511,3 @@ class _Rounds:
 def _identity(task: Any) -> str:
     # the factors too: a start set is one (it becomes the starts only when the run is identified)
     return json.dumps([task.scenario, task.overrides, task.factors], sort_keys=True, default=str)
-
-
-def finite(x: float) -> float | None:
-    """``x``, or ``None`` where it is not finite (tables hold no infinities)."""
-    return x if math.isfinite(x) else None

@@ -128,9 +128,11 @@ class TeamSearch:
         return None
 
     def _falling_to(self, size: int) -> bool:
-        """Whether no smaller size tried did better than ``size``: only then does its failing bound
-        the sizes below it (a size that does worse than a smaller one is noise or a real rise, and the
-        sizes between them are searched too)."""
+        """Whether no smaller size tried did better than ``size``.
+
+        Only then does its failing bound the sizes below it: a size that does worse than a smaller one
+        is noise or a real rise, and the sizes between them are searched too.
+        """
         sign = -1.0 if self.target.higher_is_better else 1.0
         mean = sign * self.bound(size).mean
         return not any(sign * self.bound(s).mean < mean for s in self.values if s < size)
