@@ -913,4 +913,8 @@ CASES: list[Case] = [
         "--output",
         "{dir}-plan",
     ),
+    Case("example-unknown", ("example", "nowhere"), "example: nowhere: is not an example: expected one of "),
+    Case(
+        "example-into-an-existing-folder", ("example", "grid", "{dir}"), ": already exists: give a new folder"
+    ),
 ]

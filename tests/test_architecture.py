@@ -62,6 +62,7 @@ MODULES = {
     "params",
     "plugins",
     "registry",
+    "shipped",
     "sumo_env",
 }
 

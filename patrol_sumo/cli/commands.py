@@ -94,6 +94,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     from patrol_sumo.run import patrol_warnings, run_scenario, write_run
 
     import_plugins(args.plugin)
+    if args.scenario is None:  # the README's first command: the shipped grid, results here
+        from patrol_sumo.shipped import DEFAULT_EXAMPLE, examples_root
+
+        args.scenario = examples_root() / DEFAULT_EXAMPLE
+        print(f"running the shipped example {DEFAULT_EXAMPLE} ({args.scenario})")
     sc = _load(args.scenario, *overrides_from(args))
     for line in coverage_warnings(sc):  # before the run, so that a run that cannot patrol is not waited for
         print(f"warning: {line}")

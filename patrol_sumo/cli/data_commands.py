@@ -190,3 +190,26 @@ def cmd_import_sumo(args: argparse.Namespace) -> int:
         print(f"  demand: {demand}")
     print(f"  run: {sc.duration:g} s from {format_clock(sc.begin)} (patrol-sumo run {out})")
     return 0
+
+
+def cmd_examples(args: argparse.Namespace) -> int:
+    """``examples``: the shipped scenarios and studies, one line each."""
+    from patrol_sumo.shipped import list_examples
+
+    examples = list_examples()
+    width = max(len(e.name) for e in examples)
+    for e in examples:
+        print(f"{e.name:<{width}}  {e.kind:<17} {e.description}")
+    print("copy one to edit: patrol-sumo example NAME [DIR]; run it: patrol-sumo run DIR")
+    return 0
+
+
+def cmd_example(args: argparse.Namespace) -> int:
+    """``example NAME [DIR]``: copy a shipped example into a new folder."""
+    from patrol_sumo.shipped import copy_example
+
+    folder, inside = copy_example(args.name, args.dir)
+    print(f"copied {args.name} to {folder}")
+    verb = "sweep" if not (inside / "scenario.toml").is_file() else "run"
+    print(f"  patrol-sumo {verb} {inside}")
+    return 0

@@ -126,7 +126,10 @@ def _parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     r = sub.add_parser("run", help="run one scenario folder on SUMO")
-    r.add_argument("scenario", type=Path, help="scenario folder (holding scenario.toml)")
+    r.add_argument(
+        "scenario", type=Path, nargs="?",
+        help="scenario folder (holding scenario.toml; default: the shipped grid, patrol-sumo examples)",
+    )  # fmt: skip
     r.add_argument("--strategy", help="strategy name (overrides strategy.name; drops the file's params)")
     r.add_argument("--belief", help="belief name (overrides belief.name; drops the file's params)")
     r.add_argument(
@@ -175,6 +178,13 @@ def _parser() -> argparse.ArgumentParser:
         "--animate", action="store_true", help="an animation over the run (GIF, or MP4 if named so)"
     )
     pm.add_argument("--frames", type=int, default=40, help="frames of the animation (default 40)")
+
+    sub.add_parser("examples", help="list the scenarios and studies shipped with patrol-sumo")
+    ex = sub.add_parser("example", help="copy a shipped example into a folder to edit and run")
+    ex.add_argument("name", help="its name in patrol-sumo examples (e.g. synthetic/grid, or grid)")
+    ex.add_argument(
+        "dir", type=Path, nargs="?", help="the folder to make (default: the example's name, here)"
+    )
 
     v = sub.add_parser("validate", help="check a scenario folder and list every problem")
     v.add_argument("scenario", type=Path)
