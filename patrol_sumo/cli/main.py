@@ -40,7 +40,8 @@ class _Version(argparse.Action):
     def __call__(self, parser: argparse.ArgumentParser, *args: Any) -> None:
         import patrol_sumo
 
-        parser.exit(message=f"patrol-sumo {patrol_sumo.__version__}\n")
+        print(f"patrol-sumo {patrol_sumo.__version__}")  # on stdout, where scripts read a version
+        parser.exit()
 
 
 class _Parser(argparse.ArgumentParser):
