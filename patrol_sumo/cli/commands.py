@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import time
 from pathlib import Path
 from typing import Any
 
@@ -87,6 +88,7 @@ def scenario_notes(sc: Any) -> list[str]:
 
 def cmd_run(args: argparse.Namespace) -> int:
     """``run DIR``: one run with a progress bar, a summary, and a results folder."""
+    started = time.perf_counter()
     from tqdm import tqdm
 
     from patrol_sumo.cli.main import gui_options_from, overrides_from
@@ -177,8 +179,15 @@ def cmd_run(args: argparse.Namespace) -> int:
     if s.get("agents_lost") or sc.faults:
         down = ", ".join(f"{t:.0f}" for t in s.get("agent_downtime", []))
         print(f"  agents lost {s['agents_lost']} {s.get('lost_agents', [])}; downtime per agent (s): {down}")
-    print(f"  wall time {result.manifest['wall_time_s']:.1f} s")
+    took = time.perf_counter() - started
+    print(
+        f"  wall time {result.manifest['wall_time_s']:.1f} s building the network, starting SUMO and "
+        f"simulating ({took:.1f} s for the whole command, results written)"
+    )
     print(f"results: {folder}")
+    for picture in ("idleness.png", "weights.png"):
+        if (folder / picture).is_file():
+            print(f"plot: {folder / picture}")
     return 0
 
 
@@ -216,11 +225,13 @@ def _catalogue(args: argparse.Namespace, registry: Any, params_of: Any = lambda 
 
     import_plugins(args.plugin)
 
+    from patrol_sumo.cli.main import plain
+
     for name, cls in registry:
-        print(f"{name:<12} {cls.summary}")
+        print(f"{name:<12} {plain(cls.summary)}")
         for pname, ptype, default, doc in describe_params(params_of(cls)):
             shown = "unset" if default is None else json.dumps(default)
-            print(f"    {pname} ({ptype}, default {shown}): {doc}")
+            print(f"    {pname} ({ptype}, default {shown}): {plain(doc)}")
     return 0
 
 

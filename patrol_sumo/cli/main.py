@@ -6,6 +6,7 @@ import argparse
 import errno
 import logging
 import os
+import re
 import sys
 import tomllib
 from collections.abc import Sequence
@@ -49,6 +50,19 @@ class _Parser(argparse.ArgumentParser):
 
     def error(self, message: str) -> NoReturn:
         self.exit(EXIT_INPUT, f"error: {self.prog}: {message} (see {self.prog} --help)\n")
+
+
+_ROLE = re.compile(r":(?:class|func|meth|attr|mod|data|obj|exc):`(~?)([^`]+)`")
+
+
+def plain(text: str) -> str:
+    """Docstring text for a terminal: reST roles and literals as plain words.
+
+    ``:class:`~patrol_sumo.run.RunResult``` becomes ``RunResult``, a double-backquoted literal its
+    contents.
+    """
+    text = _ROLE.sub(lambda m: m.group(2).rsplit(".", 1)[-1] if m.group(1) else m.group(2), text)
+    return text.replace("``", "")
 
 
 def _positive_int(text: str) -> int:
@@ -121,7 +135,7 @@ def _add_plugin_option(p: argparse.ArgumentParser) -> None:
 
 
 def _parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="patrol-sumo", description=__doc__)
+    p = _Parser(prog="patrol-sumo", description=plain(__doc__ or ""))
     p.add_argument("--version", action=_Version, nargs=0, help="show the version and exit")
     p.add_argument("-v", "--verbose", action="count", default=0, help="more log output (-vv for debug)")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
