@@ -95,9 +95,10 @@ def test_imports_point_one_way(package: str) -> None:
 
 # the design card, plus examples/ (issue 11: complete examples a test runs) and docs/images/ (the
 # README's pictures, made by tools/figures/readme_images.py)
-TOP_LEVEL = {"pyproject.toml", "patrol_sumo", "scenarios", "tools", "tests", "results", "examples", "docs"}
-TOP_LEVEL_DOCS = {"README.md", "DEVELOPERS.md", "DATA.md"}
-BUILD_LEFTOVERS = ("build", "__pycache__")  # git ignores them; a local build may leave them
+TOP_LEVEL = {"pyproject.toml", "patrol_sumo", "scenarios", "tools", "tests", "results", "examples", "docs",
+             "mkdocs.yml"}  # fmt: skip
+TOP_LEVEL_DOCS = {"README.md", "DEVELOPERS.md", "DATA.md", "CHANGELOG.md", "LICENSE"}
+BUILD_LEFTOVERS = ("build", "__pycache__", "site", "dist")  # git ignores them; a local build may leave them
 
 
 def test_top_level_is_the_design_cards() -> None:
@@ -120,7 +121,8 @@ def test_every_image_a_readme_shows_is_in_the_repository() -> None:
     import re
 
     readmes = [REPO / "README.md", REPO / "DEVELOPERS.md", *REPO.glob("results/*/README.md"),
-               *REPO.glob("scenarios/**/README.md"), REPO / "tools" / "bench" / "README.md"]  # fmt: skip
+               *REPO.glob("docs/*.md"), *REPO.glob("scenarios/**/README.md"),
+               REPO / "tools" / "bench" / "README.md"]  # fmt: skip
     shown = 0
     for readme in readmes:
         for target in re.findall(r"!\[[^\]]*\]\(([^)\s]+)\)", readme.read_text(encoding="utf-8")):

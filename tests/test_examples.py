@@ -119,20 +119,20 @@ def test_a_plugin_that_does_not_import_is_one_line() -> None:
     assert "--plugin: no_such_module_here: cannot import: ModuleNotFoundError" in proc.stderr
 
 
-def test_the_readme_python_example_runs(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    text = (REPO / "README.md").read_text(encoding="utf-8")
+def test_the_manuals_python_example_runs(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    text = (REPO / "docs" / "getting-started.md").read_text(encoding="utf-8")
     section = text.split("## From Python", 1)[1]
     code = section.split("```python", 1)[1].split("```", 1)[0]
     monkeypatch.chdir(tmp_path)
     namespace: dict[str, object] = {}
-    exec(compile(code, "README.md", "exec"), namespace)  # noqa: S102 - our own documentation
+    exec(compile(code, "getting-started.md", "exec"), namespace)  # noqa: S102 - our own documentation
     result = namespace["result"]
     assert result.summary["strategy"] == "sebs" and result.summary["trips"] > 100  # type: ignore[attr-defined]
 
 
-def _readme_block(after: str) -> str:
-    """The first ```python block of the README after the line containing ``after``."""
-    text = (REPO / "README.md").read_text(encoding="utf-8")
+def _readme_block(after: str, page: str = "plugins.md") -> str:
+    """The first ```python block of a manual page after the line containing ``after``."""
+    text = (REPO / "docs" / page).read_text(encoding="utf-8")
     start = text.index("```python\n", text.index(after)) + len("```python\n")
     return text[start : text.index("```", start)]
 
