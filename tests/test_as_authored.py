@@ -56,7 +56,7 @@ def baseline(folder: Path, overrides: dict[str, object] | None = None) -> dict[s
     return {**result.summary, "manifest": result.manifest}
 
 
-@pytest.mark.parametrize("name", ["jam", "seeded", "bus"])
+@pytest.mark.parametrize("name", [pytest.param("jam", marks=pytest.mark.slow), "seeded", "bus"])
 def test_a_baseline_run_of_a_users_sumocfg_is_sumo_alone(
     name: str, configs: dict[str, tuple[Path, float, float]], tmp_path: Path
 ) -> None:

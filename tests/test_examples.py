@@ -66,8 +66,8 @@ def test_step_by_step_is_short_and_imports_from_the_package_root() -> None:
     ("example", "option", "name"),
     [
         ("no_backtrack_strategy.py", "--strategy", "no-backtrack"),
-        ("ewma_belief.py", "--belief", "ewma"),
-        ("rush_hour_dynamics.py", "--dynamics", "rush-hour"),
+        pytest.param("ewma_belief.py", "--belief", "ewma", marks=pytest.mark.slow),
+        pytest.param("rush_hour_dynamics.py", "--dynamics", "rush-hour", marks=pytest.mark.slow),
     ],
 )
 def test_plugin_examples_run_through_the_cli(example: str, option: str, name: str, tmp_path: Path) -> None:

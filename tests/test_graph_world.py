@@ -85,6 +85,7 @@ def test_what_needs_sumo_is_refused_in_the_graph_world(tmp_path: Path) -> None:
         Simulation(ring(tmp_path), gui=True)
 
 
+@pytest.mark.slow
 def test_the_cli_and_a_sweep_run_in_the_graph_world(tmp_path: Path) -> None:
     proc = cli(
         "run",

@@ -134,6 +134,7 @@ def test_a_full_disk_names_the_folder_being_written(tmp_path: Path) -> None:
         assert not target.exists() and not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]
 
 
+@pytest.mark.slow
 def test_output_piped_into_head_stops_quietly() -> None:
     # a BrokenPipeError is an OSError: it must not be reported as a file-system fault
     import subprocess

@@ -222,6 +222,7 @@ def test_a_plugin_strategy_against_sebs_gets_its_comparison(tmp_path: Path) -> N
     assert not (tmp_path / "partial" / "figures" / "idleness_over_time_by_strategy.png").exists()
 
 
+@pytest.mark.slow
 def test_a_plugin_belief_against_decay_without_lazy(tmp_path: Path) -> None:
     plugin = REPO / "examples" / "ewma_belief.py"
     folder = _user_sweep(
@@ -273,6 +274,7 @@ def test_a_part_of_extra_instances_pairs_with_the_baseline_runs_of_another_part(
     assert within[("blockages", 2)] == pytest.approx([32 / 40, 34 / 40, 36 / 40])
 
 
+@pytest.mark.slow
 def test_within_repeats_the_comparison_in_each_level_of_another_factor(tmp_path: Path) -> None:
     folder = _user_sweep(
         tmp_path / "w",

@@ -34,6 +34,7 @@ def test_nnls_keeps_multipliers_above_the_floor() -> None:
     assert (1.0 / fit.factors >= 0.5 - 1e-9).all() and fit.max_residual > 0.1
 
 
+@pytest.mark.slow
 def test_bristol_arterial_network_routes_every_patrol_edge() -> None:
     sc = load_scenario(ROADS)
     loaded = sc.patrol_graph()

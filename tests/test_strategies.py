@@ -352,7 +352,7 @@ OTHER_WEIGHTS = {
 }  # fmt: skip
 
 
-@pytest.mark.parametrize("weights", ["published", "other"])
+@pytest.mark.parametrize("weights", ["published", pytest.param("other", marks=pytest.mark.slow)])
 @pytest.mark.parametrize("name", ["mns", "suns"])
 def test_certain_choice_is_the_full_networks_choice(name: str, weights: str, tmp_path: Path) -> None:
     """The neighbours-only shortcut returns the torch network's choice, or None on a near tie."""

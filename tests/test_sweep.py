@@ -110,6 +110,7 @@ def summaries(folder: Path) -> pd.DataFrame:
     return df.sort_values("run_id")[METRICS].reset_index(drop=True)
 
 
+@pytest.mark.slow
 def test_jobs_one_and_two_give_identical_results(tmp_path: Path) -> None:
     spec = load_sweep(make_sweep(tmp_path / "s", SMALL))
     one = run_sweep(spec, LocalExecutor(1), output=tmp_path / "r1")
