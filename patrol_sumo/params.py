@@ -115,8 +115,8 @@ class Rules:
         file: File name for problems.
         key: Dotted key of the table (``"strategy.params"``).
         folder: Where relative paths start; ``None`` for the working directory.
-        unknown: Message for an unknown key: ``"parameter"`` (``unknown parameter (known: …)``) or
-            ``"key"`` (``unknown key (allowed: …)``).
+        unknown: Message for an unknown key: ``"parameter"`` (``unknown parameter 'x' (known: …)``) or
+            ``"key"`` (``unknown key 'x' (allowed: …)``).
         aliases: Table key -> field name, where they differ.
         extra_keys: Keys of the table that belong to someone else (allowed, not read).
     """
@@ -312,10 +312,10 @@ def build_params(
         if name not in table_keys:
             shown = sorted({*table_keys, *rules.extra_keys})
             if rules.unknown == "key":
-                problems.append(Problem(file, dotted, f"unknown key (allowed: {', '.join(shown)})"))
-            else:
+                problems.append(Problem(file, dotted, f"unknown key {name!r} (allowed: {', '.join(shown)})"))
+            else:  # the key's name said in the message too: a sweep reports the problem at its factor
                 known = ", ".join(sorted(table_keys)) or "none"
-                problems.append(Problem(file, dotted, f"unknown parameter (known: {known})"))
+                problems.append(Problem(file, dotted, f"unknown parameter {name!r} (known: {known})"))
             continue
         field = table_keys[name]
         hint = hints[field]

@@ -114,6 +114,16 @@ def sweep(name: str, expect: str, body: str, *extra: str) -> Case:
 
 SWEEP_HEAD = '[sweep]\nname = "s"\n'
 PATROLLING_SIM_TOML = '[graph]\nsource = "patrolling_sim"\nfile = "map.graph"\n'
+_VERTEX = "{v}\n{x}\n{y}\n1\n{to}\n{d}\n10\n"
+#: A patrolling_sim map of two pairs of vertices that never meet.
+DISCONNECTED_MAP = "4\n100\n100\n1.0\n0\n0\n\n" + "\n".join(
+    _VERTEX.format(v=v, x=x, y=y, to=to, d=d)
+    for v, x, y, to, d in ((0, 10, 10, 1, "E"), (1, 20, 10, 0, "W"), (2, 10, 50, 3, "E"), (3, 20, 50, 2, "W"))
+)
+#: A two-vertex map whose vertices reach each other.
+CONNECTED_MAP = "2\n100\n100\n1.0\n0\n0\n\n" + "\n".join(
+    _VERTEX.format(v=v, x=x, y=y, to=to, d=d) for v, x, y, to, d in ((0, 10, 10, 1, "E"), (1, 20, 10, 0, "W"))
+)
 
 
 def _a_scenario_here(d: Path) -> None:
@@ -370,7 +380,7 @@ CASES: list[Case] = [
         "output.record_edges=[[0, 8]]",
     ),
     v("unknown-section", "--set: weather.rain (weather): unknown section", "weather.rain=1"),
-    v("unknown-key", "team.colour: unknown key (allowed: size, starts)", "team.colour=red"),
+    v("unknown-key", "team.colour: unknown key 'colour' (allowed: size, starts)", "team.colour=red"),
     v("dynamics-unknown", "dynamics.source: expected one of", "dynamics.source=rain"),
     v(
         "blockages-resolution-zero",
@@ -606,19 +616,17 @@ CASES: list[Case] = [
         ("validate", "{dir}", "--plugin", "no_such_plugin_module"),
         "--plugin: no_such_plugin_module: cannot import",
     ),  # fmt: skip
-    # --- faults of the file system and SUMO (exit 1) -------------------------------------------
+    # --- a file where a folder must be: the user's input (exit 2) ---------------------------------
     Case(
         "output-is-a-file",
         ("run", "{dir}", "--duration", "20", "--no-progress", "--output", "{dir}/out"),
         "out/case: a path component is a file",
-        status=1,
         prepare=_output_is_a_file,
     ),  # fmt: skip
     Case(
         "results-name-is-a-file",
         ("run", "{dir}", "--duration", "20", "--no-progress", "--output", "{dir}/out"),
         "out/case: is a file: expected a folder",
-        status=1,
         prepare=_file_where_results_go,
     ),  # fmt: skip
     r(  # the user's options: their input, exit status 2
@@ -916,5 +924,38 @@ CASES: list[Case] = [
     Case("example-unknown", ("example", "nowhere"), "example: nowhere: is not an example: expected one of "),
     Case(
         "example-into-an-existing-folder", ("example", "grid", "{dir}"), ": already exists: give a new folder"
+    ),
+    # a map's own problem is named at the map file, not at scenario.toml's graph table
+    Case(
+        "graph-disconnected-map",
+        ("validate", "{dir}"),
+        "map.graph: the patrol graph is not connected (2 parts; the smallest holds vertices 0, 1)",
+        {"scenario.toml": PATROLLING_SIM_TOML + "[team]\nsize = 2\n", "map.graph": DISCONNECTED_MAP},
+    ),
+    Case(
+        "import-map-outdir-is-a-file",
+        ("import-map", "{dir}/map.graph", "{dir}/afile"),
+        "afile: a path component is a file, not a folder",
+        {"map.graph": CONNECTED_MAP, "afile": "a file"},
+    ),
+    Case(
+        "strategy-unknown-plugin-hint",
+        ("run", "{dir}", "--strategy", "announce", "--no-progress"),
+        "a plug-in's is known once it is imported: --plugin FILE.py or MODULE, or [sweep] plugins)",
+    ),
+    sweep(
+        "sweep-plugin-file-from-its-folder",
+        "sweep.plugins[0]: ../announce.py: file not found (looked for ",
+        '[sweep]\nname = "s"\nplugins = ["../announce.py"]\n[factors]\n"team.size" = [1, 2]\n',
+    ),
+    sweep(
+        "sweep-unknown-parameter-named",
+        "unknown parameter 'facter' (known: ",
+        SWEEP_HEAD + '[factors]\ndynamics = [{ source = "blockages", facter = 2 }]\n',
+    ),
+    sweep(
+        "sweep-fixed-param-of-one-strategy",
+        "give one strategy's or belief's parameter a [[part]] of its own",
+        SWEEP_HEAD + '[factors]\n"strategy.name" = ["cr", "sebs"]\n[fixed]\n"strategy.params.g1" = 0.2\n',
     ),
 ]

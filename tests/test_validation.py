@@ -48,8 +48,11 @@ def test_validate_lists_every_mistake_and_exits_2(tmp_path: Path) -> None:
     assert "sumo.additional.0: file not found: missing.add.xml" in text
     assert "team.colour: unknown key" in text
     assert "team.starts[1]: vertex 99 is not in the graph" in text
-    assert "graph: the patrol graph is not connected (2 parts)" in text
-    assert all(line.startswith(f"error: {folder / 'scenario.toml'}") for line in lines)
+    # the map's own problem is named at the map file, the others at scenario.toml
+    (island,) = [ln for ln in lines if "not connected" in ln]
+    at_the_map = f"error: {folder / 'islands.graph'}: the patrol graph is not connected (2 parts;"
+    assert island.startswith(at_the_map)
+    assert all(ln.startswith(f"error: {folder / 'scenario.toml'}") for ln in lines if ln != island)
 
 
 def test_unknown_strategy_and_bad_params_are_reported(tmp_path: Path) -> None:
@@ -69,7 +72,7 @@ def test_unknown_strategy_and_bad_params_are_reported(tmp_path: Path) -> None:
         load_scenario(folder)
     text = str(err.value)
     assert "strategy.params.start_offset: expected a number >= 0, got 'soon'" in text
-    assert "strategy.params.speed: unknown parameter (known: start_offset)" in text
+    assert "strategy.params.speed: unknown parameter 'speed' (known: start_offset)" in text
     assert "belief.name: unknown belief 'psychic'" in text
 
 

@@ -433,7 +433,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 0
     except OSError as exc:  # the file system: read-only, full, not a folder, … (a broken pipe is one too)
         print(f"error: {_os_error(exc)}", file=sys.stderr)
-        return EXIT_FAULT
+        # a path the user gave that is a file where a folder must be (or the reverse) is their input
+        return EXIT_INPUT if exc.errno in (errno.EEXIST, errno.ENOTDIR, errno.EISDIR) else EXIT_FAULT
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130

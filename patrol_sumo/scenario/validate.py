@@ -134,7 +134,10 @@ class _Reader:
         if name not in known:
             self.problems.append(
                 Problem(
-                    self.file, f"{kind}.name", f"unknown {kind} {name!r} (known: {', '.join(sorted(known))})"
+                    self.file,
+                    f"{kind}.name",
+                    f"unknown {kind} {name!r} (known: {', '.join(sorted(known))}; a plug-in's is known once "
+                    "it is imported: --plugin FILE.py or MODULE, or [sweep] plugins)",
                 )
             )
             return None
@@ -408,14 +411,16 @@ def _check_graph(
     if not graph.is_strongly_connected():
         import networkx as nx
 
-        parts = nx.number_strongly_connected_components(graph.graph)
-        r.problems.append(
-            Problem(
-                r.file,
-                "graph",
-                f"the patrol graph is not connected ({parts} parts): every vertex must reach every other",
-            )
+        parts = sorted(nx.strongly_connected_components(graph.graph), key=len)
+        message = (
+            f"the patrol graph is not connected ({len(parts)} parts; the smallest holds vertices "
+            f"{', '.join(str(v) for v in sorted(parts[0])[:8])}): every vertex must reach every other"
         )
+        map_file = getattr(source, "file", None)  # a map file's own problem is named at the file
+        if isinstance(map_file, Path):
+            r.problems.append(Problem(str(map_file), "", f"{message} (read as {r.file}: graph.file)"))
+        else:
+            r.problems.append(Problem(r.file, "graph", message))
     for i, (u, v) in enumerate(output.record_edges):
         if not graph.has_edge(u, v):
             r.problems.append(

@@ -216,8 +216,24 @@ def load_sweep(folder: Path) -> SweepSpec:
         )
     plugins = head.get("plugins", [])
     if not isinstance(plugins, list) or not all(isinstance(p, str) for p in plugins):
-        problems.append(Problem(label, "sweep.plugins", "expected a list of module names"))
+        problems.append(Problem(label, "sweep.plugins", "expected a list of module names or .py files"))
         plugins = []
+    # a plug-in's file is found from the sweep's folder, as its scenarios are (not the working directory)
+    resolved_plugins = []
+    for i, p in enumerate(plugins):
+        if p.endswith(".py"):
+            path = (folder / p).resolve()
+            if not path.is_file():
+                problems.append(
+                    Problem(
+                        label,
+                        f"sweep.plugins[{i}]",
+                        f"{p}: file not found (looked for {path}, from the sweep's folder)",
+                    )
+                )
+            p = str(path)
+        resolved_plugins.append(p)
+    plugins = resolved_plugins
 
     raw_parts = doc.get("part")
     if raw_parts is None:

@@ -81,12 +81,24 @@ def identify(tasks: list[Task], plugins: tuple[str, ...] = ()) -> list[PreparedR
             sc = load_scenario(task.folder, task.overrides, origins=task.origins, catalog=cat)
         except InputError as exc:
             where = ", ".join(f"{k}={v}" for k, v in task.factors.items())
-            problems += [Problem(p.file, p.key, f"{p.message} (in the run {where})") for p in exc.problems]
+            problems += [
+                Problem(p.file, p.key, f"{p.message}{_hint(p)} (in the run {where})") for p in exc.problems
+            ]
             continue
         out.append(PreparedRun(task, task.overrides, sc.name, run_id(sc)))
     if problems:
         raise InputError(grouped_problems(problems))
     return out
+
+
+def _hint(problem: Problem) -> str:
+    """What to do about a problem a sweep's ``fixed`` key made in some of its runs."""
+    key = problem.key.split("fixed.", 1)[-1] if "fixed." in problem.key else ""
+    if key.startswith(("strategy.params.", "belief.params.")) and "unknown parameter" in problem.message:
+        return (
+            "; a fixed key reaches every run: give one strategy's or belief's parameter a [[part]] of its own"
+        )
+    return ""
 
 
 #: How many problems a sweep's refusal lists before it says how many more there are.
