@@ -8,6 +8,7 @@ or ``[sweep] plugins``: a module name on the import path, or the path of a ``.py
 from __future__ import annotations
 
 import importlib
+import importlib.machinery
 import importlib.util
 import sys
 from collections.abc import Iterable
@@ -43,6 +44,54 @@ def import_plugin(spec: str, where: str = "--plugin") -> ModuleType:
         raise
     except Exception as exc:  # the plug-in's own error, named in one line
         raise InputError([Problem(where, spec, f"cannot import: {type(exc).__name__}: {exc}")]) from None
+
+
+def plugin_of(cls: type) -> str | None:
+    """How to import the plug-in that defines ``cls`` again.
+
+    Its module name where that imports it, else its file; ``None`` for patrol-sumo's own classes.
+    """
+    module = sys.modules.get(cls.__module__)
+    if module is None or cls.__module__.split(".")[0] == "patrol_sumo":
+        return None
+    file = getattr(module, "__file__", None)
+    top = cls.__module__.split(".")[0]
+    try:  # on the import path as a fresh process has it (not this one's loaded modules)
+        by_name = importlib.machinery.PathFinder.find_spec(top)
+    except (ImportError, ValueError):
+        by_name = None
+    if by_name is not None and "." in cls.__module__:
+        return cls.__module__  # a package's module (an installed plug-in)
+    if (by_name is not None and by_name.origin == file) or file is None:
+        return cls.__module__
+    return str(Path(file).resolve())
+
+
+def import_recorded(specs: Iterable[str], folder: Path, where: str) -> None:
+    """Import the plug-ins a run or a sweep recorded (a file relative to ``folder``, or a module).
+
+    Every one that can be is imported before a missing one is reported.
+
+    Raises:
+        InputError: Naming ``where`` (the manifest) and each plug-in that cannot be loaded.
+    """
+    problems: list[Problem] = []
+    for spec in specs:
+        if spec.endswith(".py"):
+            path = (folder / spec).resolve()
+            if not path.is_file():
+                problems.append(
+                    Problem(where, "plugins", f"the plug-in {spec} it was made with is not at {path}: "
+                            "give it with --plugin FILE.py")
+                )  # fmt: skip
+                continue
+            spec = str(path)
+        try:
+            import_plugin(spec, where)
+        except InputError as exc:
+            problems += exc.problems
+    if problems:
+        raise InputError(problems)
 
 
 def import_plugins(specs: Iterable[str], where: str = "--plugin") -> None:

@@ -376,6 +376,8 @@ def _parser() -> argparse.ArgumentParser:
     io.add_argument("out", type=Path, metavar="OUT.net.xml")
     io.add_argument("--force", action="store_true", help="replace OUT if it exists")
 
+    for reader in READERS:  # a run's recorded plug-ins load by themselves; --plugin adds others
+        _add_plugin_option(sub.choices[reader])
     for name, what in (
         ("strategies", "strategies"),
         ("beliefs", "beliefs"),
@@ -402,6 +404,10 @@ def _setup_logging(verbosity: int) -> None:
     logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s", stream=sys.stderr)
 
 
+#: Commands that read finished runs or studies: they take ``--plugin`` too (beside the recorded ones).
+READERS = ("watch", "plot-map", "plot-profile", "report")
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``patrol-sumo`` command."""
     args = _parser().parse_args(argv)
@@ -413,6 +419,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     found = (getattr(importlib.import_module(f"patrol_sumo.cli.{m}"), name, None) for m in modules)
     handler = next(h for h in found if h is not None)
     try:
+        if args.command in READERS:  # before the run's names are read; the recorded ones load themselves
+            from patrol_sumo.plugins import import_plugins
+
+            import_plugins(args.plugin)
         return int(handler(args))
     except InputError as exc:
         for problem in exc.problems:

@@ -150,8 +150,15 @@ def _representative(rows: pd.DataFrame, *then: str) -> pd.DataFrame:
     return order.sort_values(["_s", "_n", *then])
 
 
-def run_maps(df: pd.DataFrame, results: Path, out: Path) -> list[str]:
-    """One map per map of the study: a run's vertices by mean and worst idleness on the road network."""
+def run_maps(df: pd.DataFrame, results: Path, out: Path, why: list[str] | None = None) -> list[str]:
+    """One map per map of the study: a run's vertices by mean and worst idleness on the road network.
+
+    Args:
+        df: The dataset.
+        results: The sweep's results folder.
+        out: The report's folder.
+        why: Collects why a map could not be drawn (a run's inputs moved, its plug-in missing).
+    """
     from patrol_sumo.errors import InputError
     from patrol_sumo.report.maps import load_run_map, plot_run_map
 
@@ -164,7 +171,9 @@ def run_maps(df: pd.DataFrame, results: Path, out: Path) -> list[str]:
                 continue
             try:
                 m = load_run_map(folder)
-            except InputError:  # the run's inputs moved: no map
+            except InputError as exc:  # the run's inputs moved, or its plug-in is not here: no map
+                if why is not None:
+                    why.append(f"map of {name}: {exc.problems[0]}")
                 break
             file = f"map_{name}.png"
             plot_run_map(m, out / "figures" / file)

@@ -250,8 +250,10 @@ def write_report(results: Path, output: Path | None = None) -> Path:
         md += profile_statistics(df, results, profiles)
         md += figures(dyn, df, results, out, profiles)
     not_made += _not_made(df, rel_none, dyn, nodyn, rel_noise)
-    maps = run_maps(df, results, out)
-    if not maps:
+    why: list[str] = []
+    maps = run_maps(df, results, out, why)
+    not_made += [f"maps: {line}" for line in why]
+    if not maps and not why:
         not_made.append("maps: no run's folder is in runs/ (rerun the sweep: it resumes and writes them)")
     md += maps
     if not_made:

@@ -7,6 +7,7 @@ module turns it into tidy tables and metrics, and writes ``<root>/<scenario>/<ru
 from __future__ import annotations
 
 import json
+import os
 from collections import OrderedDict
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -267,15 +268,31 @@ def patrol_warnings(summary: Mapping[str, Any]) -> list[str]:
     return []
 
 
+def run_plugins(scenario: Scenario) -> list[str]:
+    """The plug-ins that define the run's strategy, belief and dynamics source (files or modules)."""
+    from patrol_sumo.beliefs import BELIEFS
+    from patrol_sumo.plugins import plugin_of
+    from patrol_sumo.strategies import STRATEGIES
+
+    classes: list[type] = [type(scenario.dynamics)]
+    for registry, name in ((STRATEGIES, scenario.strategy.name), (BELIEFS, scenario.belief.name)):
+        try:
+            classes.append(registry.get(name))
+        except KeyError:  # a baseline's unused names
+            continue
+    return list(dict.fromkeys(p for p in map(plugin_of, classes) if p is not None))
+
+
 def run_manifest(
     scenario: Scenario, stats: WorldStats, run_info: dict[str, Any], wall_time: float
 ) -> dict[str, Any]:
-    """Versions, seeds, the SUMO command, start and end times, wall time (``manifest.json``)."""
+    """Versions, seeds, the SUMO command, start and end times, wall time, plug-ins (``manifest.json``)."""
     return (
         environment_manifest()
         | {"seed": scenario.seed}
         | run_info
         | {"wall_time_s": wall_time, "sim_steps": stats.steps, "package_version": patrol_sumo.__version__}
+        | {"plugins": run_plugins(scenario)}
     )
 
 
@@ -315,9 +332,14 @@ def write_run(result: RunResult, root: Path, *, plot: bool = False) -> Path:
         The run folder.
     """
     final = root / result.scenario.name / result.run_id
+    manifest = dict(result.manifest)
+    if manifest.get("plugins"):  # a plug-in file is recorded relative to the run, so they can move together
+        manifest["plugins"] = [
+            os.path.relpath(p, final.resolve()) if p.endswith(".py") else p for p in manifest["plugins"]
+        ]
     with atomic_directory(final) as tmp:
         (tmp / "config.json").write_text(_json(result.scenario.to_dict()), encoding="utf-8")
-        (tmp / "manifest.json").write_text(_json(result.manifest), encoding="utf-8")
+        (tmp / "manifest.json").write_text(_json(manifest), encoding="utf-8")
         (tmp / "summary.json").write_text(_json(result.summary), encoding="utf-8")
         result.visits.to_parquet(tmp / "visits.parquet", index=False)
         result.idleness.to_parquet(tmp / "idleness.parquet", index=False)

@@ -53,6 +53,19 @@ def load_run_scenario(run_dir: Path, catalog: Catalog | None = None) -> Scenario
     file = run_dir / "config.json"
     if not file.is_file():
         raise InputError([Problem(str(run_dir), "", "expected a run folder holding config.json")])
+    manifest = run_dir / "manifest.json"
+    missing: InputError | None = None
+    if manifest.is_file():  # the plug-ins the run was made with, before its names are read
+        from patrol_sumo.plugins import import_recorded
+
+        try:
+            recorded = json.loads(read_text(manifest)).get("plugins", [])
+        except json.JSONDecodeError:
+            recorded = []
+        try:
+            import_recorded(recorded, run_dir, str(manifest))
+        except InputError as exc:  # the reason, if the names it registers are not known otherwise (--plugin)
+            missing = exc
     try:
         config = json.loads(read_text(file))
         data = scenario_dict_from_config(config)
@@ -60,4 +73,9 @@ def load_run_scenario(run_dir: Path, catalog: Catalog | None = None) -> Scenario
         raise InputError(
             [Problem(str(file), "", f"not a run's config ({type(exc).__name__}: {exc})")]
         ) from None
-    return Scenario.from_dict(data, Path(config.get("folder", run_dir)), catalog=catalog, file=str(file))
+    try:
+        return Scenario.from_dict(data, Path(config.get("folder", run_dir)), catalog=catalog, file=str(file))
+    except InputError:
+        if missing is not None:
+            raise missing from None
+        raise

@@ -1,0 +1,81 @@
+"""A user's own study with plug-ins: swept from elsewhere with plug-in paths relative to sweep.toml,
+then reported, mapped and plotted by commands that load the plug-ins the runs recorded."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from conftest import REPO
+from patrol_sumo.cli.main import main
+
+GRID = (REPO / "scenarios" / "synthetic" / "grid" / "scenario.toml").read_text(encoding="utf-8")
+SWEEP = """[sweep]
+name = "mine"
+scenarios = ["../grid"]
+plugins = ["../plugins/rush_hour_dynamics.py", "../plugins/no_backtrack_strategy.py",
+           "../plugins/ewma_belief.py"]
+[factors]
+"strategy.name" = ["no-backtrack"]
+"belief.name" = ["ewma"]
+"dynamics.source" = ["rush-hour"]
+start_set = [1, 2]
+[fixed]
+"scenario.duration" = 300.0
+"""
+
+
+@pytest.mark.slow
+def test_a_plugin_study_is_swept_from_elsewhere_and_reported_with_its_maps(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    (tmp_path / "plugins").mkdir()
+    for name in ("rush_hour_dynamics.py", "no_backtrack_strategy.py", "ewma_belief.py"):
+        shutil.copy(REPO / "examples" / name, tmp_path / "plugins" / name)
+    (tmp_path / "grid").mkdir()
+    (tmp_path / "grid" / "scenario.toml").write_text(GRID, encoding="utf-8")
+    (tmp_path / "study").mkdir()
+    (tmp_path / "study" / "sweep.toml").write_text(SWEEP, encoding="utf-8")
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    monkeypatch.chdir(elsewhere)  # plug-in paths are the sweep folder's, not the working directory's
+    results = tmp_path / "results"
+    assert (
+        main(["sweep", str(tmp_path / "study"), "--jobs", "1", "--no-progress", "--output", str(results)])
+        == 0
+    )
+    (run,) = [p.parent for p in (results / "mine" / "runs").rglob("summary.json")][:1] or [None]
+    manifest = json.loads((run / "manifest.json").read_text(encoding="utf-8"))
+    # recorded relative to the run, so the study and its plug-ins can move together
+    assert sorted(Path(p).name for p in manifest["plugins"]) == [
+        "ewma_belief.py", "no_backtrack_strategy.py", "rush_hour_dynamics.py",
+    ]  # fmt: skip
+    assert all(not Path(p).is_absolute() for p in manifest["plugins"])
+    # the report loads them (no --plugin): its maps are drawn
+    assert main(["report", str(results / "mine")]) == 0
+    report = (results / "mine" / "report" / "report.md").read_text(encoding="utf-8")
+    assert "## Maps" in report and "- maps: map of" not in report
+    assert main(["plot-map", str(run), "-o", str(tmp_path / "map.png")]) == 0
+    assert (tmp_path / "map.png").stat().st_size > 10_000
+    # the plug-in gone (a fresh process: this one has it registered): it is named as the reason
+    (tmp_path / "plugins" / "rush_hour_dynamics.py").rename(tmp_path / "rush.py")
+
+    def cli(*args: str) -> subprocess.CompletedProcess[str]:
+        cmd = [sys.executable, "-m", "patrol_sumo.cli.main", *args]
+        return subprocess.run(cmd, capture_output=True, text=True, cwd=elsewhere, check=False)
+
+    gone = cli("plot-map", str(run), "-o", str(tmp_path / "map2.png"))
+    assert gone.returncode == 2, gone.stderr
+    assert "manifest.json: plugins: the plug-in" in gone.stderr
+    assert "rush_hour_dynamics.py it was made with is not at" in gone.stderr
+    assert cli("report", str(results / "mine")).returncode == 0
+    report = (results / "mine" / "report" / "report.md").read_text(encoding="utf-8")
+    assert "- maps: map of grid: " in report and "rush_hour_dynamics.py it was made with is not at" in report
+    # and --plugin gives it back
+    back = cli("plot-map", str(run), "--plugin", str(tmp_path / "rush.py"), "-o", str(tmp_path / "m3.png"))
+    assert back.returncode == 0, back.stderr
