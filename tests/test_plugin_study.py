@@ -79,3 +79,42 @@ def test_a_plugin_study_is_swept_from_elsewhere_and_reported_with_its_maps(
     # and --plugin gives it back
     back = cli("plot-map", str(run), "--plugin", str(tmp_path / "rush.py"), "-o", str(tmp_path / "m3.png"))
     assert back.returncode == 0, back.stderr
+
+
+@pytest.mark.slow
+def test_an_edited_report_table_is_followed_without_running_again(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    (tmp_path / "grid").mkdir()
+    (tmp_path / "grid" / "scenario.toml").write_text(GRID, encoding="utf-8")
+    study = tmp_path / "study"
+    study.mkdir()
+    head = '[sweep]\nname = "two"\nscenarios = ["../grid"]\n[factors]\n"strategy.name" = ["cr", "random"]\n'
+    body = 'start_set = [1, 2]\n[fixed]\n"scenario.duration" = 200.0\n'
+    (study / "sweep.toml").write_text(head + body, encoding="utf-8")
+    out = tmp_path / "results"
+    assert (
+        main(
+            ["sweep", str(study), "--backend", "graph", "--jobs", "1", "--no-progress", "--output", str(out)]
+        )
+        == 0
+    )
+    results = out / "two-graph"
+    assert main(["report", str(results)]) == 0
+    first = (results / "report" / "report.md").read_text(encoding="utf-8")
+    assert f"- `[report]` settings: from {study / 'sweep.toml'} as it is now" in first
+    assert "**strategy** against cr " in first  # the first level by default
+    # the baseline edited in sweep.toml: the report follows it, no run again
+    (study / "sweep.toml").write_text(
+        head + body + '[report]\nbaseline = { "strategy.name" = "random" }\n', encoding="utf-8"
+    )
+    before = {p: p.stat().st_mtime_ns for p in results.rglob("summary.json")}
+    assert main(["report", str(results)]) == 0
+    second = (results / "report" / "report.md").read_text(encoding="utf-8")
+    assert "**strategy** against random " in second and "**strategy** against cr " not in second
+    assert {p: p.stat().st_mtime_ns for p in results.rglob("summary.json")} == before
+    # the sweep's folder gone: the manifest's copy, said so
+    shutil.rmtree(study)
+    assert main(["report", str(results)]) == 0
+    third = (results / "report" / "report.md").read_text(encoding="utf-8")
+    assert "- `[report]` settings: from the manifest (as the sweep last ran; " in third

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 from typing import Any
 
 
@@ -191,8 +192,28 @@ def cmd_train(args: argparse.Namespace) -> int:
 
 def cmd_report(args: argparse.Namespace) -> int:
     """``report RESULTS``: Markdown, CSV tables and PNG figures from a sweep's dataset."""
-    from patrol_sumo.report.study import write_report
+    import json
 
-    out = write_report(args.results, args.output)
+    from patrol_sumo.errors import InputError
+    from patrol_sumo.report.study import write_report
+    from patrol_sumo.sweep.spec import SWEEP_FILE, load_sweep
+
+    # [report] as sweep.toml says it now: an edited baseline needs no new run (the manifest's copy
+    # is the sweep's as it last ran, for a sweep folder that is gone)
+    report, report_from = None, ""
+    manifest = args.results / "manifest.json"
+    try:
+        folder = json.loads(manifest.read_text(encoding="utf-8")).get("sweep_folder")
+    except (OSError, ValueError, AttributeError):  # no manifest, or not one: the report says so itself
+        folder = None
+    if folder and (Path(folder) / SWEEP_FILE).is_file():
+        try:
+            report = load_sweep(Path(folder)).report
+            report_from = f"from {Path(folder) / SWEEP_FILE} as it is now"
+        except InputError as exc:  # a sweep.toml that no longer loads: the manifest's copy, and why
+            report_from = f"from the manifest (as the sweep last ran): {exc.problems[0]}"
+    elif folder:
+        report_from = f"from the manifest (as the sweep last ran; {folder} is gone)"
+    out = write_report(args.results, args.output, report, report_from)
     print(f"report: {out / 'report.md'}")
     return 0

@@ -43,12 +43,19 @@ def _cell(ours: float | None, theirs: float | None) -> str:
     return f"{ours:.2f}" + (f" ({theirs:.2f})" if theirs is not None else "")
 
 
-def write_report(results: Path, output: Path | None = None) -> Path:
+def write_report(
+    results: Path,
+    output: Path | None = None,
+    report: dict[str, Any] | None = None,
+    report_from: str = "",
+) -> Path:
     """Write ``report.md`` with CSV tables and PNG figures for a sweep's results.
 
     Args:
         results: The sweep's results folder (``runs.parquet``, ``runs/``, ``manifest.json``).
         output: Where to write (default ``results/report``).
+        report: The ``[report]`` table to follow (default: the manifest's, as the sweep last ran).
+        report_from: Where ``report`` came from, for the report's header.
 
     Returns:
         The report folder.
@@ -58,9 +65,15 @@ def write_report(results: Path, output: Path | None = None) -> Path:
     (out / "tables").mkdir(parents=True, exist_ok=True)
     (out / "figures").mkdir(parents=True, exist_ok=True)
     manifest = _read_json(results / "manifest.json")
+    if report is not None:  # [report] as sweep.toml says it now (the caller read it)
+        manifest = manifest | {"report": report}
+    settings_from = report_from or (
+        "from the manifest (as the sweep last ran)" if "report" in manifest else "the defaults"
+    )
     md: list[str] = [f"# Study report: {manifest.get('sweep', results.name)}", ""]
     paper_ok = paper_like(df)
     md += _header(df, manifest, paper_ok)
+    md.insert(len(md) - 1, f"- `[report]` settings: {settings_from}")
     md += write_factor_report(df, results, out, manifest)
     not_made: list[str] = []
 
