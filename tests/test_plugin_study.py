@@ -103,6 +103,17 @@ def test_an_edited_report_table_is_followed_without_running_again(
     assert main(["report", str(results)]) == 0
     first = (results / "report" / "report.md").read_text(encoding="utf-8")
     assert f"- `[report]` settings: from {study / 'sweep.toml'} as it is now" in first
+    # a resume that runs nothing: the header gives the study's run time, and says the last ran nothing
+    assert (
+        main(
+            ["sweep", str(study), "--backend", "graph", "--jobs", "1", "--no-progress", "--output", str(out)]
+        )
+        == 0
+    )
+    assert main(["report", str(results)]) == 0
+    header = (results / "report" / "report.md").read_text(encoding="utf-8")
+    assert "- run time of the study: " in header and "min of runs in all" in header
+    assert "the last invocation ran nothing (4 runs were done before)" in header
     assert "**strategy** against cr " in first  # the first level by default
     # the baseline edited in sweep.toml: the report follows it, no run again
     (study / "sweep.toml").write_text(

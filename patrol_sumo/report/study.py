@@ -444,11 +444,17 @@ def _header(df: pd.DataFrame, manifest: dict[str, Any], paper_ok: bool = True) -
         f"- SUMO {manifest.get('sumo_version', '?')}, patrol-sumo {manifest.get('package_version', '?')}, "
         f"Python {manifest.get('python_version', '?')}, git {manifest.get('git_commit', '?')}",
     ]
-    if wall is not None:
+    if wall is not None:  # the study's own time first: a resume that ran nothing took no time itself
+        ran = manifest.get("finished")
+        last = (
+            f"the last invocation ran nothing ({manifest.get('skipped', len(df))} runs were done before)"
+            if ran == 0
+            else f"the last invocation took {wall / 60:.1f} min with {manifest.get('jobs', '?')} jobs"
+            + (f" for {ran} runs" if ran is not None else "")
+        )
         lines.append(
-            f"- wall time of the last invocation: {wall / 60:.1f} min with {manifest.get('jobs', '?')} jobs; "
-            f"summed run wall time {df['wall_time_s'].sum() / 60:.1f} min, "
-            f"{df['wall_time_s'].mean():.2f} s per run on average"
+            f"- run time of the study: {df['wall_time_s'].sum() / 60:.1f} min of runs in all, "
+            f"{df['wall_time_s'].mean():.2f} s per run on average; {last}"
         )
     lines += [
         "- maps: "
