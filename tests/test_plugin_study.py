@@ -115,6 +115,11 @@ def test_an_edited_report_table_is_followed_without_running_again(
     assert "- run time of the study: " in header and "min of runs in all" in header
     assert "the last invocation ran nothing (4 runs were done before)" in header
     assert "**strategy** against cr " in first  # the first level by default
+    # 2 start sets: 2 pairs, and a test that cannot go below p = 0.5 says so
+    assert (
+        "Too few pairs for the tests to show much (random): with 2 pairs the smallest p a Wilcoxon "
+        "signed-rank test can give is 0.5 two-sided and 0.25 one-sided" in first
+    )
     # the baseline edited in sweep.toml: the report follows it, no run again
     (study / "sweep.toml").write_text(
         head + body + '[report]\nbaseline = { "strategy.name" = "random" }\n', encoding="utf-8"

@@ -362,6 +362,7 @@ def write_factor_report(df: pd.DataFrame, results: Path, out: Path, manifest: di
         md += [f"**{f.name}** against {f.label(f.baseline)} (paired by {pairing}; `tables/{file.name}`):", ""]
         unpaired = table[table["pairs"] == 0]
         md += [_paired_table(table[table["pairs"] > 0], f.name), ""]
+        md += few_pairs_warning(table[table["pairs"] > 0], f.name)
         if len(unpaired):
             md += [f"Not compared (no baseline run equal in every other factor): "
                    f"{', '.join(str(v) for v in unpaired[f.name])}.", ""]  # fmt: skip
@@ -369,6 +370,27 @@ def write_factor_report(df: pd.DataFrame, results: Path, out: Path, manifest: di
         md += _within(df, out, factors, reps, group, main)
     md += _figures(df, results, out, factors, reps, all_ratios, main)
     return md
+
+
+#: Pairs a Wilcoxon signed-rank test needs before its exact p can be below 0.05 (all pairs one way:
+#: p = 2^-n one-sided, 2^(1-n) two-sided).
+PAIRS_FOR_5_PERCENT = {"one-sided": 5, "two-sided": 6}
+
+
+def few_pairs_warning(table: pd.DataFrame, name: str) -> list[str]:
+    """A warning for the levels whose pairs are too few for their test to reach p < 0.05."""
+    few = table[table["pairs"] < PAIRS_FOR_5_PERCENT["two-sided"]]
+    if few.empty:
+        return []
+    n = int(few["pairs"].min())
+    levels = ", ".join(str(v) for v in few[name])
+    return [
+        f"Too few pairs for the tests to show much ({levels}): with {n} pairs the smallest p a Wilcoxon "
+        f"signed-rank test can give is {2.0 ** (1 - n):.3g} two-sided and {2.0**-n:.3g} one-sided, even "
+        f"when every pair goes one way; p < 0.05 needs {PAIRS_FOR_5_PERCENT['two-sided']} pairs two-sided "
+        f"({PAIRS_FOR_5_PERCENT['one-sided']} one-sided). More replications (start sets, seeds) give more.",
+        "",
+    ]
 
 
 def _within(
