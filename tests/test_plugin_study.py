@@ -134,3 +134,26 @@ def test_an_edited_report_table_is_followed_without_running_again(
     assert main(["report", str(results)]) == 0
     third = (results / "report" / "report.md").read_text(encoding="utf-8")
     assert "- `[report]` settings: from the manifest (as the sweep last ran; " in third
+
+
+@pytest.mark.slow
+def test_a_sweep_of_parts_is_reported_part_by_part_first(tmp_path: Path) -> None:
+    (tmp_path / "grid").mkdir()
+    (tmp_path / "grid" / "scenario.toml").write_text(GRID, encoding="utf-8")
+    (tmp_path / "study").mkdir()
+    (tmp_path / "study" / "sweep.toml").write_text(
+        '[sweep]\nname = "parts"\nscenarios = ["../grid"]\n'
+        '[[part]]\nname = "four"\nfactors = { "strategy.name" = ["cr", "random"], start_set = [1, 2] }\n'
+        'fixed = { "scenario.duration" = 200.0 }\n'
+        '[[part]]\nname = "two"\nfactors = { "strategy.name" = ["cr"], start_set = [1, 2] }\n'
+        'fixed = { "scenario.duration" = 200.0, "team.size" = 2 }\n',
+        encoding="utf-8",
+    )
+    out = tmp_path / "results"
+    args = ["sweep", str(tmp_path / "study"), "--backend", "graph", "--jobs", "1", "--no-progress"]
+    assert main([*args, "--output", str(out)]) == 0
+    assert main(["report", str(out / "parts-graph")]) == 0
+    text = (out / "parts-graph" / "report" / "report.md").read_text(encoding="utf-8")
+    assert text.index("## By part") < text.index("### Part four (4 runs)") < text.index("## All parts pooled")
+    assert "### Part two (2 runs)" in text and "Only replications vary: mean idleness " in text
+    assert (out / "parts-graph" / "report" / "parts" / "four" / "tables" / "by_strategy.csv").is_file()

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -334,7 +335,9 @@ def write_factor_report(df: pd.DataFrame, results: Path, out: Path, manifest: di
         f"replications: {rep_text}. {len(df)} finished runs.",
         "",
     ]
+    md += by_part(df, factors, metrics, out)
     tables, _ = summary_tables(df, factors, metrics, out)
+    md += ["## All parts pooled", ""] if "part" in df and df["part"].nunique() > 1 else []
     md += tables
     main = metrics[0]
     md += [
@@ -369,6 +372,32 @@ def write_factor_report(df: pd.DataFrame, results: Path, out: Path, manifest: di
     for group in settings.within:
         md += _within(df, out, factors, reps, group, main)
     md += _figures(df, results, out, factors, reps, all_ratios, main)
+    return md
+
+
+def by_part(df: pd.DataFrame, factors: list[Factor], metrics: list[str], out: Path) -> list[str]:
+    """Each ``[[part]]`` of a sweep on its own, first: its own products are what it was made to compare.
+
+    The pooled tables mix parts that hold different things fixed (a team that fails, one that never
+    does); each part's tables go to ``parts/<part>/tables/``.
+    """
+    if "part" not in df or df["part"].nunique() < 2:
+        return []
+    md = ["## By part", "", "Each `[[part]]` of `sweep.toml` on its own, over the factors it varies.", ""]
+    for part, sub in df.groupby("part", sort=False):
+        varied = [f for f in factors if level_column(sub, f).nunique() > 1]
+        folder = out / "parts" / re.sub(r"[^A-Za-z0-9_.-]+", "_", str(part))
+        (folder / "tables").mkdir(parents=True, exist_ok=True)
+        md += [f"### Part {part} ({len(sub)} runs)", ""]
+        if not varied:
+            md += [
+                f"Only replications vary: {_metric_label(metrics[0])} "
+                f"{sub[metrics[0]].mean():.2f} on average.",
+                "",
+            ]
+            continue
+        tables, _ = summary_tables(sub, varied, metrics, folder)
+        md += [line.replace("`tables/", f"`parts/{folder.name}/tables/") for line in tables]
     return md
 
 
