@@ -183,3 +183,13 @@ def test_the_training_example_learns_a_policy_that_beats_random() -> None:
     assert m is not None, proc.stdout
     trained, random = float(m.group(1)), float(m.group(2))
     assert trained < 0.8 * random  # the learned weights look at idleness and at teammates' intentions
+
+
+@pytest.mark.slow
+def test_the_manuals_pettingzoo_loop_gives_the_number_it_states(monkeypatch: pytest.MonkeyPatch) -> None:
+    code = _readme_block("## Learning: a PettingZoo environment", page="learning.md")
+    monkeypatch.chdir(REPO)
+    namespace: dict[str, object] = {}
+    exec(compile(code, "learning.md", "exec"), namespace)  # noqa: S102 - our own documentation
+    env = namespace["env"]
+    assert round(env.sim.result().summary["mean_idleness"], 2) == 52.77  # type: ignore[attr-defined]
