@@ -250,7 +250,16 @@ def test_a_plan_answers_as_a_sweep_of_every_size_with_fewer_runs(
 
 
 def _summaries(folder: Path) -> dict[Path, int]:
-    return {p: p.stat().st_mtime_ns for p in (folder / "runs").rglob("summary.json")}
+    """Finished runs' summaries (a run being written sits in a hidden temporary folder until renamed)."""
+    found = {}
+    for p in (folder / "runs").rglob("summary.json"):
+        if any(part.startswith(".") for part in p.relative_to(folder).parts):
+            continue
+        try:
+            found[p] = p.stat().st_mtime_ns
+        except FileNotFoundError:  # renamed away as we looked
+            continue
+    return found
 
 
 @pytest.mark.slow
