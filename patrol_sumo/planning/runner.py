@@ -153,6 +153,16 @@ class _Source:
     timeout: float | None
 
 
+def _folder_of(scenarios: dict[str, Path], factors: dict[str, Any]) -> Path:
+    """The scenario folder a curve's factors pick (a sweep's ``scenario`` factor, else its only one)."""
+    return scenarios[factors["scenario"]] if "scenario" in factors else next(iter(scenarios.values()))
+
+
+def _keys(fixed: dict[str, Any], factors: dict[str, Any]) -> dict[str, Any]:
+    """The scenario keys a curve sets: its part's fixed keys and its factors (not ``scenario``, a folder)."""
+    return {k: v for k, v in (fixed | factors).items() if k != "scenario"}
+
+
 def _label(strategy: str, factors: dict[str, Any], varied: set[str]) -> str:
     """``sebs``, or ``sebs, belief=decay`` where a sweep varies more than the strategy."""
     return ", ".join([strategy, *(f"{column_of(k)}={v}" for k, v in factors.items() if k in varied)])
@@ -198,7 +208,6 @@ def _source(
         raise InputError(
             [Problem(str(folder), "", "expected a scenario folder (scenario.toml) or a sweep folder")]
         )
-    first_scenario = next(iter(scenarios.values()))
     varied = {
         k
         for b in bases
@@ -208,8 +217,8 @@ def _source(
     curves: list[Curve] = []
     vertices = 0
     for factors, fixed, replicate, part in bases:
-        where = scenarios[factors["scenario"]] if "scenario" in factors else first_scenario
-        keys = {k: v for k, v in (fixed | factors).items() if k != "scenario"}
+        where = _folder_of(scenarios, factors)
+        keys = _keys(fixed, factors)
         named_strategies: list[str | None] = list(strategies) if strategies else [None]
         for strategy in named_strategies:
             if strategy:
@@ -289,18 +298,12 @@ def plan(
     lo, hi = parse_teams(teams) if isinstance(teams, str) else teams or (1, src.vertices)
     if not 1 <= lo <= hi:
         raise InputError([Problem("--teams", f"{lo}..{hi}", "expected 1 <= LO <= HI")])
-    for c in src.curves[:1]:  # the largest team is a valid one (a scenario may cap it)
-        where = (
-            src.scenarios[c.factors["scenario"]]
-            if "scenario" in c.factors
-            else next(iter(src.scenarios.values()))
-        )
-        keys = {k: v for k, v in (c.fixed | c.factors).items() if k != "scenario"}
-        load_scenario(
-            where,
-            keys | {"team.size": hi, "team.starts": None},
-            origins={"team.size": ("--teams", f"{lo}..{hi}")},
-        )
+    one = src.curves[0]  # the largest team is a valid one (a scenario may cap it)
+    load_scenario(
+        _folder_of(src.scenarios, one.factors),
+        _keys(one.fixed, one.factors) | {"team.size": hi, "team.starts": None},
+        origins={"team.size": ("--teams", f"{lo}..{hi}")},
+    )
     folder = Path(output) if output is not None else Path("results") / f"{src.name}-plan"
     searches = {c.label: TeamSearch(tgt, lo, hi, replications, conf, first) for c in src.curves}
     header = (
@@ -397,14 +400,16 @@ class _Rounds:
             out.setdefault(c.baseline_key, c.baseline())
         return list(out.values()) if self.traffic else []
 
-    def spec(self) -> SweepSpec:
-        """The sweep of every run asked for so far."""
-        parts = [self.curves[label].part(size, reps) for (label, size), reps in self.asked.items()]
+    def spec(self, parts: list[Part] | None = None) -> SweepSpec:
+        """The sweep of ``parts`` (default: every run asked for so far), into the plan's folder."""
+        if parts is None:
+            asked = [self.curves[label].part(size, reps) for (label, size), reps in self.asked.items()]
+            parts = asked + self.baseline_parts
         return SweepSpec(
             folder=self.src.folder,
             name=self.folder.name,
             scenarios=self.src.scenarios,
-            parts=tuple(parts + self.baseline_parts),
+            parts=tuple(parts),
             timeout=self.src.timeout,
             plugins=self.src.plugins,
             output=self.folder.parent,
@@ -460,23 +465,20 @@ class _Rounds:
             self._summaries[run.key] = json.loads(file.read_text(encoding="utf-8"))
         return self._summaries[run.key]
 
-    def run_of(self, part: Part, level: Any | None = None, key: str | None = None) -> PreparedRun:
-        """The prepared run of ``part`` at one level of its replication factor."""
-        spec = SweepSpec(
-            self.src.folder, self.folder.name, self.src.scenarios, (part,), plugins=self.src.plugins
-        )
-        for task in expand(spec):
-            if key is None or task.factors.get(key) == level:
-                return self._ids[_identity(task)]
-        raise KeyError(part.name)
+    def runs_of(self, part: Part, key: str | None = None) -> dict[Any, PreparedRun]:
+        """The prepared runs of ``part`` by their level of ``key`` (its replication; ``None``: one run)."""
+        return {
+            task.factors.get(key) if key else None: self._ids[_identity(task)]
+            for task in expand(self.spec([part]))
+        }
 
     def values(self, label: str, size: int, reps: int) -> list[float]:
         """The target's metric of ``label``'s runs of ``size`` cars, replication 1 first."""
         c = self.curves[label]
-        part = c.part(size, reps)
+        runs = self.runs_of(c.part(size, reps), c.replicate)
         out = []
         for level in c.levels[:reps]:
-            run = self.run_of(part, level, c.replicate)
+            run = runs[level]
             if run.key not in self._values:
                 folder = results_folder(self.folder / "runs", run)
                 self._values[run.key] = run_value(self.target, self.summary(run), folder)
@@ -486,26 +488,25 @@ class _Rounds:
     def summaries(self, label: str, size: int, reps: int) -> list[dict[str, Any]]:
         """The summaries of ``label``'s runs of ``size`` cars, replication 1 first."""
         c = self.curves[label]
-        part = c.part(size, reps)
-        return [self.summary(self.run_of(part, level, c.replicate)) for level in c.levels[:reps]]
+        runs = self.runs_of(c.part(size, reps), c.replicate)
+        return [self.summary(runs[level]) for level in c.levels[:reps]]
 
     def baseline_summaries(self, label: str, reps: int) -> list[dict[str, Any]] | None:
         """The baseline's summaries for ``label``'s replications 1..reps (``None`` without traffic)."""
         if not self.traffic:
             return None
         c = self.curves[label]
-        part = c.baseline()
         if c.replicate != "scenario.seed":  # starts vary, the traffic does not: one run for all
-            return [self.summary(self.run_of(part))] * reps
-        return [self.summary(self.run_of(part, level, "scenario.seed")) for level in c.levels[:reps]]
+            return [self.summary(self.runs_of(c.baseline())[None])] * reps
+        runs = self.runs_of(c.baseline(), "scenario.seed")
+        return [self.summary(runs[level]) for level in c.levels[:reps]]
 
     @property
     def baseline_runs(self) -> int:
         """Runs without the fleet."""
         if not self.traffic:
             return 0
-        spec = SweepSpec(self.src.folder, self.folder.name, self.src.scenarios, tuple(self.baseline_parts))
-        return len({self._ids[_identity(t)].key for t in expand(spec)})
+        return len({self._ids[_identity(t)].key for t in expand(self.spec(self.baseline_parts))})
 
 
 def _identity(task: Any) -> str:
