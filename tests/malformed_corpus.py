@@ -108,6 +108,11 @@ def plan(name: str, expect: str, target: str, *extra: str) -> Case:
     return Case(name, ("plan", "{dir}", "--target", target, "--no-progress", *extra), expect)
 
 
+def _write(file: Path, text: str) -> None:
+    file.parent.mkdir(parents=True, exist_ok=True)
+    file.write_text(text, encoding="utf-8")
+
+
 def sweep(name: str, expect: str, body: str, *extra: str) -> Case:
     return Case(name, ("sweep", "{dir}", "--dry-run", *extra), expect, {"sweep.toml": body})
 
@@ -957,5 +962,23 @@ CASES: list[Case] = [
         "sweep-fixed-param-of-one-strategy",
         "give one strategy's or belief's parameter a [[part]] of its own",
         SWEEP_HEAD + '[factors]\n"strategy.name" = ["cr", "sebs"]\n[fixed]\n"strategy.params.g1" = 0.2\n',
+    ),
+    Case(
+        "dynamics-unknown-plugin-hint",
+        ("validate", "{dir}", "--set", "dynamics.source=rush-edges"),
+        "got 'rush-edges'; a plug-in's is known once it is imported: --plugin FILE.py or MODULE",
+    ),
+    Case(
+        "validate-sweep-with-set",
+        ("validate", "{dir}/study", "--set", "team.size=3"),
+        "--set: team.size: applies to a scenario folder; ",
+        prepare=lambda d: _write(
+            d / "study" / "sweep.toml", SWEEP_HEAD + 'scenarios = [".."]\n[factors]\n"team.size" = [1, 2]\n'
+        ),
+    ),
+    Case(
+        "train-plugin-missing",
+        ("train", "{dir}", "--out", "{dir}/w.json", "--plugin", "no_such_plugin_module"),
+        "--plugin: no_such_plugin_module: cannot import",
     ),
 ]

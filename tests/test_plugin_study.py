@@ -49,6 +49,18 @@ def test_a_plugin_study_is_swept_from_elsewhere_and_reported_with_its_maps(
         main(["sweep", str(tmp_path / "study"), "--jobs", "1", "--no-progress", "--output", str(results)])
         == 0
     )
+    # validate checks the sweep's every run, its plug-ins loaded from the sweep's folder
+    capsys.readouterr()
+    assert main(["validate", str(tmp_path / "study")]) == 0
+    assert capsys.readouterr().out.strip() == (
+        f"ok: {tmp_path / 'study' / 'sweep.toml'} (mine: 2 runs over 1 scenario, grid; plug-ins "
+        "rush_hour_dynamics.py, no_backtrack_strategy.py, ewma_belief.py)"
+    )
+    sweep_manifest = json.loads((results / "mine" / "manifest.json").read_text(encoding="utf-8"))
+    assert sweep_manifest["plugins"] == [  # relative to the results folder
+        "../../plugins/rush_hour_dynamics.py", "../../plugins/no_backtrack_strategy.py",
+        "../../plugins/ewma_belief.py",
+    ]  # fmt: skip
     (run,) = [p.parent for p in (results / "mine" / "runs").rglob("summary.json")][:1] or [None]
     manifest = json.loads((run / "manifest.json").read_text(encoding="utf-8"))
     # recorded relative to the run, so the study and its plug-ins can move together
@@ -60,6 +72,7 @@ def test_a_plugin_study_is_swept_from_elsewhere_and_reported_with_its_maps(
     assert main(["report", str(results / "mine")]) == 0
     report = (results / "mine" / "report" / "report.md").read_text(encoding="utf-8")
     assert "## Maps" in report and "- maps: map of" not in report
+    assert "- plug-ins: ../../plugins/rush_hour_dynamics.py, ../../plugins/no_backtrack_strategy.py" in report
     assert main(["plot-map", str(run), "-o", str(tmp_path / "map.png")]) == 0
     assert (tmp_path / "map.png").stat().st_size > 10_000
     # the plug-in gone (a fresh process: this one has it registered): it is named as the reason
@@ -157,3 +170,27 @@ def test_a_sweep_of_parts_is_reported_part_by_part_first(tmp_path: Path) -> None
     assert text.index("## By part") < text.index("### Part four (4 runs)") < text.index("## All parts pooled")
     assert "### Part two (2 runs)" in text and "Only replications vary: mean idleness " in text
     assert (out / "parts-graph" / "report" / "parts" / "four" / "tables" / "by_strategy.csv").is_file()
+
+
+@pytest.mark.slow
+def test_a_training_on_a_scenario_with_a_plugin_source_takes_plugin(tmp_path: Path) -> None:
+    shutil.copy(REPO / "examples" / "rush_hour_dynamics.py", tmp_path / "rush_hour_dynamics.py")
+    folder = tmp_path / "grid"
+    folder.mkdir()
+    (folder / "scenario.toml").write_text(
+        GRID.replace("duration = 2500.0", "duration = 200.0") + '\n[dynamics]\nsource = "rush-hour"\n',
+        encoding="utf-8",
+    )
+
+    def train(*extra: str) -> subprocess.CompletedProcess[str]:  # a fresh process: nothing registered
+        cmd = [sys.executable, "-m", "patrol_sumo.cli.main", "train", "grid", "--out", "w.json"]
+        cmd += ["--budget", "2", "--population", "2", "--jobs", "1", "--no-progress", *extra]
+        return subprocess.run(cmd, capture_output=True, text=True, cwd=tmp_path, check=False)
+
+    without = train()
+    assert without.returncode == 2
+    assert "dynamics.source: expected one of blockages" in without.stderr
+    assert "got 'rush-hour'; a plug-in's is known once it is imported: --plugin" in without.stderr
+    given = train("--plugin", "rush_hour_dynamics.py")
+    assert given.returncode == 0, given.stderr
+    assert json.loads((tmp_path / "w.json").read_text(encoding="utf-8"))

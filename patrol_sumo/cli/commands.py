@@ -25,6 +25,8 @@ def cmd_validate(args: argparse.Namespace) -> int:
 
     import_plugins(args.plugin)
     overrides = dict(parse_setting(item) for item in args.set)
+    if _is_sweep_folder(args.scenario):
+        return _validate_sweep(args.scenario, overrides)
     sc = _load(args.scenario, overrides, {key: ("--set", key) for key in overrides})
     for line in scenario_notes(sc):
         print(f"note: {line}")
@@ -33,6 +35,35 @@ def cmd_validate(args: argparse.Namespace) -> int:
     print(
         f"ok: {args.scenario} ({sc.name}: {sc.strategy.name}/{sc.belief.name}, {sc.team.size} agents, "
         f"{sc.duration:g} s{_window(sc)})"
+    )
+    return 0
+
+
+def _is_sweep_folder(folder: Path) -> bool:
+    from patrol_sumo.scenario.validate import SCENARIO_FILE
+    from patrol_sumo.sweep.spec import SWEEP_FILE
+
+    return (folder / SWEEP_FILE).is_file() and not (folder / SCENARIO_FILE).is_file()
+
+
+def _validate_sweep(folder: Path, overrides: dict[str, Any]) -> int:
+    """``validate`` of a sweep folder: every run checked against its scenario (its plug-ins loaded)."""
+    from patrol_sumo.errors import InputError, Problem
+    from patrol_sumo.sweep import load_sweep, prepare
+    from patrol_sumo.sweep.spec import SWEEP_FILE
+
+    if overrides:  # a sweep's settings are its own file's; --set would be silently dropped
+        raise InputError(
+            [Problem("--set", ", ".join(overrides), f"applies to a scenario folder; {folder} is a sweep's "
+                     f"(set it in its {SWEEP_FILE}'s [fixed], or a [[part]]'s fixed)")]
+        )  # fmt: skip
+    spec = load_sweep(folder)
+    runs = prepare(spec)
+    scenarios = sorted({r.task.scenario for r in runs})
+    plugins = f"; plug-ins {', '.join(Path(p).name for p in spec.plugins)}" if spec.plugins else ""
+    print(
+        f"ok: {folder / SWEEP_FILE} ({spec.name}: {len(runs)} runs over {len(scenarios)} "
+        f"scenario{'s' if len(scenarios) != 1 else ''}, {', '.join(scenarios)}{plugins})"
     )
     return 0
 

@@ -201,8 +201,11 @@ def _parser() -> argparse.ArgumentParser:
         "dir", type=Path, nargs="?", help="the folder to make (default: the example's name, here)"
     )
 
-    v = sub.add_parser("validate", help="check a scenario folder and list every problem")
-    v.add_argument("scenario", type=Path)
+    v = sub.add_parser("validate", help="check a scenario or sweep folder and list every problem")
+    v.add_argument(
+        "scenario", type=Path, metavar="DIR",
+        help="a scenario folder, or a sweep folder (every run of its sweep.toml checked)",
+    )  # fmt: skip
     v.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="as for run")
     _add_plugin_option(v)
 
@@ -405,7 +408,7 @@ def _setup_logging(verbosity: int) -> None:
 
 
 #: Commands that read finished runs or studies: they take ``--plugin`` too (beside the recorded ones).
-READERS = ("watch", "plot-map", "plot-profile", "report")
+READERS = ("watch", "plot-map", "plot-profile", "report", "train")
 
 
 def main(argv: Sequence[str] | None = None) -> int:

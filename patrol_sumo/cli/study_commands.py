@@ -107,7 +107,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
         result = plan(
             args.folder, args.target, teams=args.teams, strategies=args.strategies,
             replications=args.replications, confidence=args.confidence, output=args.output,
-            executor=_executor(args, None, tuple(args.plugin)), plugins=tuple(args.plugin),
+            executor=_executor(args, None, _given_plugins(args)), plugins=_given_plugins(args),
             overrides=dict(parse_setting(item) for item in args.set),
             on_line=line, progress=progress, on_round=on_round,
             command="patrol-sumo " + " ".join(sys.argv[1:]),
@@ -128,6 +128,11 @@ def cmd_plan(args: argparse.Namespace) -> int:
         why = "; ".join(result.sentences.values())
         raise InputError([Problem("--target", args.target, why)])
     return 0
+
+
+def _given_plugins(args: argparse.Namespace) -> tuple[str, ...]:
+    """``--plugin`` as workers import it: a file by its absolute path (a worker may start elsewhere)."""
+    return tuple(str(Path(p).resolve()) if p.endswith(".py") else p for p in args.plugin)
 
 
 def _executor(args: argparse.Namespace, timeout: float | None, plugins: tuple[str, ...]) -> Any:
@@ -163,7 +168,7 @@ def cmd_train(args: argparse.Namespace) -> int:
     def progress(done: int, batch: int) -> None:
         bar.update(1)
 
-    executor = _executor(args, None, training.plugins)
+    executor = _executor(args, None, tuple(dict.fromkeys(training.plugins + _given_plugins(args))))
     trainer = Trainer(config, training, executor, progress)
     bar.total = trainer.planned_runs(args.resume)
     batch = trainer.population * len(training.runs)

@@ -74,6 +74,9 @@ def write_report(
     paper_ok = paper_like(df)
     md += _header(df, manifest, paper_ok)
     md.insert(len(md) - 1, f"- `[report]` settings: {settings_from}")
+    plugins = _load_plugins(manifest, results)
+    if plugins:
+        md.insert(len(md) - 1, f"- plug-ins: {plugins}")
     md += write_factor_report(df, results, out, manifest)
     not_made: list[str] = []
 
@@ -429,6 +432,22 @@ def _read_json(path: Path) -> dict[str, Any]:
         return {}
     doc: dict[str, Any] = json.loads(path.read_text(encoding="utf-8"))
     return doc
+
+
+def _load_plugins(manifest: dict[str, Any], results: Path) -> str:
+    """Import the plug-ins the sweep recorded (before its runs' names are read); what the header says."""
+    from patrol_sumo.errors import InputError
+    from patrol_sumo.plugins import import_recorded
+
+    recorded = [str(p) for p in manifest.get("plugins") or []]
+    if not recorded:
+        return ""
+    try:
+        import_recorded(recorded, results, str(results / "manifest.json"))
+    except InputError as exc:  # the tables need no plug-in; the maps will name the reason again
+        log.warning("%s", exc.problems[0])
+        return ", ".join(recorded) + f" (not all loaded: {exc.problems[0].message})"
+    return ", ".join(recorded)
 
 
 def _header(df: pd.DataFrame, manifest: dict[str, Any], paper_ok: bool = True) -> list[str]:

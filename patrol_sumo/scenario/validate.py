@@ -108,7 +108,11 @@ class _Reader:
         name = raw.get(tag, default)
         if name not in kinds:
             shown = ", ".join(kinds)
-            self.problems.append(Problem(self.file, f"{key}.{tag}", f"expected one of {shown}, got {name!r}"))
+            # dynamics sources are plug-ins too (graph sources are not): say how one becomes known
+            hint = f"; a plug-in's is known once it is imported: {PLUGIN_HOW}" if key == "dynamics" else ""
+            self.problems.append(
+                Problem(self.file, f"{key}.{tag}", f"expected one of {shown}, got {name!r}{hint}")
+            )
             return None
         unknown = "key" if key == "graph" else "parameter"
         made, problems = build_params(
@@ -137,13 +141,17 @@ class _Reader:
                     self.file,
                     f"{kind}.name",
                     f"unknown {kind} {name!r} (known: {', '.join(sorted(known))}; a plug-in's is known once "
-                    "it is imported: --plugin FILE.py or MODULE, or [sweep] plugins)",
+                    f"it is imported: {PLUGIN_HOW})",
                 )
             )
             return None
         params, problems = build_params(known[name].Params, raw.get("params"), self.file, f"{kind}.params")
         self.problems += problems
         return None if params is None else Component(name, params)
+
+
+#: How a plug-in's strategy, belief or dynamics source becomes known (said where a name is unknown).
+PLUGIN_HOW = "--plugin FILE.py or MODULE, or [sweep] plugins"
 
 
 def _default_catalog() -> Catalog:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 import re
 import shutil
 import time
@@ -155,6 +156,8 @@ def run_sweep(
         "wall_time_s": wall,
         "factors": spec.factors(),  # what the report compares, and in which order
         "report": spec.report,
+        # a plug-in file relative to the results folder, as a run's are to the run (they move together)
+        "plugins": [os.path.relpath(p, folder.resolve()) if p.endswith(".py") else p for p in spec.plugins],
     }
     write_text_atomic(folder / "manifest.json", json.dumps(manifest, indent=2, default=str))
     return SweepOutcome(folder, len(runs), skipped, counts["ok"], counts["failed"], wall, errors)
