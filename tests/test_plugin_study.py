@@ -4,6 +4,7 @@ then reported, mapped and plotted by commands that load the plug-ins the runs re
 from __future__ import annotations
 
 import json
+import re
 import shutil
 import subprocess
 import sys
@@ -72,6 +73,7 @@ def test_a_plugin_study_is_swept_from_elsewhere_and_reported_with_its_maps(
     assert main(["report", str(results / "mine")]) == 0
     report = (results / "mine" / "report" / "report.md").read_text(encoding="utf-8")
     assert "## Maps" in report and "- maps: map of" not in report
+    assert "![map of grid: no-backtrack/ewma, 4 agents, 300 s](figures/map_grid.png)" in report
     assert "- plug-ins: ../../plugins/rush_hour_dynamics.py, ../../plugins/no_backtrack_strategy.py" in report
     assert main(["plot-map", str(run), "-o", str(tmp_path / "map.png")]) == 0
     assert (tmp_path / "map.png").stat().st_size > 10_000
@@ -125,7 +127,8 @@ def test_an_edited_report_table_is_followed_without_running_again(
     )
     assert main(["report", str(results)]) == 0
     header = (results / "report" / "report.md").read_text(encoding="utf-8")
-    assert "- run time of the study: " in header and "min of runs in all" in header
+    # 4 short runs: seconds, not "0.0 min"
+    assert re.search(r"- run time of the study: \d+\.\d s of runs in all, \d+\.\d\d s per run", header)
     assert "the last invocation ran nothing (4 runs were done before)" in header
     assert "**strategy** against cr " in first  # the first level by default
     # 2 start sets: 2 pairs, and a test that cannot go below p = 0.5 says so

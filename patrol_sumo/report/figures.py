@@ -177,7 +177,8 @@ def run_maps(df: pd.DataFrame, results: Path, out: Path, why: list[str] | None =
                 break
             file = f"map_{name}.png"
             plot_run_map(m, out / "figures" / file)
-            md += [f"![map of {name}: {m.name}](figures/{file})", ""]
+            title = m.name if m.name.startswith(f"{name}:") else f"{name}: {m.name}"  # not "grid: grid: …"
+            md += [f"![map of {title}](figures/{file})", ""]
             break
     return ["## Maps", "", *md] if md else []
 

@@ -450,6 +450,11 @@ def _load_plugins(manifest: dict[str, Any], results: Path) -> str:
     return ", ".join(recorded)
 
 
+def _duration(seconds: float) -> str:
+    """``12.3 s`` under a minute, else ``4.5 min`` (a study of small runs is not ``0.0 min``)."""
+    return f"{seconds:.1f} s" if seconds < 60 else f"{seconds / 60:.1f} min"
+
+
 def _header(df: pd.DataFrame, manifest: dict[str, Any], paper_ok: bool = True) -> list[str]:
     wall = manifest.get("wall_time_s")
     lines = [
@@ -468,11 +473,11 @@ def _header(df: pd.DataFrame, manifest: dict[str, Any], paper_ok: bool = True) -
         last = (
             f"the last invocation ran nothing ({manifest.get('skipped', len(df))} runs were done before)"
             if ran == 0
-            else f"the last invocation took {wall / 60:.1f} min with {manifest.get('jobs', '?')} jobs"
+            else f"the last invocation took {_duration(wall)} with {manifest.get('jobs', '?')} jobs"
             + (f" for {ran} runs" if ran is not None else "")
         )
         lines.append(
-            f"- run time of the study: {df['wall_time_s'].sum() / 60:.1f} min of runs in all, "
+            f"- run time of the study: {_duration(df['wall_time_s'].sum())} of runs in all, "
             f"{df['wall_time_s'].mean():.2f} s per run on average; {last}"
         )
     lines += [

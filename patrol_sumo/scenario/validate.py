@@ -123,6 +123,12 @@ class _Reader:
             rules=Rules(self.file, key, self.folder, unknown=unknown, extra_keys=frozenset({tag})),
             partial=True,
         )
+        if key == "dynamics" and "seed" in raw:  # a source of one's own that declares no seed field
+            problems = [
+                dataclasses.replace(p, message=p.message + SEED_HINT) if "unknown parameter" in p.message
+                and "'seed'" in p.message else p
+                for p in problems
+            ]  # fmt: skip
         self.problems += problems
         return made
 
@@ -149,6 +155,12 @@ class _Reader:
         self.problems += problems
         return None if params is None else Component(name, params)
 
+
+#: Why ``dynamics.seed`` is refused for a source that declares no ``seed`` (a plug-in's).
+SEED_HINT = (
+    "; a source without a seed field still gets the run's seed (ctx.seed in build): "
+    "declare a seed field for dynamics.seed to set its draws apart"
+)
 
 #: How a plug-in's strategy, belief or dynamics source becomes known (said where a name is unknown).
 PLUGIN_HOW = "--plugin FILE.py or MODULE, or [sweep] plugins"
