@@ -21,11 +21,13 @@ def _version() -> str:
 # The public names load on first use, so that `import patrol_sumo` (and the CLI's --help) stays light.
 _PUBLIC = {
     "AgentView": "patrol_sumo.run.simulation",
+    "Diagnosis": "patrol_sumo.diagnosis",
     "InputError": "patrol_sumo.errors",
     "PlanResult": "patrol_sumo.planning.runner",
     "RunResult": "patrol_sumo.run.results",
     "Scenario": "patrol_sumo.scenario.model",
     "Simulation": "patrol_sumo.run.simulation",
+    "diagnose": "patrol_sumo.diagnosis",
     "load_scenario": "patrol_sumo.scenario.loader",
     "plan": "patrol_sumo.planning.runner",
     "run_scenario": "patrol_sumo.run.runner",
@@ -34,6 +36,7 @@ _PUBLIC = {
 
 if TYPE_CHECKING:
     __version__: str
+    from patrol_sumo.diagnosis import Diagnosis, diagnose
     from patrol_sumo.errors import InputError
     from patrol_sumo.planning.runner import PlanResult, plan
     from patrol_sumo.run.results import RunResult, write_run
@@ -57,12 +60,14 @@ def __getattr__(name: str) -> Any:
 
 __all__ = [
     "AgentView",
+    "Diagnosis",
     "InputError",
     "PlanResult",
     "RunResult",
     "Scenario",
     "Simulation",
     "__version__",
+    "diagnose",
     "load_scenario",
     "plan",
     "run_scenario",

@@ -310,6 +310,25 @@ def _parser() -> argparse.ArgumentParser:
     _add_executor_options(tr)
     tr.add_argument("--no-progress", action="store_true", help="no progress bar")
 
+    dg = sub.add_parser(
+        "diagnose",
+        help="does handling dynamics pay here? a short lazy pilot, its statistics, each layer's gain",
+    )
+    dg.add_argument("scenario", type=Path, metavar="DIR", help="a scenario folder")
+    dg.add_argument(
+        "--duration",
+        type=_positive_float,
+        metavar="S",
+        help="the pilot's simulated seconds (default: the scenario's)",
+    )
+    dg.add_argument("--json", action="store_true", help="one JSON object on stdout, nothing else")
+    dg.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="as for run")
+    dg.add_argument(
+        "--backend", choices=("auto", "libsumo", "traci", "graph"), default="auto", help="as for run"
+    )
+    dg.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _add_plugin_option(dg)
+
     rp = sub.add_parser("report", help="tables, tests and figures from a sweep's results folder")
     rp.add_argument("results", type=Path, help="a sweep's results folder (holding runs.parquet)")
     rp.add_argument("--output", type=Path, help="where the report goes (default: RESULTS/report)")

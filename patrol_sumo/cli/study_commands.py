@@ -222,3 +222,70 @@ def cmd_report(args: argparse.Namespace) -> int:
     out = write_report(args.results, args.output, report, report_from)
     print(f"report: {out / 'report.md'}")
     return 0
+
+
+def cmd_diagnose(args: argparse.Namespace) -> int:
+    """``diagnose DIR``: a lazy pilot's statistics and each belief layer's predicted gain over lazy."""
+    import json
+
+    from tqdm import tqdm
+
+    from patrol_sumo.cli.main import parse_setting
+    from patrol_sumo.diagnosis import diagnose
+    from patrol_sumo.plugins import import_plugins
+    from patrol_sumo.scenario import load_scenario
+
+    import_plugins(args.plugin)
+    overrides = dict(parse_setting(item) for item in args.set)
+    sc = load_scenario(args.scenario, overrides, origins={k: ("--set", k) for k in overrides})
+    pilot = args.duration or sc.duration
+    bar = tqdm(total=pilot, unit="s", disable=args.no_progress or args.json or None, leave=False)
+    bar.set_description(f"pilot of {sc.name}")
+
+    def progress(t: float) -> None:
+        bar.update(min(t, pilot) - bar.n)
+
+    try:
+        found = diagnose(sc, args.duration, backend=args.backend, progress=progress)
+    finally:
+        bar.close()
+    if args.json:
+        print(json.dumps(found.as_dict(), indent=2))
+        return 0
+    if not found.dynamics:
+        print(f"{sc.name}: {found.sentences[0]}")
+        return 0
+    s = found.statistics
+    print(
+        f"{sc.name}: a {s.pilot_seconds:,.0f} s pilot ({sc.strategy.name}, {sc.team.size} agents, lazy) "
+        f"took {found.wall_seconds:.1f} s"
+    )
+    rows = [
+        (
+            "mean_edge_correlation",
+            f"{s.mean_edge_correlation:.3f}",
+            "mean pairwise correlation of edge times",
+        ),
+        ("dynamics_timescale", f"{s.dynamics_timescale:,.0f} s", "lag where autocorrelation falls below 1/e"),
+        ("revisit_interval", f"{s.revisit_interval:,.0f} s", "between the team's trips over one edge"),
+        ("timescale_to_revisit", f"{s.timescale_to_revisit:.2f}", "above 1: a sighting outlives the revisit"),
+        ("rank_stability", f"{s.rank_stability:.2f}", "Kendall tau of edge times one revisit apart"),
+        ("route_spread", f"{s.route_spread:.2f}", "coefficient of variation of free-flow times"),
+        (
+            "revisit_autocorrelation",
+            f"{s.revisit_autocorrelation:.2f}",
+            "an edge's autocorrelation one revisit on",
+        ),
+        ("dynamics_amplitude", f"{s.dynamics_amplitude:.2f}", "an edge's coefficient of variation over time"),
+    ]
+    for name, value, what in rows:
+        print(f"  {name:<23} {value:>9}   {what}")
+    print(
+        "predicted gain over lazy (share of lazy's mean idleness saved; range: the model's held-out errors):"
+    )
+    for layer, g in found.predicted_gain.items():
+        print(f"  {layer:<16} {g.gain:+7.1%}  [{g.low:+.1%}, {g.high:+.1%}]")
+    print(f"recommended belief: {found.recommended_belief}")
+    for sentence in found.sentences:
+        print(f"- {sentence}")
+    return 0

@@ -216,3 +216,46 @@ def training_curve(curve: list[Any], path: Path, network: str = "") -> Path:
         fig.savefig(tmp, format="png")
     plt.close(fig)
     return path
+
+
+def plot_diagnose(table: pd.DataFrame, path: Path, title: str = "") -> Path:
+    """Predicted against measured gain over lazy: one point per configuration × layer, with both ranges.
+
+    Args:
+        table: :func:`patrol_sumo.diagnosis.compare.compare`'s rows (``gain``, ``low``, ``high``,
+            ``predicted``, ``predicted_low``, ``predicted_high``, ``belief``).
+        path: PNG to write.
+        title: Figure title.
+    """
+    import numpy as np
+
+    from patrol_sumo.atomic import atomic_path
+
+    plt = _pyplot()
+    ok = table[np.isfinite(table["predicted"])]
+    fig, ax = plt.subplots(figsize=(6.0, 5.4), dpi=120)
+    for (belief, g), color in zip(
+        ok.groupby("belief"), ("tab:blue", "tab:orange", "tab:green", "tab:red"), strict=False
+    ):
+        xerr = np.abs(np.vstack([g["predicted"] - g["predicted_low"], g["predicted_high"] - g["predicted"]]))
+        yerr = np.abs(np.vstack([g["gain"] - g["low"], g["high"] - g["gain"]]))
+        ax.errorbar(
+            100 * g["predicted"], 100 * g["gain"], xerr=100 * xerr, yerr=np.nan_to_num(100 * yerr),
+            fmt="o", color=color, ecolor=color, alpha=0.7, elinewidth=0.6, markersize=4, label=str(belief),
+        )  # fmt: skip
+    values = np.concatenate([100 * ok["predicted"].to_numpy(), 100 * ok["gain"].to_numpy()])
+    lo, hi = (float(np.nanmin(values)), float(np.nanmax(values))) if len(values) else (-1.0, 1.0)
+    pad = 0.1 * (hi - lo or 1.0)
+    ax.plot([lo - pad, hi + pad], [lo - pad, hi + pad], color="0.5", linewidth=0.8, linestyle="--")
+    ax.axhline(0, color="0.8", linewidth=0.6)
+    ax.axvline(0, color="0.8", linewidth=0.6)
+    ax.set_xlabel("predicted gain over lazy (%)")
+    ax.set_ylabel("measured gain over lazy (%, 95 % CI)")
+    ax.set_title(title or "diagnose: predicted against measured", fontsize=10)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format="png")
+    plt.close(fig)
+    return path

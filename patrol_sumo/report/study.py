@@ -272,6 +272,11 @@ def write_report(
     if not maps and not why:
         not_made.append("maps: no run's folder is in runs/ (rerun the sweep: it resumes and writes them)")
     md += maps
+    from patrol_sumo.report.diagnosed import diagnose_section
+
+    diagnosed, missing = diagnose_section(df, results, out)
+    md += diagnosed
+    not_made += missing
     if not_made:
         md += ["## Not made", "", *[f"- {line}" for line in not_made], ""]
     write_text_atomic(out / "report.md", "\n".join(md) + "\n")
