@@ -40,6 +40,7 @@ nav:
   - Strategies, beliefs and dynamics: strategies.md
   - Sweeps and reports: studies.md
   - How many cars? (plan): plan.md
+  - Does handling dynamics pay? (diagnose): diagnose.md
   - Plug-ins: plugins.md
   - Learning and training: learning.md
   - The command line: cli.md

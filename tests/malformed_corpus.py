@@ -977,6 +977,27 @@ CASES: list[Case] = [
         ),
     ),
     Case(
+        "diagnose-pilot-too-short",
+        (
+            "diagnose",
+            "{dir}",
+            "--duration",
+            "30",
+            "--set",
+            "dynamics.source=blockages",
+            "--set",
+            "scenario.duration=2500",
+            "--no-progress",
+        ),  # fmt: skip
+        "--duration: 30: a pilot of 30 s let the team drive 1 of the 3 patrol edges it drove twice (at least "
+        "half must be, for their revisit interval); at its 4 trips it needs about 100 s: give --duration 100",
+    ),
+    Case(
+        "diagnose-duration-zero",
+        ("diagnose", "{dir}", "--duration", "0"),
+        "--duration: expected a positive number, got 0.0",
+    ),
+    Case(
         "train-plugin-missing",
         ("train", "{dir}", "--out", "{dir}/w.json", "--plugin", "no_such_plugin_module"),
         "--plugin: no_such_plugin_module: cannot import",

@@ -25,7 +25,8 @@ def _statistics(**given: float) -> Statistics:
     base = dict(
         mean_edge_correlation=0.1, dynamics_timescale=200.0, revisit_interval=200.0, timescale_to_revisit=1.0,
         rank_stability=0.7, route_spread=0.4, revisit_autocorrelation=0.4, dynamics_amplitude=0.3,
-        changing_edges=10, edges=10, edges_driven_twice=10, timescale_censored=0.0, pilot_seconds=1000.0,
+        changing_edges=10, edges=10, edges_driven=10, edges_driven_twice=10, timescale_censored=0.0,
+        pilot_seconds=1000.0,
         sample_interval=1.0,
     )  # fmt: skip
     base |= given
@@ -81,9 +82,15 @@ def test_measure_puts_them_together() -> None:
     # the revisit (5 s) is 2 samples of 2 s on; over 4 samples the autocorrelation at lag 2 is
     # (0.25 + 0.25) / 1 = 0.5 (±0.5 twice over a sum of squares of 1)
     assert s.revisit_autocorrelation == pytest.approx(0.5)
-    # an edge never driven twice counts as the longest: with two of three, the median is the larger
-    three = measure(np.vstack([series, series[:1]]), 2.0, np.ones(3), trips, [(0, 1), (1, 0), (1, 2)])
-    assert three.revisit_interval == 6.0
+    # an edge driven once counts as the longest: with two of three, the median is the larger;
+    # an edge never driven is not part of the patrol
+    once = pd.concat(
+        [trips, pd.DataFrame({"time": [4.0], "trip_time": [1.0], "from_vertex": [1], "vertex": [2]})]
+    )
+    three = measure(np.vstack([series, series[:1]]), 2.0, np.ones(3), once, [(0, 1), (1, 0), (1, 2)])
+    assert three.revisit_interval == 6.0 and three.edges_driven == 3
+    unused = measure(np.vstack([series, series[:1]]), 2.0, np.ones(3), trips, [(0, 1), (1, 0), (1, 2)])
+    assert unused.revisit_interval == 5.0 and unused.edges_driven == 2
     assert s.pilot_seconds == 8.0 and s.changing_edges == 2
 
 
@@ -145,7 +152,7 @@ def test_no_dynamics_is_a_statement_and_a_short_pilot_says_how_long_it_needs() -
     assert "every belief layer equals lazy here" in none.sentences[0]
     assert all(g.gain == 0.0 for g in none.predicted_gain.values())
     sc = load_scenario(GRID, {"dynamics.source": "blockages", "scenario.world": "graph"})
-    with pytest.raises(InputError, match=r"--duration: 60: a pilot of 60 s let the team drive \d+ of 80 .*"
+    with pytest.raises(InputError, match=r"--duration: 60: a pilot of 60 s let the team drive \d+ of the \d+ patrol edges it drove twice .*"
                        r"it needs about \d+ s: give --duration \d+"):  # fmt: skip
         diagnose(sc, 60.0)
 
@@ -198,3 +205,20 @@ def test_the_report_diagnoses_a_studys_configurations_beside_their_gains(tmp_pat
     got = table[table["belief"] == "decay"].set_index("agents")["gain"]
     assert np.allclose(got.sort_index().to_numpy(), want.sort_index().to_numpy())
     assert (out / "d-graph" / "report" / "figures" / "diagnose.png").stat().st_size > 10_000
+
+
+def test_the_cli_prints_one_json_object_or_a_table(capsys: pytest.CaptureFixture[str]) -> None:
+    from patrol_sumo.cli.main import main
+
+    args = ["diagnose", str(GRID), "--set", "scenario.world=graph", "--set", "dynamics.source=smooth-walk"]
+    assert main([*args, "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["pilot_seconds"] == 2500.0 and doc["dynamics"] is True
+    assert doc["recommended_belief"] in {"lazy", "simple", "decay", "kalman-adaptive"}
+    assert set(doc["predicted_gain"]["decay"]) == {"gain", "low", "high"}
+    assert main([*args, "--no-progress"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("grid: a 2,500 s pilot (sebs, 4 agents, lazy) took ")
+    assert f"recommended belief: {doc['recommended_belief']}" in out
+    assert main(["diagnose", str(GRID), "--set", "scenario.world=graph", "--no-progress"]) == 0
+    assert "No dynamics" in capsys.readouterr().out

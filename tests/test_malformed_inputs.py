@@ -44,7 +44,7 @@ def test_malformed_input_is_one_clear_line(
     before = every_file(tmp_path)
     args = [a.replace("{dir}", str(tmp_path)) for a in case.args]
     args += [x for s in case.sets for x in ("--set", s)]
-    status = main(args) if "--jobs" not in args else _exit_status(args)
+    status = _exit_status(args)  # argparse exits through SystemExit
     out = capfd.readouterr()
     lines = [ln for ln in out.err.splitlines() if ln.strip()]
     assert status == case.status, out.err

@@ -90,6 +90,7 @@ CANDIDATES = (
 def main() -> int:
     from scipy.stats import spearmanr
 
+    from patrol_sumo.diagnosis.diagnosis import DRIVEN_TWICE
     from patrol_sumo.diagnosis.model import LAYERS, MODEL_FILE, GainModel, features
     from patrol_sumo.diagnosis.statistics import Statistics
 
@@ -100,6 +101,12 @@ def main() -> int:
     args = p.parse_args()
     out = REPO / "results" / "diagnose"
     table = pd.read_csv(out / "training.csv") if args.reuse else training_table(args.jobs)
+    # a pilot too short for diagnose (half the edges not driven twice: one agent on a big map) is
+    # not a configuration it would be asked about: left out, as diagnose refuses it
+    short = (table["edges_driven"] == 0) | (
+        table["edges_driven_twice"] < DRIVEN_TWICE * table["edges_driven"]
+    )
+    table = table[~short].reset_index(drop=True)
     fields = list(Statistics.__dataclass_fields__)
     stats = [
         Statistics(**{f: (np.nan if pd.isna(r[f]) else r[f]) for f in fields}) for _, r in table.iterrows()
@@ -115,6 +122,7 @@ def main() -> int:
     fitted_on = {
         "studies": [f"{s}: {c.relative_to(REPO)}" for s, _, c in STUDIES],
         "configurations": len(table),
+        "left_out_too_short": int(short.sum()),
         "groups": int(len(set(groups))),
         "alpha": args.alpha,
         "how": "ridge per layer on standardised features; range = 10th/90th percentile of the "

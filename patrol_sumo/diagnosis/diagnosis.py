@@ -16,9 +16,11 @@ from patrol_sumo.diagnosis.statistics import Statistics
 from patrol_sumo.errors import InputError, Problem
 
 #: The ``--json`` object's ``details``: how much the pilot saw.
-DETAILS = ("changing_edges", "edges", "edges_driven_twice", "timescale_censored", "sample_interval")
+DETAILS = (
+    "changing_edges", "edges", "edges_driven", "edges_driven_twice", "timescale_censored", "sample_interval"
+)  # fmt: skip
 
-#: A pilot must let the team drive at least this share of the patrol edges twice.
+#: A pilot must let the team drive at least this share of the patrol edges it drives twice.
 DRIVEN_TWICE = 0.5
 
 
@@ -77,19 +79,23 @@ class Diagnosis:
         }
 
 
-def needed_pilot(record: PilotRecord, s: Statistics) -> float:
-    """About how long a pilot lets the team drive half the patrol edges twice (s, in hundreds).
+def too_short(s: Statistics) -> bool:
+    """Whether a pilot let the team drive fewer than half the edges it drove twice (or none at all)."""
+    return s.edges_driven == 0 or s.edges_driven_twice < DRIVEN_TWICE * s.edges_driven
 
-    From the pilot's own pace: the edge at the median of the trip counts is driven at its rate,
-    and must be twice; where fewer than half the edges were driven at all, the pace of those
-    that were is scaled by the share of edges driven.
+
+def needed_pilot(record: PilotRecord, s: Statistics) -> float:
+    """About how long a pilot lets the team drive half the edges it drives twice (s, in hundreds).
+
+    From the pilot's own pace: the driven edge at the median of the trip counts must be driven
+    twice; with no trip at all, four times the pilot.
     """
     from patrol_sumo.diagnosis.statistics import trip_counts
 
-    counts = np.sort(trip_counts(record.trips, record.edges))[::-1]
-    median = counts[(len(counts) - 1) // 2] if len(counts) else 0
-    driven = max(int((counts > 0).sum()), 1)
-    scale = 2.0 / median if median > 0 else 2.0 * len(counts) / driven
+    counts = trip_counts(record.trips, record.edges)
+    driven = np.sort(counts[counts > 0])[::-1]
+    median = driven[(len(driven) - 1) // 2] if len(driven) else 0
+    scale = 2.0 / median if median > 0 else 4.0
     return float(100 * math.ceil(s.pilot_seconds * scale * 1.2 / 100))
 
 
@@ -147,7 +153,7 @@ def diagnose_record(
             "scenario, so every belief layer equals lazy here."
         ]
         return Diagnosis(name, s, zero, "lazy", said, False, record.wall_seconds)
-    if s.edges_driven_twice < DRIVEN_TWICE * s.edges:
+    if too_short(s):
         trips = int((record.trips["trip_time"] > 0).sum())
         need = needed_pilot(record, s)
         place, value = where or (name, "")
@@ -158,8 +164,9 @@ def diagnose_record(
                 Problem(
                     place,
                     key,
-                    f"a pilot of {s.pilot_seconds:.0f} s let the team drive {s.edges_driven_twice} of "
-                    f"{s.edges} patrol edges twice (at least half must be, for their revisit interval); "
+                    f"a pilot of {s.pilot_seconds:.0f} s let the team drive {s.edges_driven_twice} of the "
+                    f"{s.edges_driven} patrol edges it drove twice (at least half must be, for their "
+                    "revisit interval); "
                     f"at its {trips} trips it needs about {need:.0f} s: give --duration {need:.0f}",
                 )
             ],

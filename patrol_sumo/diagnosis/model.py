@@ -210,19 +210,32 @@ def sentences(s: Statistics) -> list[str]:
                 f"Edges move independently (mean correlation {corr:.3f}): what one edge does says little "
                 "about the others, so each edge must be observed to be known."
             )
-    ratio = s.timescale_to_revisit
+    ratio, kept = s.timescale_to_revisit, s.revisit_autocorrelation
     if math.isfinite(ratio):
-        if ratio < 0.5:
-            out.append(
-                f"Edge times change faster than the team comes back ({s.dynamics_timescale:.0f} s against a "
-                f"revisit every {s.revisit_interval:.0f} s): an observation is stale before anyone uses it."
+        lasting = (
+            f"Edge times last about {s.dynamics_timescale:.0f} s and the team drives an edge again every "
+            f"{s.revisit_interval:.0f} s (ratio {ratio:.2f}"
+            + (f"; autocorrelation one revisit on {kept:.2f}" if math.isfinite(kept) else "")
+            + ")"
+        )
+        stale = (kept < 0.2) if math.isfinite(kept) else ratio < 0.5
+        out.append(
+            lasting
+            + (
+                ": an observation is stale before the team uses it again."
+                if stale
+                else ": what one agent sees still holds when another arrives."
             )
-        else:
-            out.append(
-                f"Edge times last about {s.dynamics_timescale:.0f} s and the team drives an edge again every "
-                f"{s.revisit_interval:.0f} s (ratio {ratio:.2f}): what one agent sees still holds when "
-                "another arrives."
+        )
+    if s.dynamics_amplitude > 0:
+        out.append(
+            f"An edge's time varies by a coefficient of {s.dynamics_amplitude:.2f} over the run"
+            + (
+                ": much to know, if it can be known in time."
+                if s.dynamics_amplitude >= 0.3
+                else ": little to know."
             )
+        )
     tau = s.rank_stability
     if math.isfinite(tau):
         out.append(

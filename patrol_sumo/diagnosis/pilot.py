@@ -99,7 +99,10 @@ def run_pilot(
     pilot = scenario.replace(duration=float(duration)) if duration else scenario
     known = pilot if pilot.duration > scenario.duration else scenario  # the longer of the two
     plan = build_plan(known)  # before the pilot's SUMO opens (a road fit measures in SUMO)
-    interval = sample_interval(pilot.duration if plan.traffic else known.duration)
+    interval = sample_interval(known.duration)
+    if plan.traffic:  # each reading asks SUMO for every road of every patrol edge: the truth is
+        # already averaged over truth_window, so half of it between readings loses nothing
+        interval = max(sample_interval(pilot.duration), plan.truth_window / 2)
     samples: list[NDArray[np.float64]] = []
     with Simulation(pilot, backend=backend, progress=progress) as sim:
         edges = list(sim.graph.edges)

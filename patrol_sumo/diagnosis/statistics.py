@@ -29,9 +29,9 @@ class Statistics:
         dynamics_timescale: Median over the changing edges of the lag (s) at which the
             autocorrelation of its travel time first falls below 1/e; an edge whose autocorrelation
             stays above it counts as half the pilot long (a lower bound: ``timescale_censored``).
-        revisit_interval: Median over the patrol edges of the mean time (s) between the starts of
-            consecutive trips over the edge, by any agent (an edge driven less than twice counts as
-            the longest).
+        revisit_interval: Median over the patrol edges the team drove of the mean time (s) between
+            the starts of consecutive trips over the edge, by any agent (an edge driven once counts
+            as the longest).
         timescale_to_revisit: ``dynamics_timescale / revisit_interval``: above 1, what one agent
             saw on an edge still holds when the team drives it again.
         rank_stability: Mean Kendall τ between the edges' travel times at t and one revisit
@@ -44,6 +44,7 @@ class Statistics:
             travel time over time: how much there is to know at all.
         changing_edges: How many patrol edges' travel times change during the pilot.
         edges: How many patrol edges there are.
+        edges_driven: How many of them the team drove at all.
         edges_driven_twice: How many of them the team drove at least twice.
         timescale_censored: Share of the changing edges whose autocorrelation never fell below 1/e.
         pilot_seconds: The pilot's simulated length (s).
@@ -60,6 +61,7 @@ class Statistics:
     dynamics_amplitude: float
     changing_edges: int
     edges: int
+    edges_driven: int
     edges_driven_twice: int
     timescale_censored: float
     pilot_seconds: float
@@ -182,10 +184,13 @@ def measure(
     timescales, never = edge_timescales(series, interval)
     timescale = float(np.median(timescales)) if timescales.size else math.nan
     gaps = revisit_intervals(trips, edges)
+    used = trip_counts(trips, edges) > 0
     driven_twice = int(np.isfinite(gaps).sum())
-    # an edge driven less than twice is revisited less often than any that was: the median over
-    # every edge (it is defined once half the edges were driven twice)
-    revisit = float(np.median(np.where(np.isfinite(gaps), gaps, np.inf))) if len(gaps) else math.inf
+    # over the edges the team drove (one it never drove is not part of its patrol), an edge driven
+    # once is revisited less often than any driven twice: the median counts it as the longest, so
+    # it is defined once half the driven edges were driven twice
+    censored = np.where(np.isfinite(gaps), gaps, np.inf)[used]
+    revisit = float(np.median(censored)) if censored.size else math.inf
     revisit = revisit if math.isfinite(revisit) else math.nan
     lag = max(1, round(revisit / interval)) if math.isfinite(revisit) else 0
     moving = series[changing(series)]
@@ -205,6 +210,7 @@ def measure(
         route_spread=spread,
         changing_edges=int(timescales.size),
         edges=len(edges),
+        edges_driven=int(used.sum()),
         edges_driven_twice=driven_twice,
         timescale_censored=float(never.mean()) if never.size else 0.0,
         pilot_seconds=pilot,

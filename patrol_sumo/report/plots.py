@@ -218,7 +218,7 @@ def training_curve(curve: list[Any], path: Path, network: str = "") -> Path:
     return path
 
 
-def plot_diagnose(table: pd.DataFrame, path: Path, title: str = "") -> Path:
+def plot_diagnose(table: pd.DataFrame, path: Path, title: str = "", by: str = "belief") -> Path:
     """Predicted against measured gain over lazy: one point per configuration × layer, with both ranges.
 
     Args:
@@ -226,6 +226,7 @@ def plot_diagnose(table: pd.DataFrame, path: Path, title: str = "") -> Path:
             ``predicted``, ``predicted_low``, ``predicted_high``, ``belief``).
         path: PNG to write.
         title: Figure title.
+        by: The column whose values get a colour each.
     """
     import numpy as np
 
@@ -234,14 +235,13 @@ def plot_diagnose(table: pd.DataFrame, path: Path, title: str = "") -> Path:
     plt = _pyplot()
     ok = table[np.isfinite(table["predicted"])]
     fig, ax = plt.subplots(figsize=(6.0, 5.4), dpi=120)
-    for (belief, g), color in zip(
-        ok.groupby("belief"), ("tab:blue", "tab:orange", "tab:green", "tab:red"), strict=False
-    ):
+    colours = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown")
+    for (label, g), color in zip(ok.groupby(by), colours, strict=False):
         xerr = np.abs(np.vstack([g["predicted"] - g["predicted_low"], g["predicted_high"] - g["predicted"]]))
         yerr = np.abs(np.vstack([g["gain"] - g["low"], g["high"] - g["gain"]]))
         ax.errorbar(
             100 * g["predicted"], 100 * g["gain"], xerr=100 * xerr, yerr=np.nan_to_num(100 * yerr),
-            fmt="o", color=color, ecolor=color, alpha=0.7, elinewidth=0.6, markersize=4, label=str(belief),
+            fmt="o", color=color, ecolor=color, alpha=0.7, elinewidth=0.4, markersize=4, label=str(label),
         )  # fmt: skip
     values = np.concatenate([100 * ok["predicted"].to_numpy(), 100 * ok["gain"].to_numpy()])
     lo, hi = (float(np.nanmin(values)), float(np.nanmax(values))) if len(values) else (-1.0, 1.0)
