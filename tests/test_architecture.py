@@ -50,6 +50,13 @@ FORBIDDEN = {
     "report": (*DRIVES_SUMO, *pkgs("world", "strategies", "beliefs", "agents", "sweep", "planning", "cli")),
     # a plan is sweeps on top of runs: it reads their results, never a simulator or an agent
     "planning": (*DRIVES_SUMO, *pkgs("world", "strategies", "beliefs", "agents", "train", "env", "cli")),
+    # a diagnosis runs a pilot and reads runs' records; the report sets it beside measured gains
+    "diagnosis": (
+        *DRIVES_SUMO,
+        *pkgs(
+            "world", "strategies", "beliefs", "agents", "sweep", "planning", "train", "env", "report", "cli"
+        ),
+    ),
     "cli": (),
 }
 MODULES = {

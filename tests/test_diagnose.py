@@ -152,8 +152,8 @@ def test_no_dynamics_is_a_statement_and_a_short_pilot_says_how_long_it_needs() -
     assert "every belief layer equals lazy here" in none.sentences[0]
     assert all(g.gain == 0.0 for g in none.predicted_gain.values())
     sc = load_scenario(GRID, {"dynamics.source": "blockages", "scenario.world": "graph"})
-    with pytest.raises(InputError, match=r"--duration: 60: a pilot of 60 s let the team drive \d+ of the \d+ patrol edges it drove twice .*"
-                       r"it needs about \d+ s: give --duration \d+"):  # fmt: skip
+    short = r"--duration: 60: a pilot of 60 s let the team drive \d+ of the \d+ patrol edges it drove twice "
+    with pytest.raises(InputError, match=short + r".*it needs about \d+ s: give --duration \d+"):
         diagnose(sc, 60.0)
 
 

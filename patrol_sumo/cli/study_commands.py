@@ -253,7 +253,7 @@ def cmd_diagnose(args: argparse.Namespace) -> int:
         print(json.dumps(found.as_dict(), indent=2))
         return 0
     if not found.dynamics:
-        print(f"{sc.name}: {found.sentences[0]}")
+        print(f"{sc.name}: {' '.join(found.sentences)}")
         return 0
     s = found.statistics
     print(

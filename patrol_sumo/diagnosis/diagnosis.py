@@ -124,9 +124,9 @@ def diagnose(
     from patrol_sumo.scenario.model import Component
 
     sc = load_scenario(Path(scenario)) if isinstance(scenario, str | Path) else scenario
-    from patrol_sumo.beliefs import BELIEFS
+    from patrol_sumo.catalog import default_catalog
 
-    lazy = Component("lazy", BELIEFS.get("lazy").Params())
+    lazy = Component("lazy", default_catalog()["belief"]["lazy"].Params())
     record = run_pilot(sc.replace(belief=lazy), duration, backend, progress)
     where = ("--duration", f"{duration:g}") if duration else (sc.problem("scenario.duration", "").file, "")
     return diagnose_record(record, sc.name, model, where=where)
@@ -148,9 +148,16 @@ def diagnose_record(
     if s.changing_edges == 0:  # nothing to handle: a statement, not an error
         zero = {k: Gain(0.0, 0.0, 0.0) for k in LAYERS}
         covered = record.series.shape[1] * s.sample_interval
+        unequal = s.route_spread >= 0.5  # measured: decay 20 % worse than lazy on Bristol, no dynamics
         said = [
             f"No dynamics: every patrol edge keeps its free-flow time for the {covered:.0f} s of the "
-            "scenario, so every belief layer equals lazy here."
+            "scenario, so no layer has anything to track: every belief layer equals lazy here"
+            + (
+                f" but decay, whose relaxation towards the mean belief costs on routes this unequal "
+                f"(free-flow spread {s.route_spread:.2f}; 20 % more idleness on Bristol's with no dynamics)."
+                if unequal
+                else "."
+            )
         ]
         return Diagnosis(name, s, zero, "lazy", said, False, record.wall_seconds)
     if too_short(s):

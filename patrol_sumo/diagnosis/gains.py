@@ -10,6 +10,9 @@ from patrol_sumo.diagnosis.model import LAYERS
 #: What makes one configuration: its map, dynamics instance, strategy, team and length.
 CONFIG = ["map", "dynamics", "profile_digest", "strategy", "agents", "duration"]
 
+#: A layer's run and the lazy run it is paired with share all of these (the report pairs alike).
+PAIRED = [*CONFIG, "starts"]
+
 
 def measured_gains(df: pd.DataFrame, layers: tuple[str, ...] = LAYERS) -> pd.DataFrame:
     """One row per configuration × layer: 1 − the mean of (layer / lazy) over matched runs, with its CI.
@@ -24,15 +27,19 @@ def measured_gains(df: pd.DataFrame, layers: tuple[str, ...] = LAYERS) -> pd.Dat
     """
     from scipy import stats
 
-    from patrol_sumo.report.tables import relative_to_lazy
-
     if df.empty or "belief" not in df:
         return pd.DataFrame()
-    rel = relative_to_lazy(df)
-    rel = rel[(rel["dynamics"] != "none") & rel["belief"].isin(layers)]
+    exact = df[df["prior_noise"] == 0]  # a noisy prior is another study
+    lazy_idleness = (
+        exact[exact["belief"] == "lazy"].set_index(PAIRED)["mean_idleness"].rename("lazy_idleness")
+    )
+    rel = exact[exact["belief"].isin(layers) & (exact["dynamics"] != "none")]
+    rel = rel.join(lazy_idleness, on=PAIRED, how="inner")
+    rel = rel.assign(ratio=rel["mean_idleness"] / rel["lazy_idleness"])
     if "part" in rel:
         rel = rel[rel["part"] != "noise"]
-    lazy = df[(df["belief"] == "lazy") & (df["prior_noise"] == 0)].sort_values("start_set")
+    lazy = df[(df["belief"] == "lazy") & (df["prior_noise"] == 0)]
+    lazy = lazy.sort_values([c for c in ("start_set", "starts", "run_id") if c in lazy])
     first = lazy.groupby(CONFIG, dropna=False)[["scenario", "run_id"]].first()
     rows = []
     for key, g in rel.groupby([*CONFIG, "belief"], dropna=False):
