@@ -222,3 +222,27 @@ def test_the_cli_prints_one_json_object_or_a_table(capsys: pytest.CaptureFixture
     assert f"recommended belief: {doc['recommended_belief']}" in out
     assert main(["diagnose", str(GRID), "--set", "scenario.world=graph", "--no-progress"]) == 0
     assert "No dynamics" in capsys.readouterr().out
+
+
+@pytest.mark.slow
+def test_a_users_sumo_demand_is_the_truth_of_its_pilot(tmp_path: Path) -> None:
+    import sys
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from user_scenarios import jam_config
+
+    config = jam_config(tmp_path / "city")  # too much demand for a small grid: queues
+    folder = tmp_path / "scenario"
+    folder.mkdir()
+    (folder / "scenario.toml").write_text(
+        f'[scenario]\nname = "jam"\nseed = 3\n[graph]\nsource = "sumo_net"\npois = 6\n'
+        f'[sumo]\nconfig = "{config}"\n[team]\nsize = 2\n[strategy]\nname = "sebs"\n',
+        encoding="utf-8",
+    )
+    sc = load_scenario(folder)
+    assert sc.dynamics.__class__.__name__ == "NoDynamics"  # no dynamics source: the demand is the user's
+    record = run_pilot(sc)
+    assert record.interval == 30.0 and record.series.shape[1] == math.ceil(sc.duration / 30.0)
+    s = record.statistics()
+    assert s.changing_edges > 0  # the queues are seen, not free flow
+    assert (record.series >= record.free_flow[:, None] * 0.999).all()  # delays only add

@@ -10,6 +10,7 @@ same way, so a sweep's lazy runs need no new pilot.
 from __future__ import annotations
 
 import logging
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -88,35 +89,44 @@ def run_pilot(
     """Run the pilot of ``scenario`` (lazy already) for ``duration`` (default: its own) and record it.
 
     A profile is known ahead: its truth covers the scenario's whole duration, however short the
-    pilot (or the pilot's, if longer). SUMO's traffic is not: its truth is what the pilot saw.
+    pilot (or the pilot's, if longer). SUMO's traffic is not (a traffic source, or the demand of the
+    user's own SUMO files): its truth is what the pilot saw, sampled every half truth window.
     """
     import time
 
-    from patrol_sumo.run.setup import build_plan
+    from patrol_sumo.run.setup import build_plan, other_vehicles
     from patrol_sumo.run.simulation import Simulation
 
     t0 = time.perf_counter()
     pilot = scenario.replace(duration=float(duration)) if duration else scenario
     known = pilot if pilot.duration > scenario.duration else scenario  # the longer of the two
     plan = build_plan(known)  # before the pilot's SUMO opens (a road fit measures in SUMO)
+    # congestion from SUMO's own vehicles (a traffic source, or the demand of the user's files)
+    measured = scenario.world != "graph" and other_vehicles(scenario, plan)
     interval = sample_interval(known.duration)
-    if plan.traffic:  # each reading asks SUMO for every road of every patrol edge: the truth is
-        # already averaged over truth_window, so half of it between readings loses nothing
+    if measured:  # each reading asks SUMO for every road of every patrol edge: the truth is
+        # averaged over truth_window, so half of it between readings loses nothing
         interval = max(sample_interval(pilot.duration), plan.truth_window / 2)
     samples: list[NDArray[np.float64]] = []
     with Simulation(pilot, backend=backend, progress=progress) as sim:
         edges = list(sim.graph.edges)
         u, v = np.array(edges, dtype=int).reshape(-1, 2).T
-        if plan.traffic:  # SUMO's times change with every car: sample them as the pilot goes
-            t = 0.0
+        if measured:  # SUMO's times change with every car: sample them as the pilot goes
+            t, smoothed = 0.0, None
             while t < pilot.duration:
                 sim.run_until(t)
-                samples.append(np.array(sim.true_weights[u, v]))
+                if plan.traffic:  # what the omniscient belief reads (averaged over truth_window)
+                    samples.append(np.array(sim.true_weights[u, v]))
+                else:  # the user's own demand, which no belief reads as truth: the same average
+                    now = np.array(sim.world.current_edge_times())
+                    keep = math.exp(-interval / plan.truth_window) if smoothed is not None else 0.0
+                    smoothed = now if smoothed is None else keep * smoothed + (1 - keep) * now
+                    samples.append(smoothed)
                 t += interval
         result = sim.run()
     free_flow = np.array(sim.graph.edge_nominal_times)
     times = np.arange(0.0, known.duration, interval)
-    if plan.traffic:
+    if measured:
         series = np.array(samples).T
     elif plan.profile is not None:
         series = profile_series(plan.profile, edges, free_flow, times)
@@ -130,9 +140,12 @@ def run_pilot(
 def recorded_run(run_dir: Path) -> PilotRecord | None:
     """The record of a finished run from its folder, or ``None`` where its truth was not recorded.
 
-    A run on a profile has it in ``profile.parquet``; a run with no dynamics has a constant truth;
-    a run whose congestion was SUMO's traffic recorded no truth (it needs a pilot).
+    A run on a profile has it in ``profile.parquet``; a run with no dynamics and no vehicles of
+    the user's has a constant truth; a run whose congestion was SUMO's traffic recorded no truth
+    (it needs a pilot).
     """
+    from patrol_sumo.dynamics import DynamicsPlan
+    from patrol_sumo.run.setup import other_vehicles
     from patrol_sumo.scenario.config import load_run_scenario
 
     scenario = load_run_scenario(run_dir)
@@ -145,7 +158,7 @@ def recorded_run(run_dir: Path) -> PilotRecord | None:
     profile_file = run_dir / "profile.parquet"
     if profile_file.is_file():
         series = profile_series(SpeedProfile.load(profile_file), edges, free_flow, times)
-    elif _dynamics_name(scenario) == "none" and not scenario.sumo.route_files:
+    elif _dynamics_name(scenario) == "none" and not other_vehicles(scenario, DynamicsPlan()):
         series = np.repeat(free_flow[:, None], len(times), axis=1)
     else:
         return None

@@ -159,6 +159,22 @@ def build_plan(
     return plan.from_clock(scenario.begin) if type(scenario.dynamics).clock_times else plan
 
 
+def _file_options(sc: Scenario, plan: DynamicsPlan) -> list[str]:
+    """SUMO's options for the scenario's own configuration, additional and route files."""
+    extra: list[str] = list(sumo_config_options(sc))
+    if sc.sumo.additional:
+        extra += ["-a", ",".join(str(p) for p in sc.sumo.additional)]
+    route_files = [*sc.sumo.route_files, *plan.route_files]
+    if route_files:
+        extra += ["-r", ",".join(str(p) for p in route_files)]
+    return extra
+
+
+def other_vehicles(scenario: Scenario, plan: DynamicsPlan) -> bool:
+    """Whether vehicles other than the patrol may drive: traffic, or the user's files or arguments."""
+    return plan.traffic or bool(_file_options(scenario, plan) or scenario.sumo.extra_args)
+
+
 def sumo_options(
     scenario: Scenario,
     plan: DynamicsPlan,
@@ -169,15 +185,9 @@ def sumo_options(
 ) -> SumoOptions:
     """How SUMO is started for a run: step, seed, files, the speed headroom the dynamics need."""
     sc = scenario
-    extra: list[str] = list(sumo_config_options(sc))
-    if sc.sumo.additional:
-        extra += ["-a", ",".join(str(p) for p in sc.sumo.additional)]
-    route_files = [*sc.sumo.route_files, *plan.route_files]
-    if route_files:
-        extra += ["-r", ",".join(str(p) for p in route_files)]
+    extra = _file_options(sc, plan)
     fit, profile = plan.road_fit, plan.profile
-    # files or arguments of the user's may bring vehicles of their own
-    others = plan.traffic or bool(extra or sc.sumo.extra_args)
+    others = other_vehicles(sc, plan)
     return SumoOptions(
         step_length=sc.sumo.step_length,
         seed=sc.sumo.seed if sc.sumo.seed is not None else seeds.sumo(),
