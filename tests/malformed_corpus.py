@@ -993,6 +993,11 @@ CASES: list[Case] = [
         "half must be, for their revisit interval); at its 4 trips it needs about 100 s: give --duration 100",
     ),
     Case(
+        "diagnose-no-team",
+        ("diagnose", "{dir}", "--set", "team.size=0", "--set", "dynamics.source=blockages"),
+        "--set: team.size: 0: a diagnosis needs a team to drive the pilot",
+    ),
+    Case(
         "diagnose-duration-zero",
         ("diagnose", "{dir}", "--duration", "0"),
         "--duration: expected a positive number, got 0.0",

@@ -124,6 +124,8 @@ def diagnose(
     from patrol_sumo.scenario.model import Component
 
     sc = load_scenario(Path(scenario)) if isinstance(scenario, str | Path) else scenario
+    if sc.team.size == 0:  # a baseline of the traffic alone: nobody drives a patrol edge
+        raise InputError([sc.problem("team.size", "0: a diagnosis needs a team to drive the pilot")])
     from patrol_sumo.catalog import default_catalog
 
     lazy = Component("lazy", default_catalog()["belief"]["lazy"].Params())
