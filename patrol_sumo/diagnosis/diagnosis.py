@@ -117,17 +117,17 @@ def diagnose(
         model: The gain model (default: the shipped one).
 
     Raises:
-        InputError: If the pilot is too short for the team to drive half the edges twice (the
-            message says how long it needs).
+        InputError: If the scenario has no team, or (:class:`PilotTooShortError`) the pilot is too
+            short for the team to drive half the edges it drives twice (the message says how long
+            it needs; named at ``--duration`` when ``duration`` is given).
     """
+    from patrol_sumo.catalog import default_catalog
     from patrol_sumo.scenario.loader import load_scenario
     from patrol_sumo.scenario.model import Component
 
     sc = load_scenario(Path(scenario)) if isinstance(scenario, str | Path) else scenario
     if sc.team.size == 0:  # a baseline of the traffic alone: nobody drives a patrol edge
         raise InputError([sc.problem("team.size", "0: a diagnosis needs a team to drive the pilot")])
-    from patrol_sumo.catalog import default_catalog
-
     lazy = Component("lazy", default_catalog()["belief"]["lazy"].Params())
     record = run_pilot(sc.replace(belief=lazy), duration, backend, progress)
     where = ("--duration", f"{duration:g}") if duration else (sc.problem("scenario.duration", "").file, "")
