@@ -10,6 +10,7 @@ from __future__ import annotations
 import importlib
 import importlib.machinery
 import importlib.util
+import os
 import sys
 from collections.abc import Iterable
 from pathlib import Path
@@ -65,6 +66,14 @@ def plugin_of(cls: type) -> str | None:
     if (by_name is not None and by_name.origin == file) or file is None:
         return cls.__module__
     return str(Path(file).resolve())
+
+
+def recorded_from(specs: Iterable[str], folder: Path) -> list[str]:
+    """Plug-ins as a manifest in ``folder`` records them: a file relative to the folder, a module as is.
+
+    The inverse of :func:`import_recorded`, so a study and its plug-ins can move together.
+    """
+    return [os.path.relpath(p, folder.resolve()) if p.endswith(".py") else p for p in specs]
 
 
 def import_recorded(specs: Iterable[str], folder: Path, where: str) -> None:

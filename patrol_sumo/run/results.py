@@ -7,7 +7,6 @@ module turns it into tidy tables and metrics, and writes ``<root>/<scenario>/<ru
 from __future__ import annotations
 
 import json
-import os
 from collections import OrderedDict
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -332,11 +331,11 @@ def write_run(result: RunResult, root: Path, *, plot: bool = False) -> Path:
         The run folder.
     """
     final = root / result.scenario.name / result.run_id
+    from patrol_sumo.plugins import recorded_from
+
     manifest = dict(result.manifest)
-    if manifest.get("plugins"):  # a plug-in file is recorded relative to the run, so they can move together
-        manifest["plugins"] = [
-            os.path.relpath(p, final.resolve()) if p.endswith(".py") else p for p in manifest["plugins"]
-        ]
+    if manifest.get("plugins"):  # relative to the run folder
+        manifest["plugins"] = recorded_from(manifest["plugins"], final)
     with atomic_directory(final) as tmp:
         (tmp / "config.json").write_text(_json(result.scenario.to_dict()), encoding="utf-8")
         (tmp / "manifest.json").write_text(_json(manifest), encoding="utf-8")

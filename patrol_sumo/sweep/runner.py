@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import logging
-import os
 import re
 import shutil
 import time
@@ -18,6 +17,7 @@ import pandas as pd
 
 import patrol_sumo
 from patrol_sumo.atomic import atomic_path, write_text_atomic
+from patrol_sumo.plugins import recorded_from
 from patrol_sumo.run.manifest import environment_manifest
 from patrol_sumo.run.results import write_run
 from patrol_sumo.run.runner import RunResult
@@ -156,8 +156,7 @@ def run_sweep(
         "wall_time_s": wall,
         "factors": spec.factors(),  # what the report compares, and in which order
         "report": spec.report,
-        # a plug-in file relative to the results folder, as a run's are to the run (they move together)
-        "plugins": [os.path.relpath(p, folder.resolve()) if p.endswith(".py") else p for p in spec.plugins],
+        "plugins": recorded_from(spec.plugins, folder),  # relative to the results folder
     }
     write_text_atomic(folder / "manifest.json", json.dumps(manifest, indent=2, default=str))
     return SweepOutcome(folder, len(runs), skipped, counts["ok"], counts["failed"], wall, errors)
