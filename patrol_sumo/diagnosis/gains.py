@@ -14,6 +14,18 @@ CONFIG = ["map", "dynamics", "profile_digest", "strategy", "agents", "duration"]
 PAIRED = [*CONFIG, "starts"]
 
 
+def paired_with_lazy(df: pd.DataFrame) -> pd.DataFrame:
+    """Every run of a belief other than lazy, with the lazy run it pairs with (``PAIRED`` equal).
+
+    Adds ``lazy_idleness`` and ``ratio`` (its mean idleness over lazy's); runs with a noisy prior
+    are another study and left out.
+    """
+    exact = df[df["prior_noise"] == 0]
+    lazy = exact[exact["belief"] == "lazy"].set_index(PAIRED)["mean_idleness"].rename("lazy_idleness")
+    out = exact[exact["belief"] != "lazy"].join(lazy, on=PAIRED, how="inner")
+    return out.assign(ratio=out["mean_idleness"] / out["lazy_idleness"])
+
+
 def measured_gains(df: pd.DataFrame, layers: tuple[str, ...] = LAYERS) -> pd.DataFrame:
     """One row per configuration × layer: 1 − the mean of (layer / lazy) over matched runs, with its CI.
 
@@ -29,13 +41,8 @@ def measured_gains(df: pd.DataFrame, layers: tuple[str, ...] = LAYERS) -> pd.Dat
 
     if df.empty or "belief" not in df:
         return pd.DataFrame()
-    exact = df[df["prior_noise"] == 0]  # a noisy prior is another study
-    lazy_idleness = (
-        exact[exact["belief"] == "lazy"].set_index(PAIRED)["mean_idleness"].rename("lazy_idleness")
-    )
-    rel = exact[exact["belief"].isin(layers) & (exact["dynamics"] != "none")]
-    rel = rel.join(lazy_idleness, on=PAIRED, how="inner")
-    rel = rel.assign(ratio=rel["mean_idleness"] / rel["lazy_idleness"])
+    rel = paired_with_lazy(df)
+    rel = rel[rel["belief"].isin(layers) & (rel["dynamics"] != "none")]
     if "part" in rel:
         rel = rel[rel["part"] != "noise"]
     lazy = df[(df["belief"] == "lazy") & (df["prior_noise"] == 0)]

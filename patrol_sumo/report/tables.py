@@ -60,12 +60,9 @@ def load_runs(results: Path) -> pd.DataFrame:
 
 def relative_to_lazy(df: pd.DataFrame) -> pd.DataFrame:
     """Per matched run under a dynamics profile: each method's mean idleness over lazy's."""
-    base = df[(df["prior_noise"] == 0)]
-    keys = [*MATCH, "dynamics", "profile_digest"]
-    lazy = base[base["belief"] == "lazy"].set_index(keys)["mean_idleness"]
-    out = base[base["belief"] != "lazy"].join(lazy.rename("lazy_idleness"), on=keys, how="inner")
-    out["ratio"] = out["mean_idleness"] / out["lazy_idleness"]
-    return out
+    from patrol_sumo.diagnosis.gains import paired_with_lazy
+
+    return paired_with_lazy(df)  # the one pairing, which a diagnosis's measured gains use too
 
 
 def relative_to_no_dynamics(df: pd.DataFrame) -> pd.DataFrame:
