@@ -22,13 +22,10 @@ LAYERS = ("simple", "decay", "kalman-adaptive")
 
 def _rule_hits(table: pd.DataFrame, pick: str) -> float:
     """Share of configurations where always choosing ``pick`` is the best or within the best's CI."""
-    hits = []
-    for _, g in table.groupby(["study", "map", "dynamics", "profile_digest", "strategy", "agents"]):
-        best = g.loc[g["gain"].idxmax()]
-        best_gain, best_low = (best["gain"], best["low"]) if best["gain"] > 0 else (0.0, 0.0)
-        got = 0.0 if pick == "lazy" else float(g.loc[g["belief"] == pick, "gain"].iloc[0])
-        hits.append(got >= best_gain or got >= best_low)
-    return float(np.mean(hits))
+    from patrol_sumo.diagnosis.compare import is_hit
+
+    keys = ["study", "map", "dynamics", "profile_digest", "strategy", "agents"]
+    return float(np.mean([is_hit(g, pick) for _, g in table.groupby(keys)]))
 
 
 def main() -> int:

@@ -90,6 +90,19 @@ def compare(
     return pd.DataFrame(rows)
 
 
+def is_hit(configuration: pd.DataFrame, pick: str) -> bool:
+    """Whether choosing ``pick`` for a configuration is its best layer or within the best's interval.
+
+    Args:
+        configuration: The configuration's rows, one per measured layer (``belief``, ``gain``, ``low``).
+        pick: A measured layer, or ``lazy`` (gain 0; the best where no layer gains).
+    """
+    best = configuration.loc[configuration["gain"].idxmax()]
+    best_gain, best_low = (float(best["gain"]), float(best["low"])) if best["gain"] > 0 else (0.0, 0.0)
+    got = 0.0 if pick == "lazy" else float(configuration.loc[configuration["belief"] == pick, "gain"].iloc[0])
+    return got >= best_gain or got >= best_low
+
+
 def accuracy(table: pd.DataFrame) -> dict[str, Any]:
     """How well the predictions match: rank correlation, error, and the recommendation's hit rate.
 
@@ -104,13 +117,10 @@ def accuracy(table: pd.DataFrame) -> dict[str, Any]:
     rho = spearmanr(ok["gain"], ok["predicted"]).statistic if len(ok) > 2 else math.nan
     hits = []
     for _, g in ok.groupby(CONFIG, dropna=False):
-        best = g.loc[g["gain"].idxmax()]
-        best_gain, best_low = (float(best["gain"]), float(best["low"])) if best["gain"] > 0 else (0.0, 0.0)
         # the recommendation among the layers the study measured (all of them: the diagnosis's own)
         rec = recommend({r["belief"]: Gain(r["predicted"], r["predicted_low"], r["predicted_high"])
                          for r in g.to_dict("records")})  # fmt: skip
-        got = 0.0 if rec == "lazy" else float(g.loc[g["belief"] == rec, "gain"].iloc[0])
-        hits.append(got >= best_gain or got >= best_low)
+        hits.append(is_hit(g, rec))
     inside = (ok["gain"] >= ok["predicted_low"]) & (ok["gain"] <= ok["predicted_high"])
     return {
         "rows": len(ok),
