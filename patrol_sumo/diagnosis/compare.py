@@ -24,8 +24,8 @@ def _diagnosis(run_dir: Path, model: GainModel, pilots: bool) -> Diagnosis | str
     from patrol_sumo.scenario.config import load_run_scenario
 
     try:
-        record = recorded_run(run_dir)
         scenario = load_run_scenario(run_dir)
+        record = recorded_run(run_dir, scenario)
         if record is not None:
             try:
                 return diagnose_record(record, scenario.name, model)

@@ -137,18 +137,22 @@ def run_pilot(
     )
 
 
-def recorded_run(run_dir: Path) -> PilotRecord | None:
+def recorded_run(run_dir: Path, scenario: Any = None) -> PilotRecord | None:
     """The record of a finished run from its folder, or ``None`` where its truth was not recorded.
 
     A run on a profile has it in ``profile.parquet``; a run with no dynamics and no vehicles of
     the user's has a constant truth; a run whose congestion was SUMO's traffic recorded no truth
     (it needs a pilot).
+
+    Args:
+        run_dir: The run's folder.
+        scenario: Its scenario, where the caller has read it already (default: read from the folder).
     """
     from patrol_sumo.dynamics import DynamicsPlan
     from patrol_sumo.run.setup import other_vehicles
     from patrol_sumo.scenario.config import load_run_scenario
 
-    scenario = load_run_scenario(run_dir)
+    scenario = scenario or load_run_scenario(run_dir)
     graph = scenario.patrol_graph().graph
     edges = list(graph.edges)
     free_flow = np.array(graph.edge_nominal_times)
