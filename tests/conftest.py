@@ -30,6 +30,16 @@ def write_scenario(folder: Path, body: str) -> Path:
     return folder
 
 
+def sweep_in_the_graph_world(study: Path, out: Path) -> Path:
+    """Run the sweep of ``study`` in the graph world on one worker into ``out``; its results folder."""
+    from patrol_sumo.cli.main import main
+    from patrol_sumo.sweep import load_sweep
+
+    args = ["sweep", str(study), "--backend", "graph", "--jobs", "1", "--no-progress", "--output", str(out)]
+    assert main(args) == 0
+    return out / f"{load_sweep(study).name}-graph"
+
+
 # points a few metres off distinct roads of a 4x4 grid with 150 m blocks
 POIS = "id,name,x,y\n0,A,75,3\n1,B,303,225\n2,C,225,153\n3,D,3,375\n4,E,375,447\n"
 

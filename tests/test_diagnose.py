@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import REPO
+from conftest import REPO, sweep_in_the_graph_world
 from patrol_sumo.diagnosis import GainModel, Statistics, diagnose, measure, recorded_run, run_pilot
 from patrol_sumo.diagnosis.model import Gain, recommend
 from patrol_sumo.diagnosis.statistics import edge_timescales, rank_stability, revisit_intervals
@@ -190,21 +190,19 @@ def test_the_report_diagnoses_a_studys_configurations_beside_their_gains(tmp_pat
         '[fixed]\n"dynamics.source" = "blockages"\n"scenario.duration" = 1500.0\n',
         encoding="utf-8",
     )
-    out = tmp_path / "results"
-    args = ["sweep", str(tmp_path / "study"), "--backend", "graph", "--jobs", "1", "--no-progress"]
-    assert main([*args, "--output", str(out)]) == 0
-    assert main(["report", str(out / "d-graph")]) == 0
-    text = (out / "d-graph" / "report" / "report.md").read_text(encoding="utf-8")
+    results = sweep_in_the_graph_world(tmp_path / "study", tmp_path / "results")
+    assert main(["report", str(results)]) == 0
+    text = (results / "report" / "report.md").read_text(encoding="utf-8")
     assert "## Does handling dynamics pay here? (diagnose)" in text
-    table = pd.read_csv(out / "d-graph" / "report" / "tables" / "diagnose.csv")
+    table = pd.read_csv(results / "report" / "tables" / "diagnose.csv")
     assert len(table) == 4 and set(table["belief"]) == {"decay", "simple"}  # 2 team sizes x 2 layers
-    runs = pd.read_parquet(out / "d-graph" / "runs.parquet")
+    runs = pd.read_parquet(results / "runs.parquet")
     lazy = runs[runs["belief"] == "lazy"].set_index(["agents", "start_set"])["mean_idleness"]
     decay = runs[runs["belief"] == "decay"].set_index(["agents", "start_set"])["mean_idleness"]
     want = (1 - decay / lazy).groupby("agents").mean()
     got = table[table["belief"] == "decay"].set_index("agents")["gain"]
     assert np.allclose(got.sort_index().to_numpy(), want.sort_index().to_numpy())
-    assert (out / "d-graph" / "report" / "figures" / "diagnose.png").stat().st_size > 10_000
+    assert (results / "report" / "figures" / "diagnose.png").stat().st_size > 10_000
 
 
 def test_the_cli_prints_one_json_object_or_a_table(capsys: pytest.CaptureFixture[str]) -> None:
@@ -229,17 +227,10 @@ def test_a_users_sumo_demand_is_the_truth_of_its_pilot(tmp_path: Path) -> None:
     import sys
 
     sys.path.insert(0, str(Path(__file__).parent))
-    from user_scenarios import jam_config
+    from user_scenarios import jam_config, patrol_folder
 
-    config = jam_config(tmp_path / "city")  # too much demand for a small grid: queues
-    folder = tmp_path / "scenario"
-    folder.mkdir()
-    (folder / "scenario.toml").write_text(
-        f'[scenario]\nname = "jam"\nseed = 3\n[graph]\nsource = "sumo_net"\npois = 6\n'
-        f'[sumo]\nconfig = "{config}"\n[team]\nsize = 2\n[strategy]\nname = "sebs"\n',
-        encoding="utf-8",
-    )
-    sc = load_scenario(folder)
+    # too much demand for a small grid: queues
+    sc = load_scenario(patrol_folder(tmp_path / "scenario", jam_config(tmp_path / "city"), "jam"))
     assert sc.dynamics.__class__.__name__ == "NoDynamics"  # no dynamics source: the demand is the user's
     record = run_pilot(sc)
     assert record.interval == 30.0 and record.series.shape[1] == math.ceil(sc.duration / 30.0)

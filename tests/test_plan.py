@@ -293,16 +293,9 @@ def test_a_killed_plan_resumes_to_the_same_answer_running_nothing_twice(
 @pytest.mark.slow
 def test_the_cost_to_traffic_is_paired_with_runs_without_the_fleet(tmp_path: Path) -> None:
     sys.path.insert(0, str(Path(__file__).parent))
-    from user_scenarios import seeded_config
+    from user_scenarios import patrol_folder, seeded_config
 
-    config = seeded_config(tmp_path / "city")
-    folder = tmp_path / "scenario"
-    folder.mkdir()
-    (folder / "scenario.toml").write_text(
-        f'[scenario]\nname = "city"\nseed = 3\n[graph]\nsource = "sumo_net"\npois = 6\n'
-        f'[sumo]\nconfig = "{config}"\n[team]\nsize = 2\n[strategy]\nname = "sebs"\n',
-        encoding="utf-8",
-    )
+    folder = patrol_folder(tmp_path / "scenario", seeded_config(tmp_path / "city"), "city")
     result = patrol_sumo.plan(
         folder, "mean_idleness<=1000", teams="1..2", replications=2, output=tmp_path / "p",
         executor=LocalExecutor(2),

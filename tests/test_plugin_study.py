@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import REPO
+from conftest import REPO, sweep_in_the_graph_world
 from patrol_sumo.cli.main import main
 
 GRID = (REPO / "scenarios" / "synthetic" / "grid" / "scenario.toml").read_text(encoding="utf-8")
@@ -107,24 +107,13 @@ def test_an_edited_report_table_is_followed_without_running_again(
     head = '[sweep]\nname = "two"\nscenarios = ["../grid"]\n[factors]\n"strategy.name" = ["cr", "random"]\n'
     body = 'start_set = [1, 2]\n[fixed]\n"scenario.duration" = 200.0\n'
     (study / "sweep.toml").write_text(head + body, encoding="utf-8")
-    out = tmp_path / "results"
-    assert (
-        main(
-            ["sweep", str(study), "--backend", "graph", "--jobs", "1", "--no-progress", "--output", str(out)]
-        )
-        == 0
-    )
-    results = out / "two-graph"
+    results = sweep_in_the_graph_world(study, tmp_path / "results")
+    assert results.name == "two-graph"
     assert main(["report", str(results)]) == 0
     first = (results / "report" / "report.md").read_text(encoding="utf-8")
     assert f"- `[report]` settings: from {study / 'sweep.toml'} as it is now" in first
     # a resume that runs nothing: the header gives the study's run time, and says the last ran nothing
-    assert (
-        main(
-            ["sweep", str(study), "--backend", "graph", "--jobs", "1", "--no-progress", "--output", str(out)]
-        )
-        == 0
-    )
+    assert sweep_in_the_graph_world(study, tmp_path / "results") == results
     assert main(["report", str(results)]) == 0
     header = (results / "report" / "report.md").read_text(encoding="utf-8")
     # 4 short runs: seconds, not "0.0 min"
@@ -165,14 +154,12 @@ def test_a_sweep_of_parts_is_reported_part_by_part_first(tmp_path: Path) -> None
         'fixed = { "scenario.duration" = 200.0, "team.size" = 2 }\n',
         encoding="utf-8",
     )
-    out = tmp_path / "results"
-    args = ["sweep", str(tmp_path / "study"), "--backend", "graph", "--jobs", "1", "--no-progress"]
-    assert main([*args, "--output", str(out)]) == 0
-    assert main(["report", str(out / "parts-graph")]) == 0
-    text = (out / "parts-graph" / "report" / "report.md").read_text(encoding="utf-8")
+    results = sweep_in_the_graph_world(tmp_path / "study", tmp_path / "results")
+    assert main(["report", str(results)]) == 0
+    text = (results / "report" / "report.md").read_text(encoding="utf-8")
     assert text.index("## By part") < text.index("### Part four (4 runs)") < text.index("## All parts pooled")
     assert "### Part two (2 runs)" in text and "Only replications vary: mean idleness " in text
-    assert (out / "parts-graph" / "report" / "parts" / "four" / "tables" / "by_strategy.csv").is_file()
+    assert (results / "report" / "parts" / "four" / "tables" / "by_strategy.csv").is_file()
 
 
 @pytest.mark.slow

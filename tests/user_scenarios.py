@@ -168,3 +168,14 @@ def sumo_alone(config: Path, begin: float, end: float, out: Path) -> dict[str, f
         "traffic_teleports": int(root.find("teleports").get("total")),  # type: ignore[union-attr]
         "traffic_mean_travel_time": sum(durations) / len(durations) if durations else None,  # type: ignore[dict-item]
     }
+
+
+def patrol_folder(folder: Path, config: Path, name: str, *, team: int = 2, seed: int = 3) -> Path:
+    """A scenario folder that patrols ``config`` as it is: 6 POIs spread on its roads, SEBS."""
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "scenario.toml").write_text(
+        f'[scenario]\nname = "{name}"\nseed = {seed}\n[graph]\nsource = "sumo_net"\npois = 6\n'
+        f'[sumo]\nconfig = "{config}"\n[team]\nsize = {team}\n[strategy]\nname = "sebs"\n',
+        encoding="utf-8",
+    )
+    return folder
